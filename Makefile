@@ -1,0 +1,35 @@
+# lg-avc quick start:  `make reports` builds every report, `make test` runs every test.
+# Both create the virtual environment .venv (Python 3.11) on first use.
+
+PYTHON ?= $(shell command -v python3.11 || command -v python3)
+VENV   := .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.installed
+
+.PHONY: all venv reports test lab clean
+
+all: test
+
+venv: $(STAMP)
+
+$(STAMP): requirements.txt pyproject.toml
+	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet -r requirements.txt
+	$(BIN)/python -m pip install --quiet --no-deps --no-build-isolation -e .
+	touch $(STAMP)
+
+## Execute every notebook in place, refresh figures/ and the ledger CSV, write HTML to reports/.
+reports: $(STAMP)
+	$(BIN)/python tools/build_reports.py
+
+## Unit tests and strict nbval over every notebook.
+test: $(STAMP)
+	$(BIN)/python -m pytest
+
+## Explore the workbook interactively.
+lab: $(STAMP)
+	$(BIN)/jupyter lab notebooks/00_index.ipynb
+
+clean:
+	rm -rf reports .pytest_cache
+	find . -name __pycache__ -type d -prune -exec rm -rf {} +

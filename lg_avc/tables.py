@@ -1,0 +1,77 @@
+"""Small, deterministic tables for the notebooks (Markdown and plain text).
+
+A :class:`Table` renders as Markdown in JupyterLab and as aligned plain text
+elsewhere (and in nbval's comparison), with every number formatted by an
+explicit format specification so that outputs are stable.
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+from collections.abc import Sequence
+
+__all__ = ["Table", "format_value"]
+
+
+def format_value(value, spec: str = ".4g") -> str:
+    """Format one cell: numbers with ``spec``, ``None`` as an em dash, the rest as ``str``."""
+    if value is None:
+        return "—"
+    if isinstance(value, bool):
+        return "yes" if value else "no"
+    if isinstance(value, complex):
+        sign = "+" if value.imag >= 0 else "-"
+        return f"{value.real:{spec}} {sign} {abs(value.imag):{spec}}j"
+    if isinstance(value, numbers.Integral) and spec.endswith("d"):
+        return f"{int(value):{spec}}"
+    if isinstance(value, (int, float)) or hasattr(value, "__float__"):
+        x = float(value)
+        if math.isinf(x):
+            return "∞" if x > 0 else "-∞"
+        if math.isnan(x):
+            return "n/a"
+        if x == 0:
+            x = 0.0  # no "-0"
+        return f"{x:{spec}}"
+    return str(value)
+
+
+class Table:
+    """A titled table of rows.
+
+    Parameters
+    ----------
+    header : sequence of str
+    rows : sequence of sequences
+    formats : sequence of str, optional
+        One format spec per column for numeric cells (default ``".4g"``).
+    title : str, optional
+    """
+
+    def __init__(self, header: Sequence[str], rows: Sequence[Sequence], formats=None,
+                 title: str | None = None):
+        self.header = list(header)
+        self.formats = list(formats) if formats is not None else [".4g"] * len(self.header)
+        if len(self.formats) != len(self.header):
+            raise ValueError("formats must have one entry per column")
+        self.cells = [[format_value(v, f) for v, f in zip(row, self.formats)] for row in rows]
+        for row in self.cells:
+            if len(row) != len(self.header):
+                raise ValueError(f"row {row!r} does not have {len(self.header)} columns")
+        self.title = title
+
+    def _repr_markdown_(self) -> str:
+        esc = [[c.replace("|", "\\|") for c in row] for row in [self.header] + self.cells]
+        lines = [f"**{self.title}**", ""] if self.title else []
+        lines.append("| " + " | ".join(esc[0]) + " |")
+        lines.append("|" + "|".join("---" for _ in self.header) + "|")
+        lines += ["| " + " | ".join(row) + " |" for row in esc[1:]]
+        return "\n".join(lines)
+
+    def __repr__(self) -> str:
+        widths = [max(len(r[i]) for r in [self.header] + self.cells) for i in range(len(self.header))]
+        fmt = lambda row: "  ".join(c.ljust(w) for c, w in zip(row, widths)).rstrip()
+        lines = [self.title] if self.title else []
+        lines += [fmt(self.header), fmt(["-" * w for w in widths])] + [fmt(r) for r in self.cells]
+        return "\n".join(lines)
