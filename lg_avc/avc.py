@@ -25,6 +25,8 @@ approach plots (section 4.2.5: "3BM and 3BC are overlapping").
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import control as ct
 
@@ -42,6 +44,8 @@ __all__ = [
     "avc_transfer_matrix",
     "damping_locus_system",
     "poles_over_damping",
+    "DampingSweep",
+    "damping_sweep",
     "static_displacement",
     "before_avc_state_space",
     "before_avc_transfer_function",
@@ -240,6 +244,43 @@ def poles_over_damping(p: AVCParameters | str, c_values: np.ndarray) -> np.ndarr
     eig = np.linalg.eigvals(A0[None, :, :] + c_values[:, None, None] * dA[None, :, :])
     order = np.lexsort((eig.real, eig.imag), axis=-1)
     return np.take_along_axis(eig, order, axis=-1)
+
+
+@dataclasses.dataclass(frozen=True)
+class DampingSweep:
+    """The AVC poles over a range of damping rates (the data behind Figure 4.5).
+
+    Attributes
+    ----------
+    c : ndarray, shape (n,)
+        Damping rates, N s/m.
+    poles : ndarray, shape (n, 4)
+        Poles for each ``c`` (see :func:`poles_over_damping`).
+    slowest_decay : ndarray, shape (n,)
+        ``min(-Re p)``, the decay rate of the slowest pole, 1/s.
+    least_damping_ratio : ndarray, shape (n,)
+        Smallest ``-Re p / |p|`` among the oscillatory poles (``nan`` if none).
+    """
+
+    c: np.ndarray
+    poles: np.ndarray
+    slowest_decay: np.ndarray
+    least_damping_ratio: np.ndarray
+
+    @property
+    def best_index(self) -> int:
+        """Index of the ``c`` that maximises the slowest decay rate."""
+        return int(np.argmax(self.slowest_decay))
+
+
+def damping_sweep(p: AVCParameters | str, c_values: np.ndarray) -> DampingSweep:
+    """How fast the slowest mode decays, and how well damped it is, over ``c``."""
+    poles = poles_over_damping(p, c_values)
+    oscillatory = np.abs(poles.imag) > 1e-9 * np.maximum(np.abs(poles), 1e-300)
+    ratio = np.where(oscillatory, -poles.real / np.abs(np.where(poles == 0, 1, poles)), np.inf)
+    least = ratio.min(axis=1)
+    least = np.where(np.isinf(least), np.nan, least)
+    return DampingSweep(np.asarray(c_values, dtype=float), poles, (-poles.real).min(axis=1), least)
 
 
 def static_displacement(p: AVCParameters | str, input_scaling: str = "thesis") -> np.ndarray:

@@ -271,7 +271,8 @@ def plot_mode_motion(axes, t: np.ndarray, motion: np.ndarray, *, real_only: bool
     ``axes`` is ``(ax_complex, ax_real)``; ``motion`` has shape ``(2, len(t))``
     (from :func:`lg_avc.complex_mode_motion`). The upper axis shows the
     real (solid) and imaginary (dashed) components, the lower one the real
-    motion of the conjugate pair, ``2 Re``.
+    motion of the conjugate pair, ``2 Re``. Amplitudes are per unit modal
+    amplitude (dimensionless, the mode normalised to a largest entry of 1).
     """
     ax_c, ax_r = axes
     for k, (name, color) in enumerate(zip(names, ("#1f77b4", "#d62728"))):
@@ -279,6 +280,6 @@ def plot_mode_motion(axes, t: np.ndarray, motion: np.ndarray, *, real_only: bool
         if not real_only:
             ax_c.plot(t, motion[k].imag, color=color, linestyle="--", label=f"Im {name}")
         ax_r.plot(t, 2.0 * motion[k].real, color=color, label=name)
-    ax_c.set_ylabel("Complex component (per unit modal amplitude)")
-    ax_r.set_ylabel("Real motion $2\\,\\mathrm{Re}$ (per unit modal amplitude)")
+    ax_c.set_ylabel("Complex components (1)")
+    ax_r.set_ylabel("Real motion, $2\\,\\mathrm{Re}$ (1)")
     ax_r.set_xlabel("Time (s)")

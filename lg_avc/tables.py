@@ -14,6 +14,13 @@ from collections.abc import Sequence
 __all__ = ["Table", "format_value"]
 
 
+def _is_zero(text: str) -> bool:
+    try:
+        return float(text.rstrip("%")) == 0.0
+    except ValueError:
+        return False
+
+
 def format_value(value, spec: str = ".4g") -> str:
     """Format one cell: numbers with ``spec``, ``None`` as an em dash, the rest as ``str``."""
     if value is None:
@@ -21,8 +28,9 @@ def format_value(value, spec: str = ".4g") -> str:
     if isinstance(value, bool):
         return "yes" if value else "no"
     if isinstance(value, complex):
-        sign = "+" if value.imag >= 0 else "-"
-        return f"{value.real:{spec}} {sign} {abs(value.imag):{spec}}j"
+        real, imag = format_value(value.real, spec), format_value(abs(value.imag), spec)
+        sign = "-" if value.imag < 0 and format_value(value.imag, spec) != imag else "+"
+        return f"{real} {sign} {imag}j"
     if isinstance(value, numbers.Integral) and spec.endswith("d"):
         return f"{int(value):{spec}}"
     if isinstance(value, (int, float)) or hasattr(value, "__float__"):
@@ -31,9 +39,8 @@ def format_value(value, spec: str = ".4g") -> str:
             return "∞" if x > 0 else "-∞"
         if math.isnan(x):
             return "n/a"
-        if x == 0:
-            x = 0.0  # no "-0"
-        return f"{x:{spec}}"
+        text = f"{x:{spec}}"
+        return text[1:] if text.startswith("-") and _is_zero(text) else text  # no "-0.000"
     return str(value)
 
 

@@ -87,6 +87,9 @@ def execute(path: Path, timeout: int = 600) -> float:
         client.execute()
     except CellExecutionError as exc:
         raise NotebookFailed(f"{path.relative_to(ROOT)}: {_failed_cell(nb)}") from exc
+    finally:
+        if km.has_kernel:  # the client does not own a kernel manager it was given
+            km.shutdown_kernel(now=False)
     elapsed = time.perf_counter() - start
     normalise(nb)
     nbformat.write(nb, path)

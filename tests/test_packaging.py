@@ -1,0 +1,67 @@
+"""requirements.txt and environment.yml pin the same versions; the package installs."""
+
+import re
+from importlib import metadata
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def requirement_pins():
+    pins, direct, section = {}, set(), "direct"
+    for line in (ROOT / "requirements.txt").read_text().splitlines():
+        if line.startswith("# Everything"):
+            section = "transitive"
+        line = line.split("#")[0].strip()
+        if not line:
+            continue
+        match = re.fullmatch(r"([A-Za-z0-9_.\-]+)==([A-Za-z0-9_.+\-]+)", line)
+        assert match, f"requirements.txt line {line!r} is not an exact '==' pin"
+        name = match[1].lower().replace("_", "-")
+        pins[name] = match[2]
+        if section == "direct":
+            direct.add(name)
+    return pins, direct
+
+
+def conda_pins():
+    pins, in_deps = {}, False
+    for line in (ROOT / "environment.yml").read_text().splitlines():
+        if line.startswith("dependencies:"):
+            in_deps = True
+            continue
+        match = re.fullmatch(r"  - ([A-Za-z0-9_.\-]+)=([A-Za-z0-9_.+\-]+)", line)
+        if in_deps and match:
+            pins[match[1].lower().replace("_", "-")] = match[2]
+    return pins
+
+
+def test_requirements_are_exact_pins_of_what_we_import():
+    pins, direct = requirement_pins()
+    for name in ("control", "slycot", "numpy", "scipy", "matplotlib", "jupyterlab", "nbval",
+                 "pytest", "ipykernel", "nbclient", "nbconvert", "sympy", "ipywidgets"):
+        assert name in direct, f"{name} is not a pinned direct requirement"
+    assert pins["control"] == "0.10.2"
+
+
+def test_environment_yml_agrees_with_requirements():
+    pins, direct = requirement_pins()
+    conda = conda_pins()
+    assert conda.pop("python").startswith("3.11")
+    assert set(conda) == direct, "environment.yml and the direct requirements list different packages"
+    for name, version in conda.items():
+        assert pins[name] == version, f"{name}: environment.yml {version} != requirements.txt {pins[name]}"
+
+
+@pytest.mark.parametrize("name", ["control", "numpy", "scipy", "matplotlib", "sympy", "nbval"])
+def test_installed_versions_are_the_pinned_ones(name):
+    pins, _ = requirement_pins()
+    assert metadata.version(name) == pins[name]
+
+
+def test_slycot_is_available_to_python_control():
+    import control
+
+    assert control.slycot_check()

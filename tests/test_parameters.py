@@ -1,0 +1,111 @@
+"""AVCParameters, TABLE_4_1 and the shared validation: bad input fails clearly."""
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+
+import lg_avc as la
+from lg_avc import plotting
+from lg_avc.parameters import ParameterError
+
+GOOD = dict(la.TABLE_4_1["3BM"].__dict__)
+
+
+def test_table_4_1_exactly_as_printed():
+    t = la.TABLE_4_1
+    assert list(t) == ["3BM", "5BM", "3BC"]
+    assert (t["3BM"].k1, t["3BM"].k2, t["3BM"].k3, t["3BM"].c) == (101.17, 266.16, 165.29, 3.26)
+    assert (t["5BM"].k1, t["5BM"].k2, t["5BM"].k3, t["5BM"].c) == (249.82, 657.98, 408.16, 5.113)
+    assert t["3BC"] == t["3BM"].replace(F1=212.5, F2=212.5)
+    assert [t[c].F2 for c in la.CASES] == [75.0, 87.5, 212.5]
+    assert all(t[c].F1 == t[c].F2 for c in la.CASES)
+    assert [t[c].cycle_time for c in la.CASES] == [0.22, 0.14, 0.22]
+    assert all((t[c].M1, t[c].M2) == (10.0, 25.0) for c in la.CASES)
+
+
+def test_table_is_read_only_and_frozen():
+    with pytest.raises(TypeError):
+        la.TABLE_4_1["3BM"] = la.TABLE_4_1["5BM"]  # type: ignore[index]
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        la.TABLE_4_1["3BM"].M1 = 1.0  # type: ignore[misc]
+
+
+def test_unknown_case_lists_valid_names():
+    with pytest.raises(KeyError) as err:
+        la.TABLE_4_1["4BM"]
+    for name in ("3BM", "5BM", "3BC"):
+        assert name in str(err.value)
+    with pytest.raises(KeyError):
+        la.avc_state_space("3bm")
+
+
+def test_operating_frequency():
+    assert math.isclose(la.TABLE_4_1["5BM"].operating_frequency, 2 * math.pi / 0.14)
+    with pytest.raises(ParameterError, match="cycle_time"):
+        la.TABLE_4_1["3BM"].replace(cycle_time=None).operating_frequency
+
+
+@pytest.mark.parametrize(
+    "field, value, words",
+    [
+        ("M1", -10.0, "> 0"),          # negative mass
+        ("M2", 0.0, "> 0"),            # zero mass
+        ("k1", 0, "> 0"),              # zero stiffness
+        ("k3", -1.0, "> 0"),           # negative stiffness
+        ("c", -0.1, ">= 0"),           # negative damping
+        ("k2", math.nan, "finite"),    # NaN
+        ("F2", math.inf, "finite"),    # infinite force
+        ("M1", True, "bool"),          # bool is not a number here
+        ("F1", "75", "str"),           # string
+        ("c", None, "NoneType"),       # None where a number is required
+        ("k2", 1 + 2j, "complex"),     # complex
+        ("M2", np.array([25.0]), "ndarray"),  # array
+        ("cycle_time", 0.0, "> 0"),    # zero cycle time
+        ("cycle_time", -0.22, "> 0"),  # negative cycle time
+    ],
+)
+def test_bad_parameters_raise_naming_the_field(field, value, words):
+    with pytest.raises(ParameterError) as err:
+        la.AVCParameters(**dict(GOOD, **{field: value}))
+    message = str(err.value)
+    assert f"AVCParameters.{field}" in message
+    assert words in message
+    assert isinstance(err.value, ValueError)
+
+
+def test_replace_validates_too():
+    with pytest.raises(ParameterError, match="AVCParameters.M1"):
+        la.TABLE_4_1["3BM"].replace(M1=-1.0)
+
+
+def test_numbers_are_normalised_to_float():
+    p = la.AVCParameters(**dict(GOOD, M1=np.float32(10), k1=101))
+    assert type(p.M1) is float and type(p.k1) is float
+    assert p.c == 3.26 and p.F1 == 75.0
+
+
+def test_c_zero_is_allowed():
+    assert la.TABLE_4_1["3BM"].replace(c=0).c == 0.0
+
+
+@pytest.mark.parametrize(
+    "call, words",
+    [
+        (lambda: la.avc_state_space("3BM", input_scaling="volts"), "input_scaling"),
+        (lambda: la.modal_state_space("3BM", zeta=-0.01), "zeta"),
+        (lambda: la.modal_state_space("3BM", zeta=math.nan), "zeta"),
+        (lambda: la.log_grid(10.0, 1.0), "w_min"),
+        (lambda: la.log_grid(0.0, 1.0), "w_min"),
+        (lambda: la.log_grid(1.0, 10.0, points_per_decade=0), "points_per_decade"),
+        (lambda: la.poles_over_damping("3BM", np.array([-1.0])), "c_values"),
+        (lambda: la.get_case(3), "case"),
+        (lambda: la.free_response(la.avc_state_space("3BM"), [0.0, 1.0], [0.0]), "x0"),
+        (lambda: plotting.case_style("4BM"), "4BM"),
+        (lambda: plotting.save_figure(None, "Figure 1"), "figure name"),
+    ],
+)
+def test_bad_arguments_raise(call, words):
+    with pytest.raises(ParameterError, match=words):
+        call()
