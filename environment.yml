@@ -25,5 +25,8 @@ dependencies:
   - pytest-xdist=3.9.0
   - pillow=13.0.0
   - setuptools=80.9.0
+  - websocket-client=1.9.2
+  - pyzmq=27.3.0
+  - jupyter_client=8.10.0
   - pip:
     - -e .

@@ -3,13 +3,15 @@
 Executes each notebook under ``notebooks/`` in order and in place (nbclient,
 the ``python3`` kernel of the running environment), which refreshes the PNG
 figures under ``figures/``; writes the reproduction ledger to
-``figures/reproduction_ledger.csv`` and an HTML copy of each notebook to
-``reports/`` (git-ignored). Prints one line per notebook with its wall time.
+``figures/reproduction_ledger.csv``, regenerates the results section of
+``README.md`` from ``lg_avc.catalog`` and writes an HTML copy of each notebook
+to ``reports/`` (git-ignored). Prints one line per notebook with its wall time.
 If a cell raises, stops with a message naming the notebook and the cell and
 leaves that notebook file untouched.
 
 The stored notebooks are normalised so that a rebuild is byte-identical:
-no execution timestamps, no widget model ids, a fixed notebook metadata block.
+no execution timestamps, no widget model ids or widget state, a fixed notebook
+metadata block.
 
 Usage::
 
@@ -79,7 +81,7 @@ def execute(path: Path, timeout: int = 600) -> float:
                        transport_encryption="auto" if zmq.has("curve") else "disabled")
     client = NotebookClient(
         nb, km=km, kernel_name="python3", timeout=timeout, allow_errors=False,
-        record_timing=False, store_widget_state=False,
+        record_timing=False,
         resources={"metadata": {"path": str(path.parent)}},
     )
     start = time.perf_counter()
@@ -99,6 +101,15 @@ def execute(path: Path, timeout: int = 600) -> float:
     return elapsed
 
 
+def update_readme(rows) -> None:
+    """Regenerate the README's results section from :data:`lg_avc.catalog.CATALOG`."""
+    from lg_avc.catalog import readme_with_results
+
+    readme = ROOT / "README.md"
+    readme.write_text(readme_with_results(readme.read_text(encoding="utf-8"), rows),
+                      encoding="utf-8")
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("notebooks", nargs="*", type=Path,
@@ -115,10 +126,13 @@ def main(argv: list[str] | None = None) -> int:
             return 1
         total += elapsed
         print(f"{path.relative_to(ROOT).as_posix():<52} {elapsed:6.1f} s", flush=True)
-    from lg_avc.reproduction import write_ledger_csv
+    from lg_avc.reproduction import ledger, write_ledger_csv
 
-    write_ledger_csv(FIGURES / "reproduction_ledger.csv")
+    rows = ledger()
+    write_ledger_csv(FIGURES / "reproduction_ledger.csv", rows)
     print(f"{'figures/reproduction_ledger.csv':<52} written")
+    update_readme(rows)
+    print(f"{'README.md (results section)':<52} written")
     print(f"{'total':<52} {total:6.1f} s")
     return 0
 
