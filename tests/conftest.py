@@ -1,8 +1,13 @@
-"""Shared test configuration: headless matplotlib, deterministic hashing."""
+"""Shared test configuration.
+
+matplotlib is switched to Agg inside the test process only: the environment
+variable MPLBACKEND is deliberately not set, because nbval's kernels inherit
+the environment and must keep the inline backend. PYTHONHASHSEED is fixed so
+that kernels started by nbval hash strings as the report builder's do.
+"""
 
 import os
 
-os.environ.setdefault("MPLBACKEND", "Agg")
 os.environ.setdefault("PYTHONHASHSEED", "0")
 
 import matplotlib  # noqa: E402
