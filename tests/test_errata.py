@@ -1,0 +1,341 @@
+"""lg_avc.errata: every entry re-derived, and every derived form checked numerically
+against the model of lg_avc.avc / lg_avc.modal at random parameter values."""
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+import sympy as sp
+
+import lg_avc as la
+from lg_avc import errata as E
+from lg_avc import methodology as lm
+from lg_avc.parameters import ParameterError
+from lg_avc.reproduction import ledger
+from lg_avc.thesis_values import PRINTED_VALUES, printed_value
+
+RNG = np.random.default_rng(2009)
+
+
+def random_parameters(n=4, rng=RNG):
+    out = []
+    for _ in range(n):
+        M1, M2 = rng.uniform(1.0, 50.0, 2)
+        k1, k2, k3 = rng.uniform(10.0, 2000.0, 3)
+        out.append(la.AVCParameters(M1=M1, M2=M2, k1=k1, k2=k2, k3=k3, c=rng.uniform(0.1, 50.0),
+                                    F1=rng.uniform(1.0, 300.0), F2=rng.uniform(1.0, 300.0)))
+    return out
+
+
+def at(expr, values):
+    """Substitute values by symbol name."""
+    expr = sp.sympify(expr)
+    return expr.subs({f: values[f.name] for f in expr.free_symbols if f.name in values})
+
+
+@pytest.fixture(scope="module")
+def derived():
+    return {e.id: e.derived() for e in E.ERRATA + E.CONFIRMED}
+
+
+def by_id(id_):
+    return E.erratum(id_)
+
+
+# ---------------------------------------------------------------- the list itself
+
+def test_every_erratum_holds_and_every_confirmation_agrees():
+    assert len(E.ERRATA) >= 20
+    for e in E.ERRATA:
+        assert e.holds(), e.id
+    for c in E.CONFIRMED:
+        assert c.agrees(), c.id
+
+
+def test_ids_unique_and_fields_valid():
+    entries = E.all_errata() + E.all_confirmed()
+    ids = [e.id for e in entries]
+    assert len(ids) == len(set(ids))
+    for e in E.ERRATA + E.CONFIRMED:
+        assert e.impact in E.IMPACTS and e.impact != "unassessed", e.id
+        assert e.chapter in ("Abstract", "III", "IV", "VI", "VII", "Appendix A"), e.id
+        assert e.location and e.title and e.check and e.consequence
+
+
+def test_audit_covers_the_required_equations():
+    located = " ".join(e.location for e in E.ERRATA + E.CONFIRMED)
+    for required in ("Eq. 4.8", "Eq. 4.9", "Eq. 4.13", "Eq. 4.40", "Eq. 4.44", "Table 4.1",
+                     "Eq. A.8", "Section 6.1", "Abstract", "Eq. 3.2"):
+        assert required in located, required
+
+
+def test_all_errata_collects_chapter_v():
+    own = {e.id for e in E.ERRATA}
+    assert own <= {e.id for e in E.all_errata()}
+    import lg_avc.quarter_car as qc
+    assert {e.id for e in getattr(qc, "ERRATA", ())} <= {e.id for e in E.all_errata()}
+
+
+# ---------------------------------------------------------------- Chapter IV, numerically
+
+def test_transfer_function_entries_equal_the_numeric_model(derived):
+    ids = {(0, 0): "eq4_9a_z11", (0, 1): "eq4_9b_z12_sign", (1, 0): "eq4_9c_z21",
+           (1, 1): "eq4_9d_z22"}
+    for p in random_parameters():
+        G = la.avc_transfer_matrix(p, "newton")
+        den = np.poly1d(la.characteristic_polynomial(p))
+        values = E.parameter_values(p)
+        for s0 in (0.4 + 2.0j, -0.1 + 7.0j):
+            Gs = np.asarray(G(s0))
+            for (i, j), id_ in ids.items():
+                value = complex(at(derived[id_], dict(values, s=s0, Den=den(s0))))
+                assert value == pytest.approx(Gs[i, j], rel=1e-10), id_
+
+
+def test_printed_transfer_functions_differ_numerically():
+    p = la.TABLE_4_1["3BM"]
+    G = la.avc_transfer_matrix(p, "newton")
+    den = np.poly1d(la.characteristic_polynomial(p))
+    s0 = 0.3 + 3.0j
+    values = dict(E.parameter_values(p), s=s0, Den=den(s0))
+    Gs = np.asarray(G(s0))
+    for (i, j), id_ in {(0, 0): "eq4_9a_z11", (0, 1): "eq4_9b_z12_sign",
+                        (1, 1): "eq4_9d_z22"}.items():
+        assert abs(complex(at(by_id(id_).printed(), values)) - Gs[i, j]) > 1e-3 * abs(Gs[i, j])
+
+
+def test_characteristic_polynomial_entries(derived):
+    s = sp.Symbol("s")
+    for p in random_parameters():
+        coeffs = la.characteristic_polynomial(p)
+        values = E.parameter_values(p)
+        assert float(at(derived["eq4_8_constant_term"], values)) == pytest.approx(coeffs[-1])
+        np.testing.assert_allclose(np.array(at(derived["eq4_8_s4_to_s1"], values), dtype=float).ravel(),
+                                   coeffs[:4], rtol=1e-12)
+        s0 = 0.7 - 1.3j
+        first = complex(at(derived["eq4_8_first_line"], dict(values, s=s0)))
+        assert first == pytest.approx(np.polyval(coeffs, s0), rel=1e-12)
+
+
+def test_state_matrix_entries(derived):
+    for p in random_parameters(n=2):
+        ss = la.avc_state_space(p, "thesis")
+        values = E.parameter_values(p)
+        AB = np.array(at(derived["eq4_16_state_matrices"], values), dtype=float)
+        np.testing.assert_allclose(AB, np.hstack([ss.A, ss.B]), rtol=1e-12)
+        np.testing.assert_allclose(np.array(derived["eq4_15_direct_transmission"], dtype=float), ss.D)
+        np.testing.assert_allclose(np.array(derived["eq4_17a_output_matrix"], dtype=float), ss.C)
+        u = RNG.normal(size=2)
+        Bu = np.array(at(derived["eq4_13_input_term"], dict(values, u1=u[0], u2=u[1])),
+                      dtype=float).ravel()
+        np.testing.assert_allclose(Bu, ss.B @ u, rtol=1e-12)
+
+
+def test_modal_entries_equal_the_modal_model(derived):
+    for p in random_parameters(n=3):
+        modes = la.undamped_modes(p)
+        w = modes.frequencies
+        assert float(at(derived["eq4_42a_rigid_body_mode"], E.parameter_values(p))) == \
+            pytest.approx(np.prod(w**2), rel=1e-12)
+        zeta = 0.02
+        mss = la.modal_state_space(p, zeta)
+        AB = at(derived["eq4_44_modal_state_space"],
+                {"omega1": w[0], "omega2": w[1], "zeta1": zeta, "zeta2": zeta, "F_p1": 0.0,
+                 "F_p2": 0.0})
+        A = np.array(AB[:, :4], dtype=float)
+        np.testing.assert_allclose(np.sort_complex(np.linalg.eigvals(A)),
+                                   np.sort_complex(np.linalg.eigvals(mss.A)), rtol=1e-12)
+        Phi = modes.shapes
+        C = np.array(at(derived["eq4_45_modal_output"],
+                        {"phi11": Phi[0, 0], "phi12": Phi[0, 1], "phi21": Phi[1, 0],
+                         "phi22": Phi[1, 1]}), dtype=float)
+        np.testing.assert_allclose(C, mss.C, rtol=1e-12)
+
+
+def test_printed_modal_model_has_a_rigid_body_pole_pair():
+    for case in ("3BM", "5BM"):
+        printed = E.printed_modal_state_space(case)
+        poles = np.sort(np.abs(printed.poles()))
+        assert poles[0] == 0.0 and poles[1] == 0.0
+        derived = E.derived_modal_z22(case)
+        assert np.min(np.abs(derived.poles())) > 1.0
+        # mode 2 is the same in both
+        np.testing.assert_allclose(E.mode_poles(printed.poles())[1], E.mode_poles(derived.poles())[1])
+
+
+def test_eq_4_40_is_indefinite_for_any_m_and_k():
+    for m, k in RNG.uniform(0.1, 100.0, (4, 2)):
+        eig = E.eq_4_40_state_eigenvalues(m, k)
+        real = eig[np.abs(eig.imag) < 1e-12]
+        assert np.count_nonzero(real.real > 0) == 1
+        assert np.max(real.real) == pytest.approx(math.sqrt((math.sqrt(45) - 5) / 2 * k / m))
+
+
+def test_time_domain_entries(derived):
+    sigma, omega, a, b, t, phi = RNG.normal(size=6)
+    motion = float(at(derived["eq4_24_real_motion"],
+                      {"sigma": sigma, "omega": omega, "a": a, "b": b, "t": t}))
+    assert motion == pytest.approx(2 * (np.exp((sigma + 1j * omega) * t) * (a + 1j * b)).real)
+    printed = float(at(by_id("eq4_24_real_motion").printed(), {"sigma": sigma, "a": a, "t": t}))
+    assert printed == pytest.approx(2 * np.exp(sigma * t) * a)
+    phase = float(at(derived["eq4_28_phase"], {"omega": omega, "t": t, "phi": phi}))
+    assert phase == pytest.approx(math.sin(omega * t + phi))
+    printed = float(at(by_id("eq4_28_phase").printed(), {"omega": omega, "t": t, "phi": phi}))
+    assert printed == pytest.approx(math.exp(phi) * math.sin(omega * t))
+
+
+# ---------------------------------------------------------------- Appendix A, Chapter III, VI
+
+def test_appendix_a_entries(derived):
+    for p in random_parameters(n=2):
+        ss = la.before_avc_state_space(p, "thesis")
+        values = dict(E.parameter_values(p), zeta=0.0, x1=1.0, x2=0.0)
+        AB = np.array(at(derived["eqA_6_state_matrices"], values), dtype=float)
+        np.testing.assert_allclose(AB, np.hstack([ss.A, ss.B]), rtol=1e-12)
+        np.testing.assert_allclose(float(at(derived["eqA_7_output_equation"], values)[0]),
+                                   (ss.C @ np.array([1.0, 0.0]))[0])
+        Ap = np.array(at(derived["eqA_8_modal_drops_k3"], values), dtype=float)
+        np.testing.assert_allclose(np.sort_complex(np.linalg.eigvals(Ap[:, :2])),
+                                   np.sort_complex(ss.poles()), rtol=1e-12)
+        # mass-normalised shape times the modal force = the physical input column
+        assert Ap[1, 2] / math.sqrt(p.M2) == pytest.approx(ss.B[1, 0])
+    poles = E.before_avc_modal_poles("3BM")
+    assert np.all(poles["eq. A.11 as printed"] == 0)
+    assert np.all(np.abs(poles["derived"].imag) > 1.0)
+
+
+def test_air_spring_slope_entry(derived):
+    spring = lm.TABLE_A_1_AIR_SPRING
+    values = {"K1": spring.K1, "K2": spring.K2, "l": spring.crevice_length,
+              "n": spring.polytropic_index}
+    for x in (0.0, 0.01, 0.03):
+        slope = float(at(derived["eq3_4_linear_spring_slope"], dict(values, x=x)))
+        assert slope == pytest.approx(-lm.air_spring_stiffness(x), rel=1e-12)
+        assert slope < 0
+
+
+def test_table_4_1_entries(derived):
+    assert derived["table4_1_k2_3bm"] == pytest.approx(lm.table_4_1_rule(0.22).k2)
+    assert derived["table4_1_c_5bm"] == pytest.approx(lm.table_4_1_rule(0.14).c)
+    from sympy.physics import units as u
+    assert derived["table4_1_stiffness_units"] == u.second ** -2
+    assert by_id("table4_1_stiffness_units").printed() == u.kilogram / u.second**2
+    # the consequence texts: frequencies and anti-resonance < 0.1 %, decay rates < 0.2 % (3BM);
+    # 5BM: decay rates change by a fraction of a percent, frequencies by < 0.01 %
+    c3, c5 = lm.rule_consequences("3BM"), lm.rule_consequences("5BM")
+    rel = lambda a, b: np.abs(np.asarray(a) / np.asarray(b) - 1)
+    assert np.all(rel(c3["printed"]["natural_frequencies"], c3["rule"]["natural_frequencies"]) < 1e-3)
+    assert rel(c3["printed"]["lg_zero"], c3["rule"]["lg_zero"]) < 1e-3
+    assert np.all(rel(c3["printed"]["poles"].real, c3["rule"]["poles"].real) < 2e-3)
+    assert np.all(rel(c5["printed"]["poles"].real, c5["rule"]["poles"].real) < 1e-2)
+    assert np.all(rel(c5["printed"]["poles"].imag, c5["rule"]["poles"].imag) < 1e-4)
+
+
+def test_before_avc_stability_entry(derived):
+    assert derived["sec6_1_unstable_before_avc"] == 0
+    for case in la.CASES:
+        poles = la.before_avc_state_space(case).poles()
+        assert np.all(np.abs(poles.real) < 1e-12)
+        # the dB shift between input units is 20 log10 F2 at any frequency
+        p = la.TABLE_4_1[case]
+        for w in (0.5, 3.0, 40.0):
+            assert E.input_scaling_shift_db(case, w) == pytest.approx(20 * math.log10(p.F2))
+
+
+# ---------------------------------------------------------------- the RHP verdict
+
+def test_rhp_verdict_for_every_case():
+    for row in E.rhp_verdict():
+        assert row["derived_rhp"] == 0 and row["derived_real_rhp"] == 0
+        assert row["printed_rhp"] == 1 and row["printed_real_rhp"] == 1
+        assert row["printed_constant"] < 0 and row["printed_positive_root"] > 0
+        assert row["first_line_rhp"] == 0
+
+
+def test_derived_polynomial_has_no_rhp_root_for_random_parameters():
+    for p in random_parameters(n=10, rng=np.random.default_rng(7)):
+        assert E.rhp_pole_count(la.characteristic_polynomial(p)) == 0
+        printed = E.printed_polynomials(p)["eq. 4.8 as printed"]
+        if printed[-1] < 0:  # one sign change (Descartes): exactly one positive real root
+            assert E.rhp_pole_count(printed, real_only=True) == 1
+
+
+def test_derived_rhp_count_is_symbolic(derived):
+    assert derived["abstract_real_rhp_pole"] == 0
+    assert by_id("abstract_real_rhp_pole").printed() == 1
+    assert derived["sec7_3_no_rhp"] == 0
+
+
+def test_printed_z22_has_rhp_zeros():
+    for case in ("3BM", "5BM"):
+        p = la.TABLE_4_1[case]
+        zeros = E.printed_z22(p).zeros()
+        np.testing.assert_allclose(zeros.real, p.c / (2 * p.M2), rtol=1e-9)
+        derived_zero = np.max(np.abs(la.avc_transfer_matrix(p, "newton")[1, 1].zeros()))
+        table = printed_value(f"table_6_2.{case.lower()}.lg_zero_frequency").value
+        # Table 6.2's zero is nearer the derived numerator than the printed one
+        assert abs(table - derived_zero) < abs(table - np.max(np.abs(zeros)))
+
+
+def test_stability_ledger_rows_follow_the_printed_values():
+    rows = {r.key: r for r in ledger([printed_value("abstract.all.rhp_real_poles"),
+                                      printed_value("section_7_3.all.rhp_poles")])}
+    assert rows["abstract.all.rhp_real_poles"].status == "explained"
+    assert rows["abstract.all.rhp_real_poles"].reproduced == 0
+    assert rows["section_7_3.all.rhp_poles"].status == "reproduced"
+    flipped = dataclasses.replace(printed_value("abstract.all.rhp_real_poles"), value=0.0)
+    assert ledger([flipped])[0].status == "reproduced"
+    wrong = dataclasses.replace(printed_value("section_7_3.all.rhp_poles"), value=2.0)
+    assert ledger([wrong])[0].status == "not reproducible"
+
+
+# ---------------------------------------------------------------- machinery
+
+def test_differs():
+    x = sp.Symbol("x", real=True)
+    assert not E.differs(sp.sin(x)**2 + sp.cos(x)**2, 1)
+    assert E.differs(sp.Matrix([1, 2]), sp.Matrix([[1, 2]]))
+    assert E.differs(266.16, 266.4577, abs_tol=0.005)
+    assert not E.differs(101.17, 101.1684, abs_tol=0.005)
+    assert E.differs(sp.Eq(sp.im(x), 0), sp.re(x) > 0)
+    assert not E.differs((x + 1)**2, x**2 + 2 * x + 1)
+    assert E.differs(sp.Matrix([x]), x)
+
+
+def test_erratum_validation():
+    fields = dict(id="x", location="Eq. 1", chapter="IV", title="t", printed=lambda: 1,
+                  derived=lambda: 2, check="c", consequence="q")
+    assert E.Erratum(**fields).holds()
+    assert E.Erratum(**fields).impact == "unassessed"
+    for change, match in (({"impact": "severe"}, "impact"), ({"id": ""}, "id"),
+                          ({"printed": 1}, "printed"), ({"tolerance": -1.0}, "tolerance"),
+                          ({"tolerance": float("nan")}, "tolerance")):
+        with pytest.raises(ParameterError, match=match):
+            E.Erratum(**dict(fields, **change))
+
+
+def test_reports_render():
+    e = by_id("eq4_8_constant_term")
+    md = e.report()._repr_markdown_()
+    assert md.count("$$") == 4 and e.id in md and "differs" in md
+    assert e.id in repr(e.report())
+    big = E.Erratum("big", "Eq. 0", "IV", "t", lambda: sp.Matrix(30, 30, lambda i, j: i * j + 1),
+                    lambda: 0, "c", "q")
+    assert "characters" in repr(big.report()) and "characters" in big.report()._repr_markdown_()
+    assert "Δ" in repr(E.Formulas([("Δ", 1)]))
+
+
+def test_bad_inputs_raise():
+    with pytest.raises(KeyError, match="known"):
+        E.erratum("eq9_9")
+    with pytest.raises(ParameterError, match="coefficients"):
+        E.rhp_pole_count([0.0, 1.0])
+    with pytest.raises(ParameterError, match="coefficients"):
+        E.rhp_pole_count([1.0, float("nan")])
+    with pytest.raises(ParameterError, match="m must"):
+        E.eq_4_40_state_eigenvalues(m=-1.0)
+    with pytest.raises(ParameterError, match="even"):
+        E.mode_poles([1.0, 2.0, 3.0])
+    with pytest.raises(KeyError, match="valid names"):
+        E.rhp_verdict(("4BM",))

@@ -1,0 +1,209 @@
+"""lg_avc.methodology: the Table 4.1 rule, its physical meaning and the air spring."""
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+import sympy as sp
+
+import lg_avc as la
+from lg_avc import methodology as lm
+from lg_avc import symbolic as sy
+from lg_avc.parameters import ParameterError
+from lg_avc.reproduction import ledger
+from lg_avc.thesis_values import PRINTED_VALUES, printed_values
+
+#: Printed Table 4.1 values that do not follow the unrounded rule.
+BREAKS = {"table_4_1.3bm.k2", "table_4_1.3bc.k2", "table_4_1.5bm.k2", "table_4_1.5bm.c"}
+
+
+def test_rule_reproduces_the_printed_digits_except_the_known_breaks():
+    checks = lm.table_4_1_check()
+    assert len(checks) == 12
+    assert {c.key for c in checks if not c.follows_rule} == BREAKS
+    for c in checks:
+        if c.key not in BREAKS:
+            assert abs(c.printed - c.rule) <= c.resolution, c
+    by_key = {c.key: c for c in checks}
+    # 5BM k2 is the sum of the printed (rounded) k1 and k3; 3BM's is not
+    assert by_key["table_4_1.5bm.k2"].rounded_sum == pytest.approx(657.98, abs=1e-9)
+    assert abs(by_key["table_4_1.3bm.k2"].rounded_sum - by_key["table_4_1.3bm.k2"].printed) > 0.1
+    assert by_key["table_4_1.5bm.k2"].follows_rounded_sum
+    assert not by_key["table_4_1.3bm.k2"].follows_rounded_sum
+    assert sum(c.follows_rule for c in checks) == 8
+
+
+def test_a_changed_printed_value_is_detected():
+    changed = tuple(dataclasses.replace(v, value=101.27) if v.key == "table_4_1.3bm.k1" else v
+                    for v in PRINTED_VALUES)
+    flagged = {c.key for c in lm.table_4_1_check(changed) if not c.follows_rule}
+    assert flagged == BREAKS | {"table_4_1.3bm.k1"}
+    row = ledger([v for v in changed if v.key == "table_4_1.3bm.k1"])[0]
+    assert row.status == "not reproducible"
+
+
+def test_ledger_statuses_of_table_4_1_and_section_3_3():
+    rows = {r.key: r for r in ledger(printed_values("table_4_1.") + printed_values("section_3_3."))}
+    assert rows["table_4_1.5bm.k2"].status == "explained"
+    assert {k for k, r in rows.items() if r.status == "not reproducible"} == {
+        "table_4_1.3bm.k2", "table_4_1.3bc.k2", "table_4_1.5bm.c",
+        "section_3_3.3bm.impact_force", "section_3_3.5bm.impact_force",
+        "section_3_3.3bc.impact_force"}
+    assert all(r.status == "reproduced" for k, r in rows.items()
+               if k.startswith("table_4_1.") and k not in BREAKS)
+    assert "hypotheses tried" in rows["table_4_1.5bm.c"].reason
+
+
+def test_rule_scales_with_the_cycle_time():
+    a, b = lm.table_4_1_rule(0.22), lm.table_4_1_rule(0.14)
+    for name in ("k1", "k2", "k3"):
+        assert getattr(a, name) * 0.22**2 == pytest.approx(getattr(b, name) * 0.14**2, rel=1e-13)
+    assert a.c * 0.22 == pytest.approx(b.c * 0.14, rel=1e-13)
+    assert a.k3 * 0.22**2 == pytest.approx(2 * 4.0)
+    assert a.k1 * 0.22**2 == pytest.approx(2 * 7.1 / 2.9)
+    assert a.c == pytest.approx(2 * 0.02 * math.sqrt(a.k2 * 25.0))
+
+
+def test_rule_models_are_time_scaled_copies():
+    p3, p5 = lm.rule_parameters("3BM"), lm.rule_parameters("5BM")
+    poles3 = np.sort_complex(la.avc_state_space(p3).poles()) * p3.cycle_time
+    poles5 = np.sort_complex(la.avc_state_space(p5).poles()) * p5.cycle_time
+    np.testing.assert_allclose(poles3, poles5, rtol=1e-10)
+    ratio = np.logspace(-1.5, 0.5, 50)
+    np.testing.assert_allclose(lm.normalised_lg_response(p3, ratio),
+                               lm.normalised_lg_response(p5, ratio), rtol=1e-9)
+    f3, f5 = lm.frequency_picture(p3, "3BM"), lm.frequency_picture(p5, "5BM")
+    np.testing.assert_allclose(f3.natural_times_cycle, f5.natural_times_cycle, rtol=1e-12)
+    assert f3.design_zeta == pytest.approx(0.02, rel=1e-12)
+
+
+def test_frequency_picture_physics():
+    for case in la.CASES:
+        f = lm.frequency_picture(case)
+        p = la.TABLE_4_1[case]
+        assert f.operating_frequency == pytest.approx(2 * math.pi / p.cycle_time)
+        np.testing.assert_allclose(f.ratios, f.natural_frequencies / f.operating_frequency)
+        assert np.all(f.ratios < 0.3)  # both resonances well below the cycle rate
+        assert f.modal_zeta[0] < 0.02 / 100 < 0.02 < f.modal_zeta[1]
+        # Rayleigh: the locked (in-phase) motion lies between the two natural frequencies
+        assert f.natural_frequencies[0] <= lm.locked_frequency(case) <= f.natural_frequencies[1]
+
+
+def test_normalised_response_static_limit():
+    p = la.TABLE_4_1["3BM"]
+    static = lm.normalised_lg_response(p, np.array([1e-6]))[0]
+    K = la.stiffness_matrix(p)
+    assert static.real == pytest.approx(p.k3 * np.linalg.inv(K)[1, 1], rel=1e-6)
+
+
+def test_rule_consequences_are_small():
+    for case in ("3BM", "5BM"):
+        cons = lm.rule_consequences(case)
+        pr, ru = cons["printed"], cons["rule"]
+        np.testing.assert_allclose(pr["natural_frequencies"], ru["natural_frequencies"], rtol=1e-3)
+        assert abs(pr["lg_zero"] / ru["lg_zero"] - 1) < 1e-3
+        assert np.all(np.abs(pr["poles"].real / ru["poles"].real - 1) < 0.01)
+        assert np.all(np.diff(pr["poles"].imag) > 0)
+
+
+def test_impact_force_of_eq_3_6():
+    f3, f5 = lm.harmonic_impact_force("3BM"), lm.harmonic_impact_force("5BM")
+    assert f5 / f3 == pytest.approx((0.22 / 0.14) ** 2)
+    assert f3 == pytest.approx(5.0 * 0.03 * (2 * math.pi / 0.22) ** 2)
+    assert lm.pra_mass() == pytest.approx(5.0)
+    assert lm.harmonic_impact_force("3BC") == pytest.approx(f3)  # forces do not enter eq. 3.6
+
+
+def test_air_spring_geometry():
+    s = lm.TABLE_A_1_AIR_SPRING
+    assert (s.stroke + s.crevice_length) / s.crevice_length == pytest.approx(s.compression_ratio)
+    assert s.area == pytest.approx(math.pi * 0.038**2)
+    # two cylinders of this bore and stroke make the 626 cc of Table A.1
+    assert 2 * s.area * s.stroke * 1e6 == pytest.approx(626.0, abs=0.5)
+    assert lm.air_spring_force(s.trapped_length) == pytest.approx(s.K1)  # eq. 3.1 at V1 = V2
+
+
+def test_air_spring_force_matches_sympy_eq_3_2():
+    s = lm.TABLE_A_1_AIR_SPRING
+    S = sy.air_spring_symbols()
+    F = sp.lambdify(S["x"], sy.air_spring_force().subs(
+        {S["K1"]: s.K1, S["K2"]: s.K2, S["l"]: s.crevice_length, S["n"]: s.polytropic_index}))
+    x = np.linspace(0.0, s.trapped_length, 7)
+    np.testing.assert_allclose(lm.air_spring_force(x), F(x), rtol=1e-12)
+
+
+def test_air_spring_stiffness_is_positive_and_matches_finite_differences():
+    for spring in (lm.TABLE_A_1_AIR_SPRING, lm.AirSpring(polytropic_index=1.3)):
+        x = np.linspace(0.002, spring.trapped_length - 0.002, 9)
+        h = 1e-7
+        fd = -(lm.air_spring_force(x + h, spring) - lm.air_spring_force(x - h, spring)) / (2 * h)
+        k = lm.air_spring_stiffness(x, spring)
+        assert np.all(k > 0)
+        np.testing.assert_allclose(k, fd, rtol=1e-6)
+        assert np.all(np.diff(k) < 0)  # stiffer towards TDC
+
+
+def test_secant_stiffness_lies_between_tangent_stiffnesses():
+    x_in = lm.turnaround_distance()
+    sec = lm.air_spring_secant_stiffness(x_in)
+    s = lm.TABLE_A_1_AIR_SPRING
+    assert lm.air_spring_stiffness(s.trapped_length) < sec < lm.air_spring_stiffness(x_in)
+    assert x_in == pytest.approx(0.0045)
+    assert sec > 100 * la.TABLE_4_1["5BM"].k3  # far stiffer than any k3 of Table 4.1
+
+
+def test_printed_resolution():
+    assert lm.printed_resolution(5.113) == pytest.approx(0.0005)
+    assert lm.printed_resolution(266.16) == pytest.approx(0.005)
+    assert lm.printed_resolution(75.0) == pytest.approx(0.5)
+    assert lm.printed_resolution(87.5) == pytest.approx(0.05)
+
+
+def test_reproducers_are_registered_for_every_owned_key():
+    keys = {v.key for v in printed_values("table_4_1.") + printed_values("section_3_3.")}
+    assert set(lm.REPRODUCERS) == keys
+
+
+@pytest.mark.parametrize("bad", [0.0, -0.22, float("nan"), float("inf"), "0.22", True, None])
+def test_rule_rejects_bad_cycle_times(bad):
+    with pytest.raises(ParameterError, match="cycle_time"):
+        lm.table_4_1_rule(bad)
+
+
+@pytest.mark.parametrize("field, value", [("zeta", 0.0), ("factor", -2.0),
+                                          ("lg_block_over_pra", float("nan")),
+                                          ("lm_block_over_forcer", "2.4")])
+def test_parameter_rule_validates(field, value):
+    with pytest.raises(ParameterError, match=field):
+        lm.ParameterRule(**{field: value})
+
+
+@pytest.mark.parametrize("changes, match", [({"compression_ratio": 1.0}, "compression_ratio"),
+                                            ({"bore": -0.076}, "bore"),
+                                            ({"trapped_length": 0.08}, "trapped_length"),
+                                            ({"p_atm": float("nan")}, "p_atm")])
+def test_air_spring_validates(changes, match):
+    with pytest.raises(ParameterError, match=match):
+        lm.AirSpring(**changes)
+
+
+def test_other_bad_inputs_raise():
+    with pytest.raises(ParameterError, match="x"):
+        lm.air_spring_force(-0.001)
+    with pytest.raises(ParameterError, match="x"):
+        lm.air_spring_stiffness(0.05)
+    with pytest.raises(ParameterError, match="spring"):
+        lm.air_spring_force(0.01, spring="Table A.1")
+    with pytest.raises(ParameterError, match="x_inner"):
+        lm.air_spring_secant_stiffness(lm.TABLE_A_1_AIR_SPRING.trapped_length)
+    with pytest.raises(ParameterError, match="pra_travel"):
+        lm.OperatingStroke(pra_travel=0.0)
+    with pytest.raises(ParameterError, match="pra_travel"):
+        lm.turnaround_distance(lm.OperatingStroke(pra_travel=0.1))
+    with pytest.raises(ParameterError, match="ratio"):
+        lm.normalised_lg_response("3BM", np.array([-1.0, 1.0]))
+    with pytest.raises(ParameterError, match="cycle_time"):
+        lm.rule_parameters(la.TABLE_4_1["3BM"].replace(cycle_time=None))
+    with pytest.raises(KeyError, match="valid names"):
+        lm.frequency_picture("4BM")

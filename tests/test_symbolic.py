@@ -1,0 +1,224 @@
+"""lg_avc.symbolic: the sympy derivations agree with the numeric model and with physics."""
+
+import numpy as np
+import pytest
+import sympy as sp
+
+import lg_avc as la
+from lg_avc import methodology as lm
+from lg_avc import symbolic as sy
+
+RNG = np.random.default_rng(20090601)
+
+
+def random_parameters(rng=RNG, n=4):
+    """Random positive AVC parameters (SI), spanning the scale of Table 4.1 and beyond."""
+    out = []
+    for _ in range(n):
+        M1, M2 = rng.uniform(1.0, 50.0, 2)
+        k1, k2, k3 = rng.uniform(10.0, 2000.0, 3)
+        c = rng.uniform(0.1, 50.0)
+        F1, F2 = rng.uniform(-300.0, 300.0, 2)
+        out.append(la.AVCParameters(M1=M1, M2=M2, k1=k1, k2=k2, k3=k3, c=c, F1=F1, F2=F2))
+    return out
+
+
+def values(p):
+    return {"M1": p.M1, "M2": p.M2, "k1": p.k1, "k2": p.k2, "k3": p.k3, "c": p.c,
+            "F1": p.F1, "F2": p.F2}
+
+
+def evaluate(expr, p, **extra):
+    """Substitute the parameters of ``p`` (and ``extra``) by symbol name."""
+    expr = sp.sympify(expr)
+    named = dict(values(p), **extra)
+    return expr.subs({f: named[f.name] for f in expr.free_symbols if f.name in named})
+
+
+@pytest.fixture(scope="module")
+def derived():
+    return {
+        "matrices": sy.avc_matrices(),
+        "char": sy.characteristic_polynomial(),
+        "G": sy.transfer_matrix(),
+        "ss_thesis": sy.avc_state_matrices("thesis"),
+        "ss_newton": sy.avc_state_matrices("newton"),
+    }
+
+
+def test_matrices_equal_the_numeric_model(derived):
+    M, C, K, Bf = derived["matrices"]
+    for p in random_parameters():
+        np.testing.assert_allclose(np.array(evaluate(M, p), dtype=float), la.mass_matrix(p))
+        np.testing.assert_allclose(np.array(evaluate(C, p), dtype=float), la.damping_matrix(p))
+        np.testing.assert_allclose(np.array(evaluate(K, p), dtype=float), la.stiffness_matrix(p))
+        np.testing.assert_allclose(np.array(Bf, dtype=float), la.force_matrix(p, "newton"))
+    assert M.is_symmetric() and C.is_symmetric() and K.is_symmetric()
+
+
+def test_characteristic_polynomial_matches_numeric_and_eigenvalues(derived):
+    for p in random_parameters():
+        coeffs = sy.polynomial_coefficients(derived["char"], values(p))
+        np.testing.assert_allclose(coeffs, la.characteristic_polynomial(p), rtol=1e-12)
+        roots = np.sort_complex(np.roots(coeffs))
+        eig = np.sort_complex(np.linalg.eigvals(la.avc_state_space(p).A))
+        np.testing.assert_allclose(roots, eig, rtol=1e-8, atol=1e-10)
+
+
+def test_transfer_matrix_matches_numeric_at_random_s(derived):
+    s = sy.avc_symbols()["s"]
+    for p in random_parameters():
+        G = la.avc_transfer_matrix(p, "newton")
+        for s0 in RNG.normal(size=3) + 1j * RNG.uniform(0.1, 20.0, 3):
+            Gs = np.asarray(G(s0))
+            symbolic = np.array(evaluate(derived["G"], p).subs(s, s0).evalf(), dtype=complex)
+            np.testing.assert_allclose(symbolic, Gs, rtol=1e-10)
+
+
+def test_transfer_numerators_share_the_characteristic_denominator(derived):
+    den = sp.Symbol("Den")
+    N = sy.transfer_numerators(den)
+    G = derived["G"]
+    for i in range(2):
+        for j in range(2):
+            assert sp.simplify(N[i, j].subs(den, derived["char"]) - G[i, j]) == 0
+    # reciprocity up to the sign of F1: z12 = -z21
+    assert sp.simplify(G[0, 1] + G[1, 0]) == 0
+
+
+def test_state_matrices_match_numeric(derived):
+    for scaling in ("thesis", "newton"):
+        A, B, C, D = derived[f"ss_{scaling}"]
+        for p in random_parameters(n=2):
+            ss = la.avc_state_space(p, scaling)
+            np.testing.assert_allclose(np.array(evaluate(A, p), dtype=float), ss.A, rtol=1e-12)
+            np.testing.assert_allclose(np.array(evaluate(B, p), dtype=float), ss.B, rtol=1e-12)
+            np.testing.assert_allclose(np.array(C, dtype=float), ss.C)
+            np.testing.assert_allclose(np.array(D, dtype=float), ss.D)
+
+
+def test_state_derivative_equals_eom_right_hand_side(derived):
+    A, B, _, _ = derived["ss_newton"]
+    eom = sy.avc_eom()
+    q = sp.symbols("z1 z2", real=True)
+    v = sp.symbols("zdot1 zdot2", real=True)
+    a = sp.symbols("zddot1 zddot2", real=True)
+    S = sy.avc_symbols()
+    for p in random_parameters(n=3):
+        x = RNG.normal(size=4)
+        u = RNG.normal(size=2)
+        xdot = np.array(evaluate(A, p), dtype=float) @ x + np.array(evaluate(B, p), dtype=float) @ u
+        subs = {q[0]: x[0], v[0]: x[1], q[1]: x[2], v[1]: x[3], S["F1"]: u[0], S["F2"]: u[1]}
+        for name, val in values(p).items():
+            if name not in ("F1", "F2"):
+                subs[S[name]] = val
+        acc = sp.solve([eq.subs(subs) for eq in eom], a)
+        np.testing.assert_allclose(xdot[[0, 2]], x[[1, 3]])
+        np.testing.assert_allclose(xdot[[1, 3]], [float(acc[a[0]]), float(acc[a[1]])], rtol=1e-10)
+
+
+def test_modal_state_matrices_have_the_damped_modal_poles():
+    A, B, C, D = sy.modal_state_matrices()
+    w1, w2, z1, z2 = sp.symbols("omega1 omega2 zeta1 zeta2", positive=True)
+    vals = {w1: 2.0, w2: 7.0, z1: 0.05, z2: 0.02}
+    eig = np.sort_complex(np.linalg.eigvals(np.array(A.subs(vals), dtype=float)))
+    expected = []
+    for w, z in ((2.0, 0.05), (7.0, 0.02)):
+        expected += [-z * w + 1j * w * np.sqrt(1 - z**2), -z * w - 1j * w * np.sqrt(1 - z**2)]
+    np.testing.assert_allclose(eig, np.sort_complex(np.array(expected)), rtol=1e-12)
+    assert B.shape == (4, 1) and C.shape == (2, 4) and D.shape == (2, 1)
+
+
+def test_natural_frequency_invariants_match_undamped_modes():
+    total, product = sy.natural_frequency_invariants()
+    for p in random_parameters():
+        w = la.undamped_modes(p).frequencies
+        np.testing.assert_allclose(float(evaluate(total, p)), np.sum(w**2), rtol=1e-12)
+        np.testing.assert_allclose(float(evaluate(product, p)), np.prod(w**2), rtol=1e-12)
+    assert product.is_positive  # no rigid-body mode for positive stiffnesses
+
+
+def test_before_avc_forms():
+    s = sy.avc_symbols()["s"]
+    tf = sy.before_avc_transfer_function()
+    A, B, C, D = sy.before_avc_modal_state_matrices()
+    for p in random_parameters(n=2):
+        num = la.before_avc_transfer_function(p, "newton")
+        s0 = 0.3 + 1.7j
+        np.testing.assert_allclose(complex(evaluate(tf, p).subs(s, s0)),
+                                   complex(np.asarray(num(s0))), rtol=1e-12)
+        eig = np.linalg.eigvals(np.array(evaluate(A, p, zeta=0.0), dtype=float))
+        np.testing.assert_allclose(np.sort(eig.imag), [-np.sqrt(p.k3 / p.M2), np.sqrt(p.k3 / p.M2)])
+        # modal force times the mass-normalised shape is the physical input column F2/M2
+        phi = 1 / np.sqrt(p.M2)
+        np.testing.assert_allclose(phi * float(evaluate(B[1, 0], p)),
+                                   la.before_avc_state_space(p).B[1, 0])
+
+
+def test_hurwitz_and_routh_against_numeric_roots():
+    s = sy.avc_symbols()["s"]
+    cases = {
+        (s + 1) * (s + 2) * (s**2 + s + 4): 0,
+        (s - 1) * (s + 2) * (s**2 + s + 4): 1,
+        (s + 2) * (s**2 - s + 4): 2,
+        (s - 1) * (s - 2) * (s - 3) * (s + 5): 3,
+    }
+    for poly, rhp in cases.items():
+        assert sy.routh_sign_changes(poly, s) == rhp
+        roots = np.roots([float(x) for x in sp.Poly(sp.expand(poly), s).all_coeffs()])
+        assert np.count_nonzero(roots.real > 0) == rhp
+    stable = sy.hurwitz_determinants((s + 1) * (s + 2) * (s + 3), s)
+    assert all(d > 0 for d in stable)
+
+
+def test_derived_polynomial_is_hurwitz_for_all_positive_parameters(derived):
+    D = sy.hurwitz_determinants(derived["char"])
+    S = sy.avc_symbols()
+    assert all(d.is_nonnegative for d in D)
+    assert sp.factor(D[2]) == sp.factor(S["c"]**2 * (S["M2"] * S["k1"] - S["M1"] * S["k3"])**2)
+    assert sy.routh_sign_changes(derived["char"]) == 0
+
+
+def test_routh_raises_when_a_sign_is_undecided_or_degenerate():
+    s = sy.avc_symbols()["s"]
+    a = sp.Symbol("a", real=True)
+    with pytest.raises(ValueError, match="not decided"):
+        sy.routh_sign_changes(s**2 + a * s + 1, s)
+    with pytest.raises(ValueError, match="zero"):
+        sy.routh_sign_changes((s + 1) * (s**2 - s + 4), s)  # s^3 + 3 s + 4: a zero entry
+
+
+def test_matrices_from_eom_rejects_nonlinear_equations():
+    z = sp.Symbol("z1", real=True)
+    a = sp.Symbol("zddot1", real=True)
+    F = sp.Symbol("F", real=True)
+    with pytest.raises(ValueError, match="not linear"):
+        sy.matrices_from_eom([sp.Eq(F - z**3, a)], 1, [F])
+
+
+def test_conjugate_pair_motion_is_twice_the_real_part():
+    expr = sy.conjugate_pair_motion()
+    sigma, omega, a, b, t = sp.symbols("sigma omega a b t", real=True)
+    for _ in range(5):
+        sg, w, av, bv, tv = RNG.normal(size=5)
+        expected = 2 * (np.exp((sg + 1j * w) * tv) * (av + 1j * bv)).real
+        got = float(expr.subs({sigma: sg, omega: w, a: av, b: bv, t: tv}))
+        assert got == pytest.approx(expected, rel=1e-12, abs=1e-12)
+
+
+def test_air_spring_slope_matches_finite_differences_of_eq_3_2():
+    S = sy.air_spring_symbols()
+    spring = lm.TABLE_A_1_AIR_SPRING
+    vals = {S["K1"]: spring.K1, S["K2"]: spring.K2, S["l"]: spring.crevice_length,
+            S["n"]: spring.polytropic_index}
+    F = sp.lambdify(S["x"], sy.air_spring_force().subs(vals))
+    dF = sp.lambdify(S["x"], sy.air_spring_slope().subs(vals))
+    h = 1e-7
+    for x0 in (0.001, 0.01, 0.03):
+        assert dF(x0) == pytest.approx((F(x0 + h) - F(x0 - h)) / (2 * h), rel=1e-6)
+        assert dF(x0) < 0
+
+
+def test_bad_input_scaling_raises():
+    with pytest.raises(la.ParameterError, match="input_scaling"):
+        sy.avc_state_matrices("volts")
