@@ -25,6 +25,7 @@ import io
 import math
 from collections.abc import Callable, Iterable, Mapping
 
+from .tables import Table
 from .thesis_values import PRINTED_VALUES, PrintedValue
 
 __all__ = [
@@ -34,11 +35,14 @@ __all__ = [
     "Reproduction",
     "LedgerRow",
     "judge",
+    "accepted_explanation",
     "reproducers",
     "ledger",
     "ledger_csv",
     "write_ledger_csv",
     "status_counts",
+    "ledger_table",
+    "status_table",
 ]
 
 STATUSES = ("reproduced", "explained", "not reproducible")
@@ -93,7 +97,11 @@ class Reproduction:
 
 @dataclasses.dataclass(frozen=True)
 class LedgerRow:
-    """One ledger row (see the module docstring)."""
+    """One ledger row (see the module docstring).
+
+    ``explained`` is the value computed under the accepted hypothesis of an
+    ``explained`` row (NaN otherwise).
+    """
 
     key: str
     location: str
@@ -106,6 +114,7 @@ class LedgerRow:
     tolerance: float
     status: str
     reason: str
+    explained: float = math.nan
 
     @property
     def difference(self) -> float:
@@ -117,6 +126,16 @@ def _within(printed: float, value: float, tolerance: float) -> bool:
     return math.isfinite(value) and abs(value - printed) <= tolerance
 
 
+def accepted_explanation(printed: PrintedValue, reproduction: Reproduction) -> Explanation | None:
+    """The first explanation within tolerance of the printed value, if the value itself is not."""
+    if _within(printed.value, reproduction.value, reproduction.tolerance):
+        return None
+    for explanation in reproduction.explanations:
+        if _within(printed.value, explanation.value, reproduction.tolerance):
+            return explanation
+    return None
+
+
 def judge(printed: PrintedValue, reproduction: Reproduction) -> tuple[str, str]:
     """Status and one-line reason for one printed value.
 
@@ -125,13 +144,13 @@ def judge(printed: PrintedValue, reproduction: Reproduction) -> tuple[str, str]:
     value, tol = reproduction.value, reproduction.tolerance
     if _within(printed.value, value, tol):
         return "reproduced", reproduction.note
-    for explanation in reproduction.explanations:
-        if _within(printed.value, explanation.value, tol):
-            return "explained", explanation.reason
+    explanation = accepted_explanation(printed, reproduction)
+    if explanation is not None:
+        return "explained", explanation.reason
     gap = ("the model gives no finite value" if not math.isfinite(value)
            else f"differs by {value - printed.value:+.4g} {printed.unit} "
                 f"(tolerance {tol:.3g})")
-    tried = "; ".join(f"{e.reason} -> {e.value:.4g}" for e in reproduction.explanations)
+    tried = "; ".join(f"{e.reason} -> {e.value:.6g}" for e in reproduction.explanations)
     parts = [gap] + ([f"hypotheses tried: {tried}"] if tried else [])
     parts += [reproduction.note] if reproduction.note else []
     return "not reproducible", "; ".join(parts)
@@ -179,13 +198,15 @@ def ledger(
         else:
             rep = fn(pv)
         status, reason = judge(pv, rep)
+        accepted = accepted_explanation(pv, rep)
         rows.append(LedgerRow(pv.key, pv.location, pv.chapter, pv.quantity, pv.case,
                               pv.value, float(rep.value), pv.unit, float(rep.tolerance),
-                              status, reason))
+                              status, reason,
+                              math.nan if accepted is None else float(accepted.value)))
     return rows
 
 
-_COLUMNS = ("location", "quantity", "case", "printed", "reproduced", "unit",
+_COLUMNS = ("location", "quantity", "case", "printed", "reproduced", "explained", "unit",
             "tolerance", "status", "reason", "key")
 
 
@@ -217,3 +238,41 @@ def status_counts(rows: Iterable[LedgerRow], by: str = "chapter") -> dict[str, d
         group = counts.setdefault(getattr(row, by), {s: 0 for s in STATUSES})
         group[row.status] += 1
     return counts
+
+
+def ledger_table(rows: Iterable[LedgerRow], title: str | None = None,
+                 reason_width: int | None = None) -> Table:
+    """The ledger rows as a :class:`lg_avc.tables.Table` for a notebook.
+
+    Parameters
+    ----------
+    rows : iterable of LedgerRow
+    title : str, optional
+    reason_width : int, optional
+        Truncate reasons to this many characters (with an ellipsis); the
+        CSV always holds the full reason.
+    """
+    def short(text: str) -> str:
+        if reason_width is None or len(text) <= reason_width:
+            return text
+        return text[: reason_width - 1].rstrip() + "…"
+
+    return Table(
+        ["location", "case", "quantity", "printed", "reproduced", "explained", "unit",
+         "tolerance", "status", "reason"],
+        [[r.location, r.case, r.quantity, r.printed, r.reproduced,
+          None if math.isnan(r.explained) else r.explained, r.unit, r.tolerance, r.status,
+          short(r.reason)] for r in rows],
+        formats=["s", "s", "s", ".6g", ".6g", ".6g", "s", ".2g", "s", "s"],
+        title=title,
+    )
+
+
+def status_table(rows: Iterable[LedgerRow], by: str = "chapter", title: str | None = None) -> Table:
+    """:func:`status_counts` as a table, with a total row."""
+    counts = status_counts(rows, by)
+    body = [[group] + [c[s] for s in STATUSES] + [sum(c.values())] for group, c in counts.items()]
+    total = ["total"] + [sum(c[s] for c in counts.values()) for s in STATUSES]
+    body.append(total + [sum(total[1:])])
+    return Table([by] + list(STATUSES) + ["rows"], body,
+                 formats=["s"] + ["d"] * (len(STATUSES) + 1), title=title)

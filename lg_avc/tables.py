@@ -22,7 +22,19 @@ def _is_zero(text: str) -> bool:
 
 
 def format_value(value, spec: str = ".4g") -> str:
-    """Format one cell: numbers with ``spec``, ``None`` as an em dash, the rest as ``str``."""
+    """Format one cell: numbers with ``spec``, ``None`` as an em dash, the rest as ``str``.
+
+    A spec ``"<FLOOR:SPEC"`` (for example ``"<1e-10:.1e"``) prints numbers whose
+    magnitude is below ``FLOOR`` as ``"< FLOOR"``: for residuals and cancelled
+    amplitudes that are zero up to rounding, whose digits would change from
+    one machine to another.
+    """
+    if spec.startswith("<"):
+        floor_text, _, spec = spec[1:].partition(":")
+        spec = spec or ".4g"
+        if isinstance(value, (int, float, complex)) or hasattr(value, "__float__"):
+            if not isinstance(value, bool) and abs(value) < float(floor_text):
+                return f"< {floor_text}"
     if value is None:
         return "—"
     if isinstance(value, bool):
