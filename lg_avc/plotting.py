@@ -38,6 +38,8 @@ __all__ = [
     "transfer_matrix_axes",
     "plot_transfer_matrix",
     "plot_mode_motion",
+    "pole_zero_before_after",
+    "mode_motion_figure",
 ]
 
 #: rcParams applied by :func:`use_style`.
@@ -283,3 +285,50 @@ def plot_mode_motion(axes, t: np.ndarray, motion: np.ndarray, *, real_only: bool
     ax_c.set_ylabel("Complex components (1)")
     ax_r.set_ylabel("Real motion, $2\\,\\mathrm{Re}$ (1)")
     ax_r.set_xlabel("Time (s)")
+
+
+def pole_zero_before_after(before, after, title: str, xlim=(-1.0, 0.5),
+                           labels=("$z_2/F_2$", "$z_{22}$")):
+    """Two pole-zero maps side by side: the LG before and after AVC (Figures 4.3, 4.4).
+
+    Parameters
+    ----------
+    before, after : control.LTI
+        SISO systems (for example :func:`lg_avc.before_avc_transfer_function`
+        and entry ``[1, 1]`` of :func:`lg_avc.avc_transfer_matrix`).
+    title : str
+        Prefix of the panel titles.
+    """
+    fig, (ax_b, ax_a) = plt.subplots(1, 2, figsize=(9.0, 4.2), sharey=True)
+    for ax, sys, label, when in ((ax_b, before, labels[0], "before AVC"),
+                                 (ax_a, after, labels[1], "after AVC")):
+        plot_pole_zero(ax, sys.poles(), sys.zeros(), label=label)
+        ax.set_title(f"{title}: {when}")
+        ax.set_xlim(*xlim)
+        ax.legend(loc="upper left")
+    return fig
+
+
+def mode_motion_figure(modes, t: np.ndarray, title: str):
+    """Each mode's complex components and real motion, one column per mode
+    (Figures 4.9, 4.10, 4.13, 4.14).
+
+    Parameters
+    ----------
+    modes : lg_avc.ComplexModes
+        From :func:`lg_avc.complex_modes`.
+    t : ndarray
+        Time, s.
+    """
+    from .modal import complex_mode_motion
+
+    n = modes.eigenvalues.size
+    fig, axes = plt.subplots(2, n, sharex=True, figsize=(5.0 * n, 6.5), squeeze=False)
+    for k in range(n):
+        plot_mode_motion(axes[:, k], t, complex_mode_motion(modes, k, t))
+        lam = modes.eigenvalues[k]
+        axes[0, k].set_title(f"mode {k + 1}: λ = {lam.real:.4f} + {lam.imag:.4f}j")
+    axes[0, 0].legend(ncol=2, fontsize=7.5)
+    axes[1, 0].legend(fontsize=7.5)
+    fig.suptitle(title)
+    return fig
