@@ -153,9 +153,17 @@ from . import (  # noqa: F401  (submodules as attributes)
     plotting,
     quarter_car,
     reproduction,
-    symbolic,
     tables,
     thesis_values,
 )
 
 __version__ = "0.1.0"
+
+
+def __getattr__(name: str):
+    """``lg_avc.symbolic`` on first use: it imports sympy, which most work never needs."""
+    if name == "symbolic":
+        import importlib
+
+        return importlib.import_module(".symbolic", __name__)
+    raise AttributeError(f"module 'lg_avc' has no attribute {name!r}")
