@@ -61,7 +61,7 @@ from .avc import (
     stiffness_matrix,
 )
 from .frequency import frequency_response, log_grid
-from .parameters import AVCParameters, ParameterError, get_case, validate_fields
+from .parameters import AVCParameters, ParameterError, check_integer, get_case, validate_fields
 from .riccati import riccati_residual as are_residual
 
 __all__ = [
@@ -111,13 +111,6 @@ __all__ = [
 # ---------------------------------------------------------------------------
 # The periodic impact force (section 3.3)
 # ---------------------------------------------------------------------------
-
-def _check_int(owner: str, name: str, value, minimum: int) -> int:
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral) \
-            or int(value) < minimum:
-        raise ParameterError(f"{owner}.{name} must be an integer >= {minimum}; got {value!r}")
-    return int(value)
-
 
 @dataclasses.dataclass(frozen=True)
 class ImpactProfile:
@@ -175,7 +168,7 @@ class ImpactProfile:
                 f"ImpactProfile.impact_width must be in (0, 0.5] (fraction of the cycle); "
                 f"got {self.impact_width!r}")
         object.__setattr__(self, "max_order",
-                           _check_int("ImpactProfile", "max_order", self.max_order, 1))
+                           check_integer("ImpactProfile", "max_order", self.max_order, 1))
 
     @property
     def omega(self) -> float:
@@ -289,7 +282,7 @@ def harmonic_content(samples, orders, samples_per_cycle: int) -> np.ndarray:
     """
     x = np.asarray(samples, dtype=float)
     n = x.shape[-1]
-    samples_per_cycle = _check_int("harmonic_content", "samples_per_cycle", samples_per_cycle, 2)
+    samples_per_cycle = check_integer("harmonic_content", "samples_per_cycle", samples_per_cycle, 2)
     if n == 0 or n % samples_per_cycle:
         raise ParameterError(f"harmonic_content needs a whole number of cycles of "
                              f"{samples_per_cycle} samples; got {n} samples")
@@ -641,8 +634,8 @@ def simulate_periodic(plant: ct.StateSpace, omega: float, orders, input_phasors:
     PeriodicSimulation
     """
     orders = np.atleast_1d(np.asarray(orders, dtype=int))
-    samples_per_cycle = _check_int("simulate_periodic", "samples_per_cycle", samples_per_cycle, 4)
-    cycles = _check_int("simulate_periodic", "cycles", cycles, 1)
+    samples_per_cycle = check_integer("simulate_periodic", "samples_per_cycle", samples_per_cycle, 4)
+    cycles = check_integer("simulate_periodic", "cycles", cycles, 1)
     missing = [name for name in plant.input_labels if name not in input_phasors]
     if missing:
         raise ParameterError(f"input_phasors must give every plant input; missing {missing}")
@@ -906,7 +899,7 @@ class LQRWeights:
         if not orders:
             raise ParameterError("LQRWeights.internal_model_orders must not be empty")
         object.__setattr__(self, "internal_model_orders", tuple(
-            _check_int("LQRWeights", "internal_model_orders", h, 1) for h in orders))
+            check_integer("LQRWeights", "internal_model_orders", h, 1) for h in orders))
 
 
 @dataclasses.dataclass(frozen=True)

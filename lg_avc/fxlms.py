@@ -57,7 +57,7 @@ from .cancellation import (
     perturbed_parameters,
 )
 from .frequency import frequency_response
-from .parameters import AVCParameters, ParameterError, get_case, validate_fields
+from .parameters import AVCParameters, ParameterError, check_integer, get_case, validate_fields
 
 __all__ = [
     "ERROR_SIGNALS",
@@ -81,13 +81,6 @@ __all__ = [
 
 #: Error signals the canceller can minimise.
 ERROR_SIGNALS = ("z2", "FT")
-
-
-def _int(name: str, value, minimum: int) -> int:
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral) \
-            or int(value) < minimum:
-        raise ParameterError(f"FXLMSSettings.{name} must be an integer >= {minimum}; got {value!r}")
-    return int(value)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -137,11 +130,13 @@ class FXLMSSettings:
         orders = tuple(self.orders) if not isinstance(self.orders, numbers.Integral) else (self.orders,)
         if not orders:
             raise ParameterError("FXLMSSettings.orders must not be empty")
-        object.__setattr__(self, "orders", tuple(_int("orders", h, 1) for h in orders))
+        object.__setattr__(self, "orders",
+                           tuple(check_integer("FXLMSSettings", "orders", h, 1) for h in orders))
         object.__setattr__(self, "samples_per_cycle",
-                           _int("samples_per_cycle", self.samples_per_cycle, 8))
-        object.__setattr__(self, "cycles", _int("cycles", self.cycles, 1))
-        object.__setattr__(self, "highpass_order", _int("highpass_order", self.highpass_order, 0))
+                           check_integer("FXLMSSettings", "samples_per_cycle", self.samples_per_cycle, 8))
+        object.__setattr__(self, "cycles", check_integer("FXLMSSettings", "cycles", self.cycles, 1))
+        object.__setattr__(self, "highpass_order",
+                           check_integer("FXLMSSettings", "highpass_order", self.highpass_order, 0))
         if self.error not in ERROR_SIGNALS:
             raise ParameterError(f"FXLMSSettings.error must be one of {ERROR_SIGNALS}; "
                                  f"got {self.error!r}")

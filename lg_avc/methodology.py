@@ -44,7 +44,8 @@ import numpy as np
 from .avc import avc_transfer_matrix, mass_matrix, stiffness_matrix
 from .frequency import frequency_response
 from .modal import modal_damping_ratios, undamped_modes
-from .parameters import TABLE_4_1, AVCParameters, ParameterError, get_case, validate_fields
+from .parameters import (TABLE_4_1, AVCParameters, ParameterError, check_real, get_case,
+                         validate_fields)
 from .reproduction import Explanation, Reproduction
 from .thesis_values import PRINTED_VALUES, PrintedValue
 
@@ -132,12 +133,7 @@ class RuleValues:
 
 
 def _positive(name: str, value) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):
-        raise ParameterError(f"{name} must be a finite real number > 0; got {value!r} "
-                             f"of type {type(value).__name__}")
-    if not (math.isfinite(value) and value > 0):
-        raise ParameterError(f"{name} must be a finite real number > 0; got {value!r}")
-    return float(value)
+    return check_real("methodology", name, value, "positive")
 
 
 def rule_damping_rate(k2: float, M2: float, zeta: float = 0.02) -> float:

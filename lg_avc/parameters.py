@@ -29,6 +29,8 @@ import numpy as np
 __all__ = [
     "ParameterError",
     "validate_fields",
+    "check_real",
+    "check_integer",
     "AVCParameters",
     "ParameterTable",
     "CASES",
@@ -64,6 +66,27 @@ def _as_real(owner: str, name: str, value: Any, rule: str) -> float:
     if not math.isfinite(as_float) or not test(as_float):
         raise ParameterError(f"{owner}.{name} must be {wanted}; got {value!r}")
     return as_float
+
+
+def check_real(owner: str, name: str, value: Any, rule: str = "positive") -> float:
+    """``value`` as a float, or :class:`ParameterError` naming ``owner.name``.
+
+    ``rule`` is ``"positive"``, ``"nonnegative"`` or ``"finite"`` (as in
+    :func:`validate_fields`); for function arguments, ``owner`` is the
+    function's name.
+    """
+    return _as_real(owner, name, value, rule)
+
+
+def check_integer(owner: str, name: str, value: Any, minimum: int) -> int:
+    """``value`` as an int ``>= minimum``, or :class:`ParameterError` naming ``owner.name``.
+
+    ``bool`` and non-integral numbers are rejected.
+    """
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral) \
+            or int(value) < minimum:
+        raise ParameterError(f"{owner}.{name} must be an integer >= {minimum}; got {value!r}")
+    return int(value)
 
 
 def validate_fields(instance: Any, rules: Mapping[str, str]) -> None:
