@@ -1312,6 +1312,7 @@ ERRATA: tuple[Erratum, ...] = (
         consequence="With the printed L a constant road velocity leaves a permanent tyre "
                     "deflection 2 bt/kt per m/s instead of none, and the suspension-deflection "
                     "response changes sign; the derived L is used",
+        impact="figure",
     ),
     Erratum(
         id="eq5_12_smart_road_input",
@@ -1321,6 +1322,7 @@ ERRATA: tuple[Erratum, ...] = (
         derived=_audit_entry("Eq. 5.12", "L").derived,
         check="as for eq. 5.7: x3' = x4 - zr' (sympy)",
         consequence="as for eq. 5.7; the derived L is used",
+        impact="figure",
     ),
     Erratum(
         id="eq5_17_sprung_damping_entry",
@@ -1332,7 +1334,8 @@ ERRATA: tuple[Erratum, ...] = (
               "(sympy)",
         consequence="The printed entry makes the sprung mass's own damping m_s/m_u times too "
                     "large and breaks the action-reaction symmetry of the damper; the derived "
-                    "A is used for the LQR designs",
+                    "A is used for the LQR designs (Figure 5.13 draws both)",
+        impact="figure",
     ),
     Erratum(
         id="appE_riccati_quadratic_term",
@@ -1344,6 +1347,7 @@ ERRATA: tuple[Erratum, ...] = (
               "term is n x r, not n x n",
         consequence="None on the results (control.lqr solves the correct equation; the "
                     "residual is checked in the tests)",
+        impact="none",
     ),
 )
 
