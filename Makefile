@@ -19,11 +19,15 @@ $(STAMP): requirements.txt pyproject.toml
 	touch $(STAMP)
 
 ## Execute every notebook in place, refresh figures/ and the ledger CSV, write HTML to reports/.
+# Byte-compile lg_avc first: every notebook kernel imports it, and where
+# PYTHONDONTWRITEBYTECODE is set nothing else would write the cache.
 reports: $(STAMP)
+	$(BIN)/python -m compileall -q lg_avc
 	$(BIN)/python tools/build_reports.py
 
 ## Unit tests and strict nbval over every notebook.
 test: $(STAMP)
+	$(BIN)/python -m compileall -q lg_avc
 	$(BIN)/python -m pytest
 
 ## Explore the workbook interactively.
