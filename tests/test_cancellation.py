@@ -7,9 +7,8 @@ import pytest
 import control as ct
 
 import lg_avc as la
-from lg_avc import cancellation as cn
-from lg_avc import fxlms as fx
-from lg_avc.parameters import ParameterError
+from lg_avc.studies import cancellation as cn
+from lg_avc import ParameterError
 
 P = la.TABLE_4_1["3BM"]
 
@@ -151,8 +150,8 @@ def test_feedforward_model_error_is_zero_error_at_nominal_and_k3_free(pulses):
 
 @pytest.fixture(scope="module")
 def fxlms_runs(pulses):
-    s = fx.FXLMSSettings(cycles=40)
-    runs = fx.simulate_fxlms_batch([(P, None, 0.0, 1.0), (P, None, 60.0, 1.0),
+    s = cn.FXLMSSettings(cycles=40)
+    runs = cn.simulate_fxlms_batch([(P, None, 0.0, 1.0), (P, None, 60.0, 1.0),
                                     (P, None, 100.0, 1.0), (P, None, 120.0, 1.0)], pulses, s)
     return s, runs
 
@@ -175,17 +174,17 @@ def test_fxlms_diverges_beyond_ninety_degrees_of_phase_error(fxlms_runs):
 
 
 def test_equivalent_loop_predicts_the_ninety_degree_limit():
-    radius = fx.loop_radius_over_phase(P, [0.0, 60.0, 80.0, 95.0, 120.0, -95.0])
+    radius = cn.loop_radius_over_phase(P, [0.0, 60.0, 80.0, 95.0, 120.0, -95.0])
     assert np.all(radius[:3] < 1.0) and np.all(radius[3:] > 1.0)
-    assert fx.loop_radius(P) == pytest.approx(radius[0], rel=1e-12)
+    assert cn.loop_radius(P) == pytest.approx(radius[0], rel=1e-12)
     # without the velocity loop and the error high-pass, the same step diverges
-    assert fx.loop_radius(P, fx.FXLMSSettings(damping_gain=0.0, highpass_order=0)) > 1.0
+    assert cn.loop_radius(P, cn.FXLMSSettings(damping_gain=0.0, highpass_order=0)) > 1.0
 
 
 def test_lms_recursion_equals_its_lti_equivalent(fxlms_runs):
     s, (exact, _, _, _) = fxlms_runs
-    S = fx.secondary_path(P, s)
-    C = fx.equivalent_controller(exact.model_path, s, P.operating_frequency, S.dt)
+    S = cn.secondary_path(P, s)
+    C = cn.equivalent_controller(exact.model_path, s, P.operating_frequency, S.dt)
     t = np.arange(exact.t.size) * S.dt
     u = ct.forced_response(C, t, exact.signals["error_filtered"]).outputs
     np.testing.assert_allclose(u, exact.signals["u"], atol=1e-9 * np.max(np.abs(exact.signals["u"])))
@@ -193,22 +192,22 @@ def test_lms_recursion_equals_its_lti_equivalent(fxlms_runs):
 
 def test_velocity_loop_damping_is_largest_near_the_default_gain():
     g = np.linspace(0.0, 200.0, 401)
-    zeta = fx.velocity_loop_damping(P, g)
+    zeta = cn.velocity_loop_damping(P, g)
     assert zeta[0] < 1e-3                     # the bare model's in-phase mode
-    assert abs(g[np.argmax(zeta)] - fx.FXLMSSettings().damping_gain) <= 1.0
+    assert abs(g[np.argmax(zeta)] - cn.FXLMSSettings().damping_gain) <= 1.0
 
 
 # --- feedback designs --------------------------------------------------------
 
 @pytest.fixture(scope="module")
 def designs():
-    return (cn.lqr_design(P), cn.lqr_design(P, cn.LQRWeights(internal_model_scale=1e-6)),
+    return (cn.lqr_design(P), cn.lqr_design(P, cn.CancellationLQRWeights(internal_model_scale=1e-6)),
             cn.hinf_design(P))
 
 
 def test_lqr_gains_satisfy_the_riccati_equation(designs):
     for d in designs[:2]:
-        are, gain = cn.riccati_residual(d)
+        are, gain = cn.lqr_residuals(d)
         assert are < 1e-9 and gain < 1e-12
         np.testing.assert_allclose(np.sort_complex(np.linalg.eigvals(d.A - d.B @ d.K)),
                                    np.sort_complex(d.poles), rtol=1e-8)
@@ -268,11 +267,11 @@ def test_comparison_table_numbers_are_consistent(pulses, designs):
     (lambda: cn.ImpactProfile(75.0, 0.22, max_order=0), "max_order"),
     (lambda: cn.ImpactProfile(75.0, float("nan")), "cycle_time"),
     (lambda: cn.impact_profile(P.replace(cycle_time=None)), "cycle_time"),
-    (lambda: fx.FXLMSSettings(error="z1"), "error"),
-    (lambda: fx.FXLMSSettings(step=0.0), "step"),
-    (lambda: fx.FXLMSSettings(orders=(1, 40)), "samples_per_cycle"),
-    (lambda: fx.FXLMSSettings(damping_gain=-1.0), "damping_gain"),
-    (lambda: cn.LQRWeights(z2_scale=0.0), "z2_scale"),
+    (lambda: cn.FXLMSSettings(error="z1"), "error"),
+    (lambda: cn.FXLMSSettings(step=0.0), "step"),
+    (lambda: cn.FXLMSSettings(orders=(1, 40)), "samples_per_cycle"),
+    (lambda: cn.FXLMSSettings(damping_gain=-1.0), "damping_gain"),
+    (lambda: cn.CancellationLQRWeights(z2_scale=0.0), "z2_scale"),
     (lambda: cn.HinfWeights(gamma_factor=0.5), "gamma_factor"),
     (lambda: cn.cancelling_counter_force(P, cn.impact_profile(P), target="z1"), "target"),
     (lambda: cn.cancelling_counter_force(P, cn.impact_profile(P), orders=(99,)), "orders"),

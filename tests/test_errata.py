@@ -9,11 +9,12 @@ import pytest
 import sympy as sp
 
 import lg_avc as la
-from lg_avc import errata as E
-from lg_avc import methodology as lm
-from lg_avc.parameters import ParameterError
-from lg_avc.reproduction import ledger
-from lg_avc.thesis_values import PRINTED_VALUES, printed_value
+from lg_avc.audit import errata as E
+from lg_avc.audit.errata import avc_model as E_model
+from lg_avc.presentation import formulas as fm
+from lg_avc.studies import methodology as lm
+from lg_avc import ParameterError
+from lg_avc.audit import ledger, PRINTED_VALUES, printed_value
 
 RNG = np.random.default_rng(2009)
 
@@ -36,7 +37,7 @@ def at(expr, values):
 
 @pytest.fixture(scope="module")
 def derived():
-    return {e.id: e.derived() for e in E.ERRATA + E.CONFIRMED}
+    return {e.id: e.derived() for e in E_model.ERRATA + E_model.CONFIRMED}
 
 
 def by_id(id_):
@@ -46,10 +47,10 @@ def by_id(id_):
 # ---------------------------------------------------------------- the list itself
 
 def test_every_erratum_holds_and_every_confirmation_agrees():
-    assert len(E.ERRATA) >= 20
-    for e in E.ERRATA:
+    assert len(E_model.ERRATA) >= 20
+    for e in E_model.ERRATA:
         assert e.holds(), e.id
-    for c in E.CONFIRMED:
+    for c in E_model.CONFIRMED:
         assert c.agrees(), c.id
 
 
@@ -57,24 +58,24 @@ def test_ids_unique_and_fields_valid():
     entries = E.all_errata() + E.all_confirmed()
     ids = [e.id for e in entries]
     assert len(ids) == len(set(ids))
-    for e in E.ERRATA + E.CONFIRMED:
+    for e in E_model.ERRATA + E_model.CONFIRMED:
         assert e.impact in E.IMPACTS and e.impact != "unassessed", e.id
         assert e.chapter in ("Abstract", "III", "IV", "VI", "VII", "Appendix A"), e.id
         assert e.location and e.title and e.check and e.consequence
 
 
 def test_audit_covers_the_required_equations():
-    located = " ".join(e.location for e in E.ERRATA + E.CONFIRMED)
+    located = " ".join(e.location for e in E_model.ERRATA + E_model.CONFIRMED)
     for required in ("Eq. 4.8", "Eq. 4.9", "Eq. 4.13", "Eq. 4.40", "Eq. 4.44", "Table 4.1",
                      "Eq. A.8", "Section 6.1", "Abstract", "Eq. 3.2"):
         assert required in located, required
 
 
 def test_all_errata_collects_chapter_v():
-    own = {e.id for e in E.ERRATA}
+    own = {e.id for e in E_model.ERRATA}
     assert own <= {e.id for e in E.all_errata()}
-    import lg_avc.quarter_car as qc
-    assert {e.id for e in getattr(qc, "ERRATA", ())} <= {e.id for e in E.all_errata()}
+    from lg_avc.audit.errata import quarter_car as E_qc
+    assert {e.id for e in E_qc.ERRATA} <= {e.id for e in E.all_errata()}
 
 
 # ---------------------------------------------------------------- Chapter IV, numerically
@@ -317,13 +318,13 @@ def test_erratum_validation():
 
 def test_reports_render():
     e = by_id("eq4_8_constant_term")
-    md = e.report()._repr_markdown_()
+    md = fm.ErratumReport(e)._repr_markdown_()
     assert md.count("$$") == 4 and e.id in md and "differs" in md
-    assert e.id in repr(e.report())
+    assert e.id in repr(fm.ErratumReport(e))
     big = E.Erratum("big", "Eq. 0", "IV", "t", lambda: sp.Matrix(30, 30, lambda i, j: i * j + 1),
                     lambda: 0, "c", "q")
-    assert "characters" in repr(big.report()) and "characters" in big.report()._repr_markdown_()
-    assert "Δ" in repr(E.Formulas([("Δ", 1)]))
+    assert "characters" in repr(fm.ErratumReport(big)) and "characters" in fm.ErratumReport(big)._repr_markdown_()
+    assert "Δ" in repr(fm.Formulas([("Δ", 1)]))
 
 
 def test_bad_inputs_raise():

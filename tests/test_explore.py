@@ -5,7 +5,7 @@ import matplotlib.pyplot as plt
 import pytest
 
 import lg_avc as la
-from lg_avc import explore as ex
+from lg_avc.presentation import explore as ex
 
 
 @pytest.mark.parametrize("case", la.CASES)

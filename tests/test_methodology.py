@@ -8,18 +8,19 @@ import pytest
 import sympy as sp
 
 import lg_avc as la
-from lg_avc import methodology as lm
-from lg_avc import symbolic as sy
-from lg_avc.parameters import ParameterError
-from lg_avc.reproduction import ledger
-from lg_avc.thesis_values import PRINTED_VALUES, printed_values
+from lg_avc import audit as au
+from lg_avc.audit.reproducers import methodology as rp_methodology
+from lg_avc.audit.symbolic import avc as sy
+from lg_avc.studies import methodology as lm
+from lg_avc import ParameterError
+from lg_avc.audit import ledger, PRINTED_VALUES, printed_values
 
 #: Printed Table 4.1 values that do not follow the unrounded rule.
 BREAKS = {"table_4_1.3bm.k2", "table_4_1.3bc.k2", "table_4_1.5bm.k2", "table_4_1.5bm.c"}
 
 
 def test_rule_reproduces_the_printed_digits_except_the_known_breaks():
-    checks = lm.table_4_1_check()
+    checks = au.table_4_1_check()
     assert len(checks) == 12
     assert {c.key for c in checks if not c.follows_rule} == BREAKS
     for c in checks:
@@ -37,7 +38,7 @@ def test_rule_reproduces_the_printed_digits_except_the_known_breaks():
 def test_a_changed_printed_value_is_detected():
     changed = tuple(dataclasses.replace(v, value=101.27) if v.key == "table_4_1.3bm.k1" else v
                     for v in PRINTED_VALUES)
-    flagged = {c.key for c in lm.table_4_1_check(changed) if not c.follows_rule}
+    flagged = {c.key for c in au.table_4_1_check(changed) if not c.follows_rule}
     assert flagged == BREAKS | {"table_4_1.3bm.k1"}
     row = ledger([v for v in changed if v.key == "table_4_1.3bm.k1"])[0]
     assert row.status == "not reproducible"
@@ -71,8 +72,8 @@ def test_rule_models_are_time_scaled_copies():
     poles5 = np.sort_complex(la.avc_state_space(p5).poles()) * p5.cycle_time
     np.testing.assert_allclose(poles3, poles5, rtol=1e-10)
     ratio = np.logspace(-1.5, 0.5, 50)
-    np.testing.assert_allclose(lm.normalised_lg_response(p3, ratio),
-                               lm.normalised_lg_response(p5, ratio), rtol=1e-9)
+    np.testing.assert_allclose(lm.cycle_rate_response(p3, ratio),
+                               lm.cycle_rate_response(p5, ratio), rtol=1e-9)
     f3, f5 = lm.frequency_picture(p3, "3BM"), lm.frequency_picture(p5, "5BM")
     np.testing.assert_allclose(f3.natural_times_cycle, f5.natural_times_cycle, rtol=1e-12)
     assert f3.design_zeta == pytest.approx(0.02, rel=1e-12)
@@ -92,7 +93,7 @@ def test_frequency_picture_physics():
 
 def test_normalised_response_static_limit():
     p = la.TABLE_4_1["3BM"]
-    static = lm.normalised_lg_response(p, np.array([1e-6]))[0]
+    static = lm.cycle_rate_response(p, np.array([1e-6]))[0]
     K = la.stiffness_matrix(p)
     assert static.real == pytest.approx(p.k3 * np.linalg.inv(K)[1, 1], rel=1e-6)
 
@@ -154,15 +155,15 @@ def test_secant_stiffness_lies_between_tangent_stiffnesses():
 
 
 def test_printed_resolution():
-    assert lm.printed_resolution(5.113) == pytest.approx(0.0005)
-    assert lm.printed_resolution(266.16) == pytest.approx(0.005)
-    assert lm.printed_resolution(75.0) == pytest.approx(0.5)
-    assert lm.printed_resolution(87.5) == pytest.approx(0.05)
+    assert la.printed_resolution(5.113) == pytest.approx(0.0005)
+    assert la.printed_resolution(266.16) == pytest.approx(0.005)
+    assert la.printed_resolution(75.0) == pytest.approx(0.5)
+    assert la.printed_resolution(87.5) == pytest.approx(0.05)
 
 
 def test_reproducers_are_registered_for_every_owned_key():
     keys = {v.key for v in printed_values("table_4_1.") + printed_values("section_3_3.")}
-    assert set(lm.REPRODUCERS) == keys
+    assert set(rp_methodology.REPRODUCERS) == keys
 
 
 @pytest.mark.parametrize("bad", [0.0, -0.22, float("nan"), float("inf"), "0.22", True, None])
@@ -202,7 +203,7 @@ def test_other_bad_inputs_raise():
     with pytest.raises(ParameterError, match="pra_travel"):
         lm.turnaround_distance(lm.OperatingStroke(pra_travel=0.1))
     with pytest.raises(ParameterError, match="ratio"):
-        lm.normalised_lg_response("3BM", np.array([-1.0, 1.0]))
+        lm.cycle_rate_response("3BM", np.array([-1.0, 1.0]))
     with pytest.raises(ParameterError, match="cycle_time"):
         lm.rule_parameters(la.TABLE_4_1["3BM"].replace(cycle_time=None))
     with pytest.raises(KeyError, match="valid names"):

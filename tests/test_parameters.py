@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 
 import lg_avc as la
-from lg_avc import plotting
-from lg_avc.parameters import ParameterError
+from lg_avc import presentation as lp
+from lg_avc import ParameterError
 
 GOOD = dict(la.TABLE_4_1["3BM"].__dict__)
 
@@ -102,8 +102,8 @@ def test_c_zero_is_allowed():
         (lambda: la.poles_over_damping("3BM", np.array([-1.0])), "c_values"),
         (lambda: la.get_case(3), "case"),
         (lambda: la.free_response(la.avc_state_space("3BM"), [0.0, 1.0], [0.0]), "x0"),
-        (lambda: plotting.case_style("4BM"), "4BM"),
-        (lambda: plotting.save_figure(None, "Figure 1"), "figure name"),
+        (lambda: lp.case_style("4BM"), "4BM"),
+        (lambda: lp.save_figure(None, "Figure 1"), "figure name"),
     ],
 )
 def test_bad_arguments_raise(call, words):

@@ -6,8 +6,8 @@ import numpy as np
 import matplotlib.pyplot as plt
 
 import lg_avc as la
-from lg_avc import plotting as lp
-from lg_avc.tables import Table
+from lg_avc import presentation as lp
+from lg_avc.presentation import Table
 
 
 def test_thesis_line_conventions():

@@ -6,11 +6,17 @@ import numpy as np
 import pytest
 import control as ct
 
-import lg_avc.quarter_car as qc
-from lg_avc.errata import all_errata, differs
-from lg_avc.parameters import ParameterError
-from lg_avc.reproduction import Reproduction, ledger
-from lg_avc.thesis_values import printed_values
+import lg_avc as la
+from lg_avc.audit import errata as E
+from lg_avc.audit.claims import chapter_5 as claims5
+from lg_avc.audit.errata import quarter_car as E_qc
+from lg_avc.audit.reproducers import quarter_car as rp_quarter_car
+from lg_avc.audit.symbolic import quarter_car as sq
+from lg_avc.studies import quarter_car as qc
+from lg_avc import ParameterError
+from lg_avc.audit import Reproduction, ledger, printed_values
+from lg_avc.audit.errata.compare import differs
+from lg_avc.audit.errata.registry import all_errata
 
 RNG = np.random.default_rng(20090705)
 P44, P45, P46 = qc.TABLE_5_1, qc.TABLE_5_2, qc.TABLE_5_3
@@ -109,19 +115,19 @@ def test_46_state_derivative_and_outputs_equal_eom():
 ])
 def test_numeric_model_equals_sympy_derivation(model, sys_fn, names):
     sys = sys_fn()
-    derived = qc.derived_matrices(model)
+    derived = sq.derived_matrices(model)
     p = {"[45]": P45, "[46]": P46}.get(model, P44)
     for sym_name, target in names.items():
-        expected = qc.numeric_matrix(derived[sym_name], p)
+        expected = sq.numeric_matrix(derived[sym_name], p)
         actual = sys.A if target == "A" else sys.B[:, target[1]]
         np.testing.assert_allclose(actual, expected, rtol=1e-12, atol=1e-12)
 
 
 def test_46_output_matrices_equal_sympy_derivation():
-    derived = qc.derived_matrices("[46]")
+    derived = sq.derived_matrices("[46]")
     sys = qc.plant_46(P46)
-    np.testing.assert_allclose(sys.C[:2], qc.numeric_matrix(derived["C"], P46), rtol=1e-12)
-    np.testing.assert_allclose(sys.D[:2, [1]], qc.numeric_matrix(derived["D"], P46), rtol=1e-12)
+    np.testing.assert_allclose(sys.C[:2], sq.numeric_matrix(derived["C"], P46), rtol=1e-12)
+    np.testing.assert_allclose(sys.D[:2, [1]], sq.numeric_matrix(derived["D"], P46), rtol=1e-12)
 
 
 # ------------------------------------------------------------------------- LQR
@@ -131,7 +137,7 @@ def test_lqr_closed_loops_are_stable_and_solve_the_riccati_equation(name):
     plant = qc.plant_45(P45)
     A, B = plant.A, plant.B[:, [0]]
     d = qc.lqr_design_45(name, P45)
-    assert qc.riccati_residual(A, B, d.Q, d.R, d.S) < 1e-10
+    assert la.riccati_residual(A, B, d.Q, d.R, d.S) < 1e-10
     np.testing.assert_allclose(d.K, np.linalg.solve(d.R, B.T @ d.S), rtol=1e-9)
     assert np.all(np.linalg.eigvalsh(d.S) > 0)
     loop = qc.closed_loop_45(d, P45)
@@ -170,7 +176,7 @@ def test_h2_design_solves_riccati_and_is_stable(ct_):
     p = P46.replace(ct=ct_)
     plant = qc.plant_46(p)
     d = qc.h2_design_46(qc.DEFAULT_H2_WEIGHTS, p)
-    assert qc.riccati_residual(plant.A, plant.B[:, [1]], d.Q, d.R, d.S, d.N) < 1e-10
+    assert la.riccati_residual(plant.A, plant.B[:, [1]], d.Q, d.R, d.S, d.N) < 1e-10
     loop = qc.closed_loop_46(d, p)
     assert np.all(loop.poles().real < 0)
     np.testing.assert_allclose(loop.A, plant.A - plant.B[:, [1]] @ d.K, rtol=1e-12, atol=1e-9)
@@ -211,7 +217,7 @@ def test_44_road_displacement_step_returns_to_rest():
 
 
 def test_44_printed_road_column_breaks_the_static_behaviour():
-    final = qc.steady_state(qc.printed_state_space("[44] passive"), "zr_dot")
+    final = qc.steady_state(sq.printed_state_space("[44] passive"), "zr_dot")
     assert final["tyre_defl"] == pytest.approx(2 * P44.bt / P44.kt)
     assert final["zs_dot"] == pytest.approx(-1.0)
 
@@ -227,14 +233,14 @@ def test_45_and_46_road_step_leaves_no_suspension_deflection():
 
 def test_natural_frequencies_solve_the_undamped_eigenproblem():
     for p in (P44, P45, P46):
-        nf = qc.natural_frequencies(p)
+        nf = qc.body_wheel_modes(p)
         M = np.diag([p.ms, p.mu])
         K = np.array([[p.ks, -p.ks], [-p.ks, p.ks + p.kt]])
         for w in (nf.body, nf.wheel):
             assert np.linalg.det(K - w**2 * M) == pytest.approx(0.0, abs=1e-6 * np.linalg.det(K))
     # a car: body about 1 Hz, wheel hop about 10 Hz; Table 5.1's 360 kg is not one
-    assert 0.5 < qc.natural_frequencies(P46).body_hz < 2 and 8 < qc.natural_frequencies(P46).wheel_hz < 15
-    assert qc.natural_frequencies(P44).wheel_hz < 5
+    assert 0.5 < qc.body_wheel_modes(P46).body_hz < 2 and 8 < qc.body_wheel_modes(P46).wheel_hz < 15
+    assert qc.body_wheel_modes(P44).wheel_hz < 5
 
 
 # --------------------------------------------------------- responses and helpers
@@ -263,7 +269,7 @@ def test_sweep_matches_the_interconnected_models():
     for i, v1 in enumerate((0.0, 1500.0)):
         for j, v2 in enumerate((0.0, 6000.0)):
             sys = qc.smart_44(P44, v1, v2)
-            H = qc.road_frequency_response(sys, qc.log_grid(0.5, 500.0, 400), "travel")
+            H = qc.road_frequency_response(sys, la.log_grid(0.5, 500.0, 400), "travel")
             assert sweep["peak_db"][i, j] == pytest.approx(20 * np.log10(np.max(np.abs(H))), abs=1e-9)
             assert sweep["settling_s"][i, j] == pytest.approx(4.0 / -np.max(sys.poles().real))
 
@@ -302,8 +308,8 @@ def test_bad_parameters_raise_naming_the_field(cls, base, field, bad):
     (lambda: qc.VariableElements(v=-1.0, v1=0.0, v2=0.0), "v"),
     (lambda: qc.semi_active_44(P44, v=-5.0), "v"),
     (lambda: qc.smart_44(P44, v1=10.0, v2=float("nan")), "v2"),
-    (lambda: qc.LQRWeights(1.0, 1.0, 1.0, 1.0, 0.0), "r"),
-    (lambda: qc.LQRWeights(-1.0, 1.0, 1.0, 1.0, 1.0), "q1"),
+    (lambda: qc.SuspensionLQRWeights(1.0, 1.0, 1.0, 1.0, 0.0), "r"),
+    (lambda: qc.SuspensionLQRWeights(-1.0, 1.0, 1.0, 1.0, 1.0), "q1"),
     (lambda: qc.H2Weights(rho_travel=-1.0, rho_tyre=1.0), "rho_travel"),
 ])
 def test_bad_settings_raise_naming_the_field(make, field):
@@ -323,24 +329,24 @@ def test_bad_choices_raise():
     with pytest.raises(ParameterError, match="SmartSuspensionParameters"):
         qc.plant_44(P46)
     with pytest.raises(ParameterError, match="model must be"):
-        qc.derived_matrices("[47]")
+        sq.derived_matrices("[47]")
 
 
 # ------------------------------------------------------------------- the audit
 
 def test_every_erratum_holds_and_is_collected():
-    ids = [e.id for e in qc.ERRATA]
+    ids = [e.id for e in E_qc.ERRATA]
     assert len(ids) == len(set(ids))
     collected = {e.id for e in all_errata()}
-    for e in qc.ERRATA:
+    for e in E_qc.ERRATA:
         assert e.holds(), e.id
         assert e.id in collected
 
 
 def test_printed_matrices_differ_exactly_where_an_erratum_says_so():
-    matrix_errata = [e for e in qc.ERRATA if e.location.startswith("Eq. 5.")]
+    matrix_errata = [e for e in E_qc.ERRATA if e.location.startswith("Eq. 5.")]
     disagreeing = []
-    for m in qc.MATRIX_AUDIT:
+    for m in E.MATRIX_AUDIT:
         agrees = m.agrees()
         assert agrees is (not differs(m.printed(), m.derived()))   # cancel = simplify
         if not agrees:
@@ -352,7 +358,7 @@ def test_printed_matrices_differ_exactly_where_an_erratum_says_so():
 
 
 def test_eq_5_17_differs_only_in_the_sprung_damping_entry():
-    d = qc.derived_matrices("[45]")["A"] - qc.printed_matrices("[45]")["A"]
+    d = sq.derived_matrices("[45]")["A"] - sq.printed_matrices("[45]")["A"]
     nonzero = [(i, j) for i in range(4) for j in range(4) if not (d[i, j]).equals(0)]
     assert nonzero == [(0, 0)]
 
@@ -361,26 +367,26 @@ def test_eq_5_17_differs_only_in_the_sprung_damping_entry():
 
 def test_every_chapter_5_value_has_a_reproducer():
     keys = {pv.key for pv in printed_values("section_5")}
-    assert keys and keys <= set(qc.REPRODUCERS)
-    assert set(qc.REPRODUCERS) <= keys
+    assert keys and keys <= set(rp_quarter_car.REPRODUCERS)
+    assert set(rp_quarter_car.REPRODUCERS) <= keys
 
 
 def test_chapter_5_ledger_rows_are_computed():
     pv = printed_values("section_5_2_2.[45].resonance")[0]
-    assert isinstance(qc.REPRODUCERS[pv.key](pv), Reproduction)
+    assert isinstance(rp_quarter_car.REPRODUCERS[pv.key](pv), Reproduction)
     rows = {r.key: r for r in ledger(printed_values("section_5"))}
     for r in rows.values():
         assert math.isfinite(r.reproduced) and r.tolerance > 0
         assert r.status in ("reproduced", "explained", "not reproducible")
     # the paper's [44] band holds the plant's two resonances, computed independently
-    nf = qc.natural_frequencies(P44)
+    nf = qc.body_wheel_modes(P44)
     band = (rows["section_5_1_5.[44].paper_resonance_band_low"].reproduced,
             rows["section_5_1_5.[44].paper_resonance_band_high"].reproduced)
     assert band[0] <= nf.body_hz and nf.wheel_hz <= band[1]
 
 
 def test_claim_checks_evaluate_their_criterion():
-    checks = qc.claim_checks()
+    checks = claims5.claim_checks()
     assert len(checks) > 10
     by_quantity = {c.quantity: c for c in checks}
     lqr = by_quantity["largest real part of the LQR C closed-loop poles"]

@@ -5,8 +5,8 @@ import pytest
 import sympy as sp
 
 import lg_avc as la
-from lg_avc import methodology as lm
-from lg_avc import symbolic as sy
+from lg_avc.audit.symbolic import avc as sy
+from lg_avc.studies import methodology as lm
 
 RNG = np.random.default_rng(20090601)
 

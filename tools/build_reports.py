@@ -103,7 +103,7 @@ def execute(path: Path, timeout: int = 600) -> float:
 
 def update_readme(rows) -> None:
     """Regenerate the README's results section from :data:`lg_avc.catalog.CATALOG`."""
-    from lg_avc.catalog import readme_with_results
+    from lg_avc.presentation.catalog import readme_with_results
 
     readme = ROOT / "README.md"
     readme.write_text(readme_with_results(readme.read_text(encoding="utf-8"), rows),
@@ -126,7 +126,7 @@ def main(argv: list[str] | None = None) -> int:
             return 1
         total += elapsed
         print(f"{path.relative_to(ROOT).as_posix():<52} {elapsed:6.1f} s", flush=True)
-    from lg_avc.reproduction import ledger, write_ledger_csv
+    from lg_avc.audit import ledger, write_ledger_csv
 
     rows = ledger()
     write_ledger_csv(FIGURES / "reproduction_ledger.csv", rows)

@@ -1,0 +1,3 @@
+"""Claims of the thesis tested against computed quantities.
+"""
+

@@ -1,0 +1,36 @@
+"""Every erratum and confirmation of the audit, collected from the modules that define them."""
+
+from __future__ import annotations
+
+from lg_avc.audit.errata import avc_model, quarter_car
+from lg_avc.audit.errata.base import Confirmation, Erratum
+
+__all__ = ["SOURCES", "all_errata", "all_confirmed", "erratum"]
+
+#: The modules whose ``ERRATA`` and ``CONFIRMED`` tuples are collected, in thesis order.
+SOURCES = (avc_model, quarter_car)
+
+
+def all_errata() -> tuple[Erratum, ...]:
+    """Every erratum of :data:`SOURCES`, in thesis order."""
+    return tuple(e for module in SOURCES for e in getattr(module, "ERRATA", ()))
+
+
+def all_confirmed() -> tuple[Confirmation, ...]:
+    """Every confirmation of :data:`SOURCES`."""
+    return tuple(e for module in SOURCES for e in getattr(module, "CONFIRMED", ()))
+
+
+def erratum(id: str) -> Erratum:
+    """The entry of :func:`all_errata` or :func:`all_confirmed` with this id.
+
+    Raises
+    ------
+    KeyError
+        For an unknown id (the message lists the known ones).
+    """
+    entries = all_errata() + all_confirmed()
+    for e in entries:
+        if e.id == id:
+            return e
+    raise KeyError(f"no erratum {id!r}; known: {', '.join(e.id for e in entries)}")

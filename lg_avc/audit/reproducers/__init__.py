@@ -1,0 +1,3 @@
+"""Ledger reproducers, one module per chapter; :mod:`lg_avc.audit.registry` merges them.
+"""
+

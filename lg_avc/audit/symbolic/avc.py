@@ -1,0 +1,403 @@
+"""Symbolic derivations (sympy) from the equations of motion.
+
+Everything here starts from the equations of motion as printed and correct:
+eq. 4.1-4.2 (the AVC model of Figure 4.1), eq. A.1 (the LG alone, before AVC)
+and eq. 3.2 (the air spring). From them, with no other typed formula:
+
+* the mass, damping, stiffness and input matrices (eq. 4.5), as Jacobians of
+  the EOM residual;
+* the dynamic stiffness ``M s^2 + C s + K`` (eq. 4.7), its determinant (the
+  characteristic polynomial, eq. 4.8) and the four transfer functions by
+  Cramer's rule (eq. 4.9);
+* first-order (state-space) forms of any ``M q'' + C q' + K q = Bf u``
+  (eq. 4.10-4.17, A.4-A.7, and the modal forms of eq. 4.42-4.45, A.8-A.11);
+* the Routh-Hurwitz determinants of a polynomial (the stability verdict).
+
+The module is pure: every function builds its own symbols (sympy symbols with
+equal names and assumptions are equal, so results of different calls combine)
+and nothing is cached. Used by :mod:`lg_avc.audit.errata` and its tests.
+
+Sign convention: the LM force enters eq. 4.1 as ``-F1``, so an input ``F1``
+has the generalised force ``-F1`` on ``M1`` (as in :mod:`lg_avc.core.avc`).
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from lg_avc.core.validation import ParameterError
+
+__all__ = ["avc_symbols", "avc_eom", "matrices_from_eom", "avc_matrices", "dynamic_stiffness",
+    "characteristic_polynomial", "polynomial_coefficients", "transfer_matrix",
+    "transfer_numerators", "first_order_form", "avc_state_matrices", "modal_state_matrices",
+    "natural_frequency_invariants", "before_avc_eom", "before_avc_matrices",
+    "before_avc_transfer_function", "before_avc_modal_state_matrices", "hurwitz_determinants",
+    "routh_sign_changes", "conjugate_pair_motion", "air_spring_symbols", "air_spring_force",
+    "air_spring_slope"]
+
+
+def avc_symbols() -> dict[str, sp.Symbol]:
+    """The symbols of the AVC model.
+
+    Returns
+    -------
+    dict
+        ``M1, M2`` (kg), ``k1, k2, k3`` (N/m), ``c`` (N s/m): positive;
+        ``F1, F2`` (N): real; ``s`` (1/s): the Laplace variable; ``t`` (s).
+    """
+    positive = sp.symbols("M1 M2 k1 k2 k3 c", positive=True)
+    real = sp.symbols("F1 F2 t", real=True)
+    names = ("M1", "M2", "k1", "k2", "k3", "c", "F1", "F2", "t")
+    out = dict(zip(names, positive + real))
+    out["s"] = sp.Symbol("s")
+    return out
+
+
+def _coordinates(n: int) -> tuple[list, list, list]:
+    """Displacement, velocity and acceleration symbols ``z_i, z_i', z_i''``."""
+    q = [sp.Symbol(f"z{i + 1}", real=True) for i in range(n)]
+    v = [sp.Symbol(f"zdot{i + 1}", real=True) for i in range(n)]
+    a = [sp.Symbol(f"zddot{i + 1}", real=True) for i in range(n)]
+    return q, v, a
+
+
+def avc_eom() -> list[sp.Eq]:
+    """Eq. 4.1 and 4.2, the equations of motion of Figure 4.2.
+
+    Written with the coordinate symbols ``z1, z2``, their rates ``zdot1,
+    zdot2`` and accelerations ``zddot1, zddot2``::
+
+        -F1 - k1 z1 + k2 (z2 - z1) + c (z2' - z1') = M1 z1''     (4.1)
+         F2 - k3 z2 - k2 (z2 - z1) - c (z2' - z1') = M2 z2''     (4.2)
+    """
+    S = avc_symbols()
+    (z1, z2), (v1, v2), (a1, a2) = _coordinates(2)
+    M1, M2, k1, k2, k3, c, F1, F2 = (S[n] for n in ("M1", "M2", "k1", "k2", "k3", "c", "F1", "F2"))
+    return [
+        sp.Eq(-F1 - k1 * z1 + k2 * (z2 - z1) + c * (v2 - v1), M1 * a1),
+        sp.Eq(F2 - k3 * z2 - k2 * (z2 - z1) - c * (v2 - v1), M2 * a2),
+    ]
+
+
+def matrices_from_eom(equations, n: int, forces) -> tuple[sp.Matrix, ...]:
+    """``M, C, K, Bf`` of linear equations of motion, as Jacobians.
+
+    The residual ``r = rhs - lhs`` of each equation ``lhs = rhs`` (the
+    inertia term on the right, as in eq. 4.1) is written as
+    ``M q'' + C q' + K q - Bf F``.
+
+    Parameters
+    ----------
+    equations : list of sympy.Eq
+        In the coordinate symbols of :func:`avc_eom` (``z1``, ``zdot1``,
+        ``zddot1``, ...).
+    n : int
+        Number of coordinates.
+    forces : list of sympy.Symbol
+        The external forces, the inputs of ``Bf``.
+
+    Raises
+    ------
+    ValueError
+        If the equations are not linear in the coordinates and forces.
+    """
+    q, v, a = _coordinates(n)
+    residual = sp.Matrix([eq.rhs - eq.lhs for eq in equations])
+    variables = list(a) + list(v) + list(q) + list(forces)
+    for r in residual:
+        poly = sp.Poly(r, *variables)
+        if poly.total_degree() > 1 or poly.coeff_monomial(1) != 0:
+            raise ValueError(f"equation of motion is not linear and homogeneous: {r}")
+    M = residual.jacobian(a)
+    C = residual.jacobian(v)
+    K = residual.jacobian(q)
+    Bf = -residual.jacobian(list(forces))
+    return M, C, K, Bf
+
+
+def avc_matrices() -> tuple[sp.Matrix, sp.Matrix, sp.Matrix, sp.Matrix]:
+    """``M, C, K`` (eq. 4.5) and ``Bf = diag(-1, 1)`` from eq. 4.1-4.2."""
+    S = avc_symbols()
+    return matrices_from_eom(avc_eom(), 2, [S["F1"], S["F2"]])
+
+
+def dynamic_stiffness() -> sp.Matrix:
+    """``M s^2 + C s + K``, the matrix of eq. 4.7."""
+    s = avc_symbols()["s"]
+    M, C, K, _ = avc_matrices()
+    return M * s**2 + C * s + K
+
+
+def characteristic_polynomial() -> sp.Expr:
+    """``det(M s^2 + C s + K)`` expanded in ``s`` (what eq. 4.8 should read)."""
+    return sp.expand(dynamic_stiffness().det())
+
+
+def polynomial_coefficients(expr: sp.Expr, values: dict | None = None) -> list:
+    """Coefficients of ``expr`` in ``s``, highest power first.
+
+    Parameters
+    ----------
+    expr : sympy expression, polynomial in ``s``
+    values : dict, optional
+        Symbol name (``"M1"``, ``"k2"``, ...) or symbol to a number. If
+        given, the coefficients are returned as floats.
+    """
+    s = avc_symbols()["s"]
+    if values:
+        subs = {(sp.Symbol(k) if isinstance(k, str) else k): v for k, v in values.items()}
+        subs = {next((f for f in expr.free_symbols if f.name == k.name), k): v
+                for k, v in subs.items()}
+        expr = expr.subs(subs)
+    coeffs = sp.Poly(sp.expand(expr), s).all_coeffs()
+    return [float(x) for x in coeffs] if values else coeffs
+
+
+def transfer_matrix() -> sp.Matrix:
+    """The four transfer functions of eq. 4.9, by Cramer's rule on eq. 4.7.
+
+    Entry ``[i, j]`` is ``Z_{i+1}/F_{j+1}``: column ``i`` of the dynamic
+    stiffness is replaced by the force column of input ``j`` and the
+    determinant divided by ``Den``.
+    """
+    Z = dynamic_stiffness()
+    _, _, _, Bf = avc_matrices()
+    den = Z.det()
+    out = sp.zeros(2, 2)
+    for i in range(2):
+        for j in range(2):
+            Zi = Z.copy()
+            Zi[:, i] = Bf[:, j]
+            out[i, j] = sp.cancel(Zi.det() / den)
+    return out
+
+
+def transfer_numerators(den: sp.Symbol | None = None) -> sp.Matrix:
+    """Numerators of eq. 4.9 over the common denominator ``Den``.
+
+    Returns ``N_ij / den`` with ``N_ij`` the Cramer numerator (the
+    determinant of ``M s^2 + C s + K`` with column ``i`` replaced by the
+    force column of input ``j``), a polynomial in ``s``; ``den`` defaults to
+    the symbol ``Den``, which is how the thesis prints eq. 4.9.
+    """
+    den = sp.Symbol("Den") if den is None else den
+    Z = dynamic_stiffness()
+    _, _, _, Bf = avc_matrices()
+    out = sp.zeros(2, 2)
+    for i in range(2):
+        for j in range(2):
+            Zi = Z.copy()
+            Zi[:, i] = Bf[:, j]
+            out[i, j] = sp.expand(Zi.det()) / den
+    return out
+
+
+def first_order_form(M, C, K, Bf) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix, sp.Matrix]:
+    """State matrices of ``M q'' + C q' + K q = Bf u`` (eq. 4.10-4.17).
+
+    States interleaved ``(q1, q1', q2, q2', ...)`` (eq. 4.11); outputs the
+    displacements (eq. 4.14); ``D = 0`` with one column per input.
+
+    Returns
+    -------
+    A, B, C_out, D : sympy.Matrix
+    """
+    M, C, K, Bf = (sp.Matrix(x) for x in (M, C, K, Bf))
+    n, m = M.shape[0], Bf.shape[1]
+    Minv = M.inv()
+    acc_q, acc_v, acc_u = -Minv * K, -Minv * C, Minv * Bf
+    A = sp.zeros(2 * n, 2 * n)
+    B = sp.zeros(2 * n, m)
+    C_out = sp.zeros(n, 2 * n)
+    for i in range(n):
+        A[2 * i, 2 * i + 1] = 1
+        for j in range(n):
+            A[2 * i + 1, 2 * j] = acc_q[i, j]
+            A[2 * i + 1, 2 * j + 1] = acc_v[i, j]
+        B[2 * i + 1, :] = acc_u[i, :]
+        C_out[i, 2 * i] = 1
+    A = A.applyfunc(sp.cancel)
+    B = B.applyfunc(sp.cancel)
+    return A, B, C_out, sp.zeros(n, m)
+
+
+def avc_state_matrices(input_scaling: str = "thesis") -> tuple[sp.Matrix, ...]:
+    """``A, B, C, D`` of eq. 4.13-4.17 from eq. 4.1-4.2.
+
+    Parameters
+    ----------
+    input_scaling : {"thesis", "newton"}
+        ``"thesis"``: a unit input is the Table 4.1 force, so ``B`` holds
+        ``-F1/M1`` and ``F2/M2`` (eq. 4.13); ``"newton"``: inputs in N.
+
+    Raises
+    ------
+    ParameterError
+        For another ``input_scaling``.
+    """
+    if input_scaling not in ("thesis", "newton"):
+        raise ParameterError(f"input_scaling must be 'thesis' or 'newton'; got {input_scaling!r}")
+    S = avc_symbols()
+    M, C, K, Bf = avc_matrices()
+    if input_scaling == "thesis":
+        Bf = Bf * sp.diag(S["F1"], S["F2"])
+    return first_order_form(M, C, K, Bf)
+
+
+def modal_state_matrices() -> tuple[sp.Matrix, ...]:
+    """State matrices of the proportional-damped modal model (eq. 4.41-4.45).
+
+    Each mode of the mass-normalised undamped problem obeys
+    ``x_pi'' + 2 zeta_i omega_i x_pi' + omega_i^2 x_pi = F_pi`` with
+    ``F_p = Phi^T f`` (eq. 4.41); put in first-order form with
+    :func:`first_order_form` (one input column ``[F_p1, F_p2]``, as eq. 4.44).
+    The outputs are the principal displacements.
+
+    Returns
+    -------
+    A, B, C, D : sympy.Matrix
+        In the symbols ``omega1, omega2, zeta1, zeta2`` (positive) and
+        ``F_p1, F_p2`` (real).
+    """
+    w1, w2, z1, z2 = sp.symbols("omega1 omega2 zeta1 zeta2", positive=True)
+    f1, f2 = sp.symbols("F_p1 F_p2", real=True)
+    return first_order_form(sp.eye(2), sp.diag(2 * z1 * w1, 2 * z2 * w2),
+                            sp.diag(w1**2, w2**2), sp.Matrix([f1, f2]))
+
+
+def natural_frequency_invariants() -> tuple[sp.Expr, sp.Expr]:
+    """``omega1^2 + omega2^2`` and ``omega1^2 omega2^2`` of ``K phi = omega^2 M phi``.
+
+    The trace of ``M^-1 K`` and ``det K / det M``: a product that is
+    non-zero means there is no rigid-body (zero-frequency) mode.
+    """
+    M, _, K, _ = avc_matrices()
+    Minv_K = M.inv() * K
+    return sp.factor(Minv_K.trace()), sp.factor(K.det() / M.det())
+
+
+def before_avc_eom() -> list[sp.Eq]:
+    """Eq. A.1, the LG alone: ``F2 - k3 z2 = M2 z2''`` (in coordinate ``z1``).
+
+    The single coordinate is the first symbol of the coordinate list
+    (``z1`` here stands for the thesis's ``z2``).
+    """
+    S = avc_symbols()
+    (z,), _, (a,) = _coordinates(1)
+    return [sp.Eq(S["F2"] - S["k3"] * z, S["M2"] * a)]
+
+
+def before_avc_matrices() -> tuple[sp.Matrix, ...]:
+    """``M, C, K, Bf`` of eq. A.1 (1x1 each)."""
+    return matrices_from_eom(before_avc_eom(), 1, [avc_symbols()["F2"]])
+
+
+def before_avc_transfer_function() -> sp.Expr:
+    """``Z2/F2`` of eq. A.3 from eq. A.1."""
+    s = avc_symbols()["s"]
+    M, C, K, Bf = before_avc_matrices()
+    return sp.cancel(Bf[0, 0] / (M[0, 0] * s**2 + C[0, 0] * s + K[0, 0]))
+
+
+def before_avc_modal_state_matrices() -> tuple[sp.Matrix, ...]:
+    """The modal state space of eq. A.1, what eq. A.8-A.11 should read.
+
+    One mode: shape ``phi = 1/sqrt(M2)`` (``phi M2 phi = 1``), frequency
+    ``omega^2 = phi k3 phi = k3/M2``, modal force ``F_p = phi F2``
+    (thesis scaling: the input carries ``F2``). Modal damping is added as in
+    eq. 4.42b with the ratio ``zeta``.
+
+    Returns
+    -------
+    A, B, C, D : sympy.Matrix
+    """
+    S = avc_symbols()
+    zeta = sp.Symbol("zeta", positive=True)
+    M, C, K, Bf = before_avc_matrices()
+    phi = 1 / sp.sqrt(M[0, 0])
+    omega2 = sp.simplify(phi * K[0, 0] * phi)
+    force = phi * Bf[0, 0] * S["F2"]
+    return first_order_form(sp.eye(1), sp.Matrix([[2 * zeta * sp.sqrt(omega2)]]),
+                            sp.Matrix([[omega2]]), sp.Matrix([[force]]))
+
+
+def hurwitz_determinants(poly: sp.Expr, s: sp.Symbol | None = None) -> list[sp.Expr]:
+    """Leading principal minors of the Hurwitz matrix of ``poly`` (in ``s``).
+
+    For ``a_n s^n + ... + a_0`` with ``a_n > 0`` all roots are in the open
+    left half plane if and only if every determinant is positive. Each is
+    returned factorised.
+    """
+    s = avc_symbols()["s"] if s is None else s
+    a = sp.Poly(sp.expand(poly), s).all_coeffs()  # a[0] = a_n
+    n = len(a) - 1
+
+    def coeff(k):  # a_k with a_n = a[0]
+        return a[n - k] if 0 <= k <= n else 0
+
+    H = sp.Matrix(n, n, lambda i, j: coeff(n - 2 * (j + 1) + (i + 1)))
+    minors = [H[:k, :k].det() for k in range(1, n)]
+    minors.append(a[n] * minors[-1] if minors else a[n])  # last column of H is (0, ..., 0, a_0)
+    return [sp.factor(d) for d in minors]
+
+
+def routh_sign_changes(poly: sp.Expr, s: sp.Symbol | None = None) -> int:
+    """Number of right-half-plane roots of ``poly`` for all positive symbols.
+
+    Counts sign changes in the sequence ``a_n, D_1, D_2/D_1, ...,
+    D_n/D_{n-1}`` (the first column of the Routh array), using sympy's sign
+    assumptions on the symbols (all positive here).
+
+    Raises
+    ------
+    ValueError
+        If the sign of an entry cannot be decided for all parameter values,
+        or a Hurwitz determinant is identically zero (degenerate array).
+    """
+    s = avc_symbols()["s"] if s is None else s
+    lead = sp.Poly(sp.expand(poly), s).LC()
+    D = hurwitz_determinants(poly, s)
+    if any(d == 0 for d in D):
+        raise ValueError("a Hurwitz determinant is identically zero (a zero in the first column "
+                         "of the Routh array); this degenerate case is not handled")
+    column = [lead, D[0]] + [sp.factor(D[k] / D[k - 1]) for k in range(1, len(D))]
+    signs = []
+    for entry in column:
+        if entry.is_positive or entry.is_nonnegative:
+            signs.append(1)
+        elif entry.is_negative or entry.is_nonpositive:
+            signs.append(-1)
+        else:
+            raise ValueError(f"sign of the Routh entry {entry} is not decided")
+    return sum(1 for x, y in zip(signs, signs[1:]) if x != y)
+
+
+def conjugate_pair_motion() -> sp.Expr:
+    """The real motion of a conjugate eigen-pair (eq. 4.24), expanded.
+
+    ``e^{lambda t} x + e^{conj(lambda) t} conj(x)`` with
+    ``lambda = sigma + j omega`` and one (scalar) entry ``x = a + j b``.
+    """
+    sigma, omega, a, b, t = sp.symbols("sigma omega a b t", real=True)
+    x = a + sp.I * b
+    pair = (sp.exp((sigma + sp.I * omega) * t) * x
+            + sp.exp((sigma - sp.I * omega) * t) * sp.conjugate(x))
+    return sp.factor(sp.simplify(sp.expand_complex(pair)))
+
+
+def air_spring_symbols() -> dict[str, sp.Symbol]:
+    """Symbols of eq. 3.2: ``K1`` (N), ``K2`` (m), ``l`` (m), ``n`` (1), ``x`` (m)."""
+    names = ("K1", "K2", "l", "n", "x")
+    return dict(zip(names, sp.symbols(names, positive=True)))
+
+
+def air_spring_force() -> sp.Expr:
+    """Eq. 3.2, ``F(x) = K1 (K2/(x + l))^n``: compression force at ``x`` from TDC."""
+    S = air_spring_symbols()
+    return S["K1"] * (S["K2"] / (S["x"] + S["l"])) ** S["n"]
+
+
+def air_spring_slope() -> sp.Expr:
+    """``dF/dx`` of eq. 3.2 (negative: the force grows towards TDC)."""
+    return sp.diff(air_spring_force(), air_spring_symbols()["x"])
+

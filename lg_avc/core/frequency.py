@@ -1,0 +1,139 @@
+"""Frequency grids, frequency responses and dB helpers (section 4.2.5, Ch. VI).
+
+Frequencies are in rad/s throughout (the thesis's Bode plots and Tables 6.1,
+6.2 use rad/s). Responses are evaluated directly from the system at
+``s = j omega`` in one vectorised call.
+"""
+
+from __future__ import annotations
+
+import control as ct
+import numpy as np
+
+from lg_avc.core.validation import ParameterError
+
+__all__ = ["log_grid", "frequency_response", "magnitude_db", "phase_deg", "lag_phase_deg", "db_ratio",
+    "signal_index"]
+
+
+def log_grid(w_min: float, w_max: float, points_per_decade: int = 400) -> np.ndarray:
+    """Logarithmically spaced frequencies from ``w_min`` to ``w_max`` (rad/s).
+
+    Raises
+    ------
+    ParameterError
+        Unless ``0 < w_min < w_max`` are finite and ``points_per_decade >= 1``.
+    """
+    if not (np.isfinite(w_min) and np.isfinite(w_max) and 0 < w_min < w_max):
+        raise ParameterError(
+            f"log_grid needs finite 0 < w_min < w_max (rad/s); got {w_min!r}, {w_max!r}"
+        )
+    if int(points_per_decade) != points_per_decade or points_per_decade < 1:
+        raise ParameterError(f"points_per_decade must be an integer >= 1; got {points_per_decade!r}")
+    n = int(np.ceil(np.log10(w_max / w_min) * points_per_decade)) + 1
+    return np.logspace(np.log10(w_min), np.log10(w_max), n)
+
+
+def signal_index(labels_index: dict, key, kind: str, sys) -> int:
+    if key is None:
+        return 0
+    if isinstance(key, str):
+        if key not in labels_index:
+            raise ParameterError(f"system {sys.name!r} has no {kind} {key!r}; its {kind}s are "
+                                 f"{list(labels_index)}")
+        return labels_index[key]
+    if isinstance(key, (int, np.integer)) and 0 <= key < len(labels_index):
+        return int(key)
+    raise ParameterError(f"{kind} must be a signal name or an index 0..{len(labels_index) - 1}; "
+                         f"got {key!r}")
+
+
+def frequency_response(sys: ct.LTI, omega, output=None, input=None) -> np.ndarray:
+    """Complex frequency response ``G(j omega)``, vectorised over ``omega``.
+
+    A state space is evaluated as ``C (j omega I - A)^-1 B + D`` in one
+    batched linear solve, a transfer function by evaluating its numerator
+    and denominator polynomials on the whole grid (python-control's
+    ``sys(s)`` evaluates one frequency at a time, which is slow on fine
+    grids; the values agree to rounding).
+
+    Parameters
+    ----------
+    sys : control.StateSpace or control.TransferFunction
+    omega : array_like
+        Frequencies, rad/s.
+    output, input : str or int, optional
+        Select one channel (by signal name or index). If either is given the
+        result is the 1-D response of that channel (the other defaults to
+        index 0); otherwise it has shape ``(n_out, n_in, len(omega))``.
+
+    Raises
+    ------
+    ParameterError
+        For an unknown signal name or index.
+    """
+    omega = np.atleast_1d(np.asarray(omega, dtype=float))
+    channel = output is not None or input is not None
+    if channel:
+        i = signal_index(sys.output_index, output, "output", sys)
+        j = signal_index(sys.input_index, input, "input", sys)
+    if isinstance(sys, ct.StateSpace):
+        A, B, C, D = (np.asarray(m, dtype=float) for m in (sys.A, sys.B, sys.C, sys.D))
+        if channel:
+            B, C, D = B[:, [j]], C[[i]], D[[i]][:, [j]]
+        n = A.shape[0]
+        if n == 0:
+            H = np.broadcast_to(D[:, :, None], D.shape + omega.shape).astype(complex)
+        else:
+            X = np.linalg.solve(1j * omega[:, None, None] * np.eye(n) - A,
+                                np.broadcast_to(B, (omega.size,) + B.shape))
+            H = np.einsum("pn,knm->pmk", C, X) + D[:, :, None]
+    elif isinstance(sys, ct.TransferFunction):
+        s = 1j * omega
+        rows = [i] if channel else range(sys.noutputs)
+        cols = [j] if channel else range(sys.ninputs)
+        H = np.array([[np.polyval(sys.num[r][c], s) / np.polyval(sys.den[r][c], s)
+                       for c in cols] for r in rows])
+    else:
+        H = np.asarray(sys(1j * omega, squeeze=False))
+        if channel:
+            H = H[[i]][:, [j]]
+    return H[0, 0] if channel else H
+
+
+def magnitude_db(H: np.ndarray) -> np.ndarray:
+    """``20 log10 |H|`` in dB (``-inf`` where ``H == 0``)."""
+    with np.errstate(divide="ignore"):
+        return 20.0 * np.log10(np.abs(H))
+
+
+def phase_deg(H: np.ndarray, unwrap: bool = True) -> np.ndarray:
+    """Phase of ``H`` in degrees, unwrapped along the last axis by default."""
+    phase = np.angle(H)
+    if unwrap:
+        phase = np.unwrap(phase, axis=-1)
+    return np.degrees(phase)
+
+
+def lag_phase_deg(H: np.ndarray, upper: float = 90.0) -> np.ndarray:
+    """Unwrapped phase (deg) shifted by whole turns into ``(upper - 360, upper]``.
+
+    At an undamped resonance the response is real and changes sign, so its
+    angle jumps by exactly 180 deg and ``+180`` and ``-180`` are the same
+    angle; this picks the lag (``-180``) for every curve alike.
+    """
+    phase = phase_deg(H)
+    return phase - 360.0 * np.ceil((phase - upper) / 360.0)
+
+
+def db_ratio(reference, value, floor: float = 1e-12):
+    """Attenuation ``20 log10(|reference| / |value|)`` in dB (positive = reduction).
+
+    Returns ``inf`` where ``|value| <= floor * |reference|`` (cancellation exact
+    to rounding).
+    """
+    reference, value = np.abs(np.asarray(reference)), np.abs(np.asarray(value))
+    exact = value <= floor * reference
+    with np.errstate(divide="ignore"):
+        out = np.where(exact, np.inf, 20.0 * np.log10(reference / np.where(exact, 1.0, value)))
+    return float(out) if out.ndim == 0 else out

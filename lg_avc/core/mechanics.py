@@ -1,0 +1,53 @@
+"""The state space of a mechanical system ``M q'' + C q' + K q = Bf u``.
+"""
+
+from __future__ import annotations
+
+import control as ct
+import numpy as np
+
+__all__ = ["mechanical_state_space"]
+
+
+def mechanical_state_space(
+    M: np.ndarray,
+    C: np.ndarray,
+    K: np.ndarray,
+    Bf: np.ndarray,
+    *,
+    inputs: list[str],
+    outputs: list[str],
+    states: list[str],
+    name: str,
+) -> ct.StateSpace:
+    """State space of ``M q'' + C q' + K q = Bf u`` with displacement outputs.
+
+    States are interleaved ``(q1, q1', q2, q2', ...)`` as in eq. 4.11, the
+    outputs are the displacements ``q`` (eq. 4.14) and ``D = 0`` (eq. 4.17b).
+
+    Parameters
+    ----------
+    M, C, K : ndarray, shape (n, n)
+        Mass (kg), damping (N s/m) and stiffness (N/m) matrices.
+    Bf : ndarray, shape (n, m)
+        Generalised force per unit input.
+    inputs, outputs, states : list of str
+        Signal names (``m``, ``n`` and ``2 n`` of them).
+    name : str
+        System name (given explicitly so that printed systems are stable).
+    """
+    M, C, K, Bf = (np.atleast_2d(np.asarray(x, dtype=float)) for x in (M, C, K, Bf))
+    n = M.shape[0]
+    Minv = np.linalg.inv(M)
+    # First-order form in (q, q') ordering ...
+    A_qv = np.block([[np.zeros((n, n)), np.eye(n)], [-Minv @ K, -Minv @ C]])
+    B_qv = np.vstack([np.zeros_like(Bf), Minv @ Bf])
+    C_qv = np.hstack([np.eye(n), np.zeros((n, n))])
+    # ... permuted to the interleaved (q1, q1', q2, q2', ...) ordering.
+    order = np.ravel(np.column_stack([np.arange(n), n + np.arange(n)]))
+    P = np.eye(2 * n)[order]
+    return ct.ss(
+        P @ A_qv @ P.T, P @ B_qv, C_qv @ P.T, np.zeros((n, Bf.shape[1])),
+        inputs=inputs, outputs=outputs, states=states, name=name,
+    )
+

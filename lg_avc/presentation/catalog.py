@@ -1,0 +1,306 @@
+"""The list: thesis figure or table -> our file -> the notebook that makes it.
+
+The README's results section and ``notebooks/00_index.ipynb`` are generated
+from :data:`CATALOG`, and a test checks it against ``figures/`` both ways
+(every named file exists; every file in ``figures/`` is named here).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+from lg_avc.audit.ledger import ledger
+from lg_avc.audit.reproduction import STATUSES
+
+__all__ = ["CatalogEntry", "NOTEBOOKS", "CATALOG", "entries_for_notebook",
+    "notebooks_markdown", "ledger_status", "results_markdown", "README_START", "README_END",
+    "readme_with_results"]
+
+
+@dataclasses.dataclass(frozen=True)
+class CatalogEntry:
+    """One thesis figure or table, or one workbook figure beyond the thesis.
+
+    Attributes
+    ----------
+    item : str
+        "Figure 4.5", "Table 6.2", or "Workbook" for figures with no thesis
+        counterpart.
+    caption : str
+        Short caption.
+    notebook : str
+        File name under ``notebooks/``.
+    files : tuple of str
+        Files under ``figures/`` (PNG figures, or the ledger CSV for tables).
+    ledger_prefix : str
+        Key prefix of the ledger rows that check this item ("" if none).
+    """
+
+    item: str
+    caption: str
+    notebook: str
+    files: tuple[str, ...]
+    ledger_prefix: str = ""
+
+
+_NB4 = "04_modeling_and_simulation.ipynb"
+
+
+#: Every notebook of the workbook, in reading order: (file, title, what it holds).
+NOTEBOOKS: tuple[tuple[str, str, str], ...] = (
+    ("00_index.ipynb", "Index", "this list and the results table"),
+    ("03_methodology.ipynb", "Chapter III: methodology",
+     "where Table 4.1 comes from; natural against operating frequencies; the air spring"),
+    (_NB4, "Chapter IV: modeling and simulation",
+     "the 2-DOF AVC model, pole-zero maps, root locus, Bode plots of three approaches, time responses"),
+    ("05_quarter_car_validation.ipynb", "Chapter V: quarter-car validation",
+     "the three published quarter-car models rebuilt and the chapter's claims tested"),
+    ("06_case_study.ipynb", "Chapter VI: case study",
+     "Tables 6.1 and 6.2 recomputed, the MATLAB-grid hypothesis, the driven-force ranking, Appendix A"),
+    ("07_conclusion_and_future_work.ipynb", "Chapter VII and beyond",
+     "cancellation at the operating frequency, FXLMS, LQR and H-infinity"),
+    ("08_reproduction_audit.ipynb", "Reproduction audit",
+     "every printed equation checked symbolically; the ledger summarised"),
+    ("09_explore.ipynb", "Explorer", "sliders for every model parameter"),
+)
+
+
+_NB3 = "03_methodology.ipynb"
+
+
+_CHAPTER_3: tuple[CatalogEntry, ...] = (
+    CatalogEntry("Figure 3.3", "Force profile of 3BM (measured, from [3, 13]): not recomputable; "
+                 "its impact force against eq. 3.6", _NB3, ("reproduction_ledger.csv",),
+                 "section_3_3.3bm."),
+    CatalogEntry("Figure 3.4", "Force profile of 5BM (measured, from [3, 13]): not recomputable; "
+                 "its impact force against eq. 3.6", _NB3, ("reproduction_ledger.csv",),
+                 "section_3_3.5bm."),
+    CatalogEntry("Figure 3.5", "Force profile of 3BC (measured, from [3, 13]): not recomputable; "
+                 "its impact force against eq. 3.6", _NB3, ("reproduction_ledger.csv",),
+                 "section_3_3.3bc."),
+    CatalogEntry("Table 4.1", "Stiffnesses and damping rate from the cycle-time rule "
+                 "k = 2r/T^2, k2 = k1 + k3, c = 2 zeta sqrt(k2 M2)", _NB3,
+                 ("ext3_01_table_4_1_rule.png", "reproduction_ledger.csv"), "table_4_1."),
+    CatalogEntry("Workbook", "LG response on a frequency axis scaled by the engine cycle rate: "
+                 "the three cases are one model, resonances far below 2 pi/T", _NB3,
+                 ("ext3_02_lg_response_vs_cycle_rate.png",)),
+    CatalogEntry("Workbook", "Air spring of eq. 3.1-3.4 with the Table A.1 geometry: force and "
+                 "linearised stiffness against k3", _NB3, ("ext3_03_air_spring.png",)),
+)
+
+
+_CHAPTER_4: tuple[CatalogEntry, ...] = (
+    CatalogEntry("Figure 4.3", "Pole-zero maps of 3BM and 3BC, before and after AVC",
+                 _NB4, ("fig4_03_pole_zero_3bm_3bc.png",)),
+    CatalogEntry("Figure 4.4", "Pole-zero maps of 5BM, before and after AVC",
+                 _NB4, ("fig4_04_pole_zero_5bm.png",)),
+    CatalogEntry("Figure 4.5", "Root locus of the LG over the damping rate c",
+                 _NB4, ("fig4_05_root_locus.png",)),
+    CatalogEntry("Figure 4.6", "Bode plot before AVC (transfer-function approach)",
+                 _NB4, ("fig4_06_bode_before_avc.png",)),
+    CatalogEntry("Figure 4.7", "Magnitude after AVC, transfer-function approach",
+                 _NB4, ("fig4_07_magnitude_tf.png",)),
+    CatalogEntry("Figure 4.8", "Phase after AVC, transfer-function approach",
+                 _NB4, ("fig4_08_phase_tf.png",)),
+    CatalogEntry("Figure 4.9", "Complex-mode (non-proportional) time response, 3BM and 3BC",
+                 _NB4, ("fig4_09_complex_modes_3bm_3bc.png",)),
+    CatalogEntry("Figure 4.10", "Complex-mode (non-proportional) time response, 5BM",
+                 _NB4, ("fig4_10_complex_modes_5bm.png",)),
+    CatalogEntry("Figure 4.11", "Magnitude after AVC, state-space approach",
+                 _NB4, ("fig4_11_magnitude_ss.png",)),
+    CatalogEntry("Figure 4.12", "Phase after AVC, state-space approach",
+                 _NB4, ("fig4_12_phase_ss.png",)),
+    CatalogEntry("Figure 4.13", "Proportional-damped time response, 3BM and 3BC",
+                 _NB4, ("fig4_13_proportional_3bm_3bc.png",)),
+    CatalogEntry("Figure 4.14", "Proportional-damped time response, 5BM",
+                 _NB4, ("fig4_14_proportional_5bm.png",)),
+    CatalogEntry("Figure 4.15", "Magnitude after AVC, modal state-space approach",
+                 _NB4, ("fig4_15_magnitude_modal.png",)),
+    CatalogEntry("Figure 4.16", "Phase after AVC, modal state-space approach",
+                 _NB4, ("fig4_16_phase_modal.png",)),
+    CatalogEntry("Workbook", "Free response from the static deflection: exact "
+                 "(non-proportional) against proportional damping",
+                 _NB4, ("ext4_01_free_response_exact_vs_proportional.png",)),
+)
+
+
+_NB5 = "05_quarter_car_validation.ipynb"
+
+
+_CHAPTER_5: tuple[CatalogEntry, ...] = (
+    CatalogEntry("Figure 5.5", "[44] suspension deflection for a road-velocity and a "
+                 "road-displacement step: passive, semi-active, smart",
+                 _NB5, ("fig5_05_time_response_44.png",)),
+    CatalogEntry("Figure 5.7", "[44] suspension-deflection frequency response on Hz and rad/s "
+                 "axes, with the printed resonance bands", _NB5,
+                 ("fig5_07_frequency_response_44.png",)),
+    CatalogEntry("Figure 5.11", "[45] suspension travel for a unit road step: plant alone "
+                 "and LQR A-E, with the printed range", _NB5,
+                 ("fig5_11_time_response_45.png",)),
+    CatalogEntry("Figure 5.12", "[45] suspension travel per road displacement, LQR A-E",
+                 _NB5, ("fig5_12_lqr_frequency_response_45.png",)),
+    CatalogEntry("Figure 5.13", "[45] eq. 5.17 without controller, per road displacement and "
+                 "per actuator force; derived and printed A", _NB5,
+                 ("fig5_13_frequency_response_45.png",)),
+    CatalogEntry("Figure 5.16", "[46] suspension travel, passive against active (H2 stand-in), "
+                 "with and without tyre damping; the invariant point", _NB5,
+                 ("fig5_16_suspension_travel_46.png",)),
+    CatalogEntry("Figure 5.17", "[46] eq. 5.20-5.23 without controller: acceleration and "
+                 "travel per road velocity, with the printed bands", _NB5,
+                 ("fig5_17_frequency_response_46.png",)),
+    CatalogEntry("Workbook", "[44] sweep over the constant semi-active and smart elements "
+                 "v, v1, v2: peak, its frequency, settling time", _NB5,
+                 ("ext5_01_semi_active_smart_sweep_44.png",)),
+    CatalogEntry("Section 5.1.5", "[44] resonance bands and settling-time ratio, recomputed",
+                 _NB5, ("reproduction_ledger.csv",), "section_5_1_5."),
+    CatalogEntry("Section 5.2.2", "[45] resonance frequency and displacement range, recomputed",
+                 _NB5, ("reproduction_ledger.csv",), "section_5_2_2."),
+    CatalogEntry("Section 5.3.1", "[46] resonance bands, recomputed",
+                 _NB5, ("reproduction_ledger.csv",), "section_5_3_1."),
+)
+
+
+_NB6 = "06_case_study.ipynb"
+
+
+_CHAPTER_6: tuple[CatalogEntry, ...] = (
+    CatalogEntry("Figure 6.1", "Bode plot of the LG before AVC, three driven forces",
+                 _NB6, ("fig6_01_bode_lg_before_avc.png",)),
+    CatalogEntry("Figure 6.2", "Bode plot of the LG (z22) after AVC, state-space approach",
+                 _NB6, ("fig6_02_bode_lg_after_avc.png",)),
+    CatalogEntry("Table 6.1", "Magnitudes of the poles before AVC, recomputed",
+                 _NB6, ("reproduction_ledger.csv",), "table_6_1."),
+    CatalogEntry("Table 6.2", "Magnitudes of the poles and zeros after AVC, recomputed",
+                 _NB6, ("reproduction_ledger.csv",), "table_6_2."),
+    CatalogEntry("Workbook", "Every printed frequency of Tables 6.1 and 6.2 lies on "
+                 "logspace(0, 2, 200)", _NB6, ("ext6_01_grid_hypothesis.png",)),
+    CatalogEntry("Workbook", "Table 6.2 magnitudes: the model as printed and under the stated "
+                 "hypotheses, on a fine grid and on the MATLAB grid",
+                 _NB6, ("ext6_02_table_6_2_hypotheses.png",)),
+    CatalogEntry("Workbook", "LG response after AVC normalised by cycle time and force: the "
+                 "three driven forces on one curve", _NB6, ("ext6_03_normalised_lg_response.png",)),
+    CatalogEntry("Workbook", "Appendix A: the LG before AVC as transfer function, state space, "
+                 "proper modal form and the printed eq. A.11", _NB6,
+                 ("ext6_04_appendix_a_modal.png",)),
+)
+
+
+_NB7 = "07_conclusion_and_future_work.ipynb"
+
+
+_CHAPTER_7: tuple[CatalogEntry, ...] = (
+    CatalogEntry("Workbook", "Idealised impact force: half-sine impacts at the stroke ends, "
+                 "alternating in sign, and its Fourier amplitudes", _NB7,
+                 ("ext7_01_impact_force_profile.png",)),
+    CatalogEntry("Workbook", "LG response beyond the thesis's frequency axis and the "
+                 "counter-force needed to cancel z2 through the LM spring", _NB7,
+                 ("ext7_02_response_beyond_cycle_rate.png",)),
+    CatalogEntry("Workbook", "Simulated periodic steady state of z2 and of the force on the "
+                 "base: none, F1 = F2, ideal LM counter-force, collocated", _NB7,
+                 ("ext7_03_steady_state_waveforms.png",)),
+    CatalogEntry("Workbook", "Residual against the counter-force's amplitude and phase error, "
+                 "and against +/-20 % errors in k1, k2, k3, c", _NB7,
+                 ("ext7_04_sensitivity.png",)),
+    CatalogEntry("Workbook", "Filtered-x LMS canceller: convergence over cycles and the "
+                 "90-degree phase limit of its equivalent loop", _NB7,
+                 ("ext7_05_fxlms_convergence.png",)),
+    CatalogEntry("Workbook", "LQR, LQR with an internal model and H-infinity: closed-loop "
+                 "z2/F2 and control effort", _NB7,
+                 ("ext7_06_feedback_closed_loop.png",)),
+)
+
+
+_NB8 = "08_reproduction_audit.ipynb"
+
+
+_AUDIT: tuple[CatalogEntry, ...] = (
+    CatalogEntry("Workbook", "Roots of the derived and the printed eq. 4.8: the abstract's real "
+                 "RHP pole comes from the misprinted constant term", _NB8,
+                 ("ext8_01_characteristic_roots.png",), "abstract."),
+    CatalogEntry("Workbook", "z22 with the derived and the printed eq. 4.9d numerator, against "
+                 "Table 6.2's LG zeros", _NB8, ("ext8_02_z22_numerator.png",)),
+    CatalogEntry("Workbook", "z22 of the exact, the derived modal and the printed modal "
+                 "(eq. 4.44, rigid-body mode) models", _NB8, ("ext8_03_modal_models.png",)),
+    CatalogEntry("Workbook", "Reproduction ledger: statuses by chapter", _NB8,
+                 ("ext8_04_ledger_status.png",)),
+)
+
+
+CATALOG: tuple[CatalogEntry, ...] = (
+    _CHAPTER_3 + _CHAPTER_4 + _CHAPTER_5 + _CHAPTER_6 + _CHAPTER_7 + _AUDIT
+)
+
+
+def entries_for_notebook(notebook: str) -> tuple[CatalogEntry, ...]:
+    """The catalog entries made by one notebook."""
+    return tuple(e for e in CATALOG if e.notebook == notebook)
+
+
+def notebooks_markdown(notebooks_prefix: str = "notebooks/") -> str:
+    """A Markdown list of :data:`NOTEBOOKS` with links."""
+    return "".join(f"- [{title}]({notebooks_prefix}{name}): {what}\n"
+                   for name, title, what in NOTEBOOKS)
+
+
+def ledger_status(entry: CatalogEntry, rows) -> str:
+    """"3 reproduced, 1 explained" for the ledger rows of ``entry`` ("—" if none)."""
+    if not entry.ledger_prefix:
+        return "—"
+    mine = [r for r in rows if r.key.startswith(entry.ledger_prefix)]
+    if not mine:
+        return "no ledger rows"
+    counts = {s: sum(r.status == s for r in mine) for s in STATUSES}
+    return ", ".join(f"{n} {s}" for s, n in counts.items() if n)
+
+
+def results_markdown(rows=None, *, figures_prefix: str = "figures/",
+                     notebooks_prefix: str = "notebooks/", thumbnail_width: int = 220) -> str:
+    """The results table of the README and ``00_index.ipynb``, from :data:`CATALOG`.
+
+    Parameters
+    ----------
+    rows : list of LedgerRow, optional
+        Default: :func:`lg_avc.audit.ledger.ledger`.
+    figures_prefix, notebooks_prefix : str
+        Relative paths from the document to ``figures/`` and ``notebooks/``.
+    thumbnail_width : int
+        Width in pixels of the figure thumbnails.
+    """
+    if rows is None:
+        rows = ledger()
+    lines = ["| thesis | our result | notebook | ledger |", "|---|---|---|---|"]
+    for e in CATALOG:
+        shown = []
+        for name in e.files:
+            if name.endswith(".png"):
+                shown.append(f'<a href="{figures_prefix}{name}"><img src="{figures_prefix}{name}" '
+                             f'width="{thumbnail_width}" alt="{e.item}"></a>')
+            else:
+                shown.append(f"[`{name}`]({figures_prefix}{name})")
+        nb = f"[`{e.notebook}`]({notebooks_prefix}{e.notebook})"
+        lines.append(f"| **{e.item}**<br>{e.caption} | {'<br>'.join(shown)} | {nb} | "
+                     f"{ledger_status(e, rows)} |")
+    return "\n".join(lines) + "\n"
+
+
+#: Markers around the generated results section of README.md.
+README_START = "<!-- results:start (generated by tools/build_reports.py from lg_avc.presentation.catalog) -->"
+
+
+README_END = "<!-- results:end -->"
+
+
+def readme_with_results(text: str, rows=None) -> str:
+    """``text`` (the README) with its results section regenerated.
+
+    Raises
+    ------
+    ValueError
+        If the markers :data:`README_START` and :data:`README_END` are missing.
+    """
+    head, sep, rest = text.partition(README_START)
+    _, sep2, tail = rest.partition(README_END)
+    if not (sep and sep2):
+        raise ValueError(f"the README lacks the markers {README_START!r} ... {README_END!r}")
+    return f"{head}{README_START}\n{results_markdown(rows)}{README_END}{tail}"
+

@@ -1,0 +1,97 @@
+"""Small, deterministic tables for the notebooks (Markdown and plain text).
+
+A :class:`Table` renders as Markdown in JupyterLab and as aligned plain text
+elsewhere (and in nbval's comparison), with every number formatted by an
+explicit format specification so that outputs are stable.
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+from collections.abc import Sequence
+
+__all__ = ["format_value", "Table"]
+
+
+def _is_zero(text: str) -> bool:
+    try:
+        return float(text.rstrip("%")) == 0.0
+    except ValueError:
+        return False
+
+
+def format_value(value, spec: str = ".4g") -> str:
+    """Format one cell: numbers with ``spec``, ``None`` as an em dash, the rest as ``str``.
+
+    A spec ``"<FLOOR:SPEC"`` (for example ``"<1e-10:.1e"``) prints numbers whose
+    magnitude is below ``FLOOR`` as ``"< FLOOR"``: for residuals and cancelled
+    amplitudes that are zero up to rounding, whose digits would change from
+    one machine to another.
+    """
+    if spec.startswith("<"):
+        floor_text, _, spec = spec[1:].partition(":")
+        spec = spec or ".4g"
+        if isinstance(value, (int, float, complex)) or hasattr(value, "__float__"):
+            if not isinstance(value, bool) and abs(value) < float(floor_text):
+                return f"< {floor_text}"
+    if value is None:
+        return "—"
+    if isinstance(value, bool):
+        return "yes" if value else "no"
+    if isinstance(value, complex):
+        real, imag = format_value(value.real, spec), format_value(abs(value.imag), spec)
+        sign = "-" if value.imag < 0 and format_value(value.imag, spec) != imag else "+"
+        return f"{real} {sign} {imag}j"
+    if isinstance(value, numbers.Integral) and spec.endswith("d"):
+        return f"{int(value):{spec}}"
+    if isinstance(value, (int, float)) or hasattr(value, "__float__"):
+        x = float(value)
+        if math.isinf(x):
+            return "∞" if x > 0 else "-∞"
+        if math.isnan(x):
+            return "n/a"
+        text = f"{x:{spec}}"
+        return text[1:] if text.startswith("-") and _is_zero(text) else text  # no "-0.000"
+    return str(value)
+
+
+class Table:
+    """A titled table of rows.
+
+    Parameters
+    ----------
+    header : sequence of str
+    rows : sequence of sequences
+    formats : sequence of str, optional
+        One format spec per column for numeric cells (default ``".4g"``).
+    title : str, optional
+    """
+
+    def __init__(self, header: Sequence[str], rows: Sequence[Sequence], formats=None,
+                 title: str | None = None):
+        self.header = list(header)
+        self.formats = list(formats) if formats is not None else [".4g"] * len(self.header)
+        if len(self.formats) != len(self.header):
+            raise ValueError("formats must have one entry per column")
+        self.cells = [[format_value(v, f) for v, f in zip(row, self.formats)] for row in rows]
+        for row in self.cells:
+            if len(row) != len(self.header):
+                raise ValueError(f"row {row!r} does not have {len(self.header)} columns")
+        self.title = title
+
+    def _repr_markdown_(self) -> str:
+        esc = [[c.replace("|", "\\|") for c in row] for row in [self.header] + self.cells]
+        lines = [f"**{self.title}**", ""] if self.title else []
+        lines.append("| " + " | ".join(esc[0]) + " |")
+        lines.append("|" + "|".join("---" for _ in self.header) + "|")
+        lines += ["| " + " | ".join(row) + " |" for row in esc[1:]]
+        return "\n".join(lines)
+
+    def __repr__(self) -> str:
+        widths = [max(len(r[i]) for r in [self.header] + self.cells) for i in range(len(self.header))]
+        fmt = lambda row: "  ".join(c.ljust(w) for c, w in zip(row, widths)).rstrip()
+        lines = [self.title] if self.title else []
+        lines += [fmt(self.header), fmt(["-" * w for w in widths])] + [fmt(r) for r in self.cells]
+        return "\n".join(lines)
+

@@ -1,0 +1,406 @@
+"""Filtered-x LMS cancellation of the impact force (section 2.3, active engine mounts).
+
+The canceller of Hillis et al. (thesis reference [22]) adapts the amplitude and
+phase of a counter-force synchronised with the engine cycle. Here:
+
+* **Reference**: one complex weight ``W_h`` per harmonic order ``h`` of the PRA
+  cycle; the LM command is ``u[k] = Re(sum_h W_h e^{j h theta_k})`` with
+  ``theta_k = omega_0 k dt`` and ``dt = T / N`` (sampling synchronised with the
+  cycle, ``N`` samples per cycle).
+* **Plant**: the AVC model (:func:`lg_avc.studies.cancellation.avc_plant`) with the LM's
+  velocity loop (:func:`damped_plant`), discretised with a zero-order hold
+  (``control.c2d``) for the LM command. The PRA force acts
+  in continuous time: its contribution is the exact periodic steady state (the
+  engine runs before the canceller is switched on at ``k = 0``).
+* **Error**: ``z2`` (or the transmitted force ``FT``), passed through a
+  Butterworth high-pass filter ``F_e(z)`` (the band-limited error sensor).
+* **Update** (filtered-x LMS with a harmonic reference):
+  ``W_h <- W_h - mu_h e_f[k] conj(S^_h e^{j h theta_k})``, where
+  ``S^_h = F_e S_d`` at ``e^{j h omega_0 dt}`` is the canceller's model of the
+  secondary path, which may be wrong by a stated gain and phase. The step is
+  normalised, ``mu_h = 2 alpha / (N |S^_h|^2)``, so that on average a fraction
+  ``alpha`` of the remaining error is removed per cycle.
+
+Two findings shape the defaults (see :func:`equivalent_loop`, the LTI
+controller equivalent to the LMS recursion):
+
+1. On the bare model the canceller diverges unless its step is so small that
+   it needs thousands of cycles to converge: its equivalent controller has a
+   low-frequency gain of order ``mu |S^| / (omega_0 dt)``, the plant's
+   quasi-static compliance ``z2/F1`` is about 64 dB above its compliance at the
+   cycle rate, and one suspension mode has a damping ratio of 1.4e-4, so the
+   adaptation closes a strong loop around the suspension.
+2. With the LM's own velocity loop (``F1 = u + g z1'``, a collocated, passive
+   damper) and the error high-pass, the loop is stable and the classical limit
+   holds: the canceller converges for model phase errors up to within a few
+   degrees of 90 and diverges beyond 90.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import numbers
+
+import control as ct
+import numpy as np
+import scipy.linalg
+import scipy.signal
+
+from lg_avc.core.frequency import db_ratio, frequency_response
+from lg_avc.core.parameters import AVCParameters, get_case
+from lg_avc.core.validation import (
+    FINITE,
+    NONNEGATIVE,
+    POSITIVE,
+    ParameterError,
+    ParameterSet,
+    choice,
+    integer,
+    integers,
+    param,
+    real,
+)
+from lg_avc.studies.cancellation.harmonic import HarmonicResponse, harmonic_response
+from lg_avc.studies.cancellation.impact import ImpactProfile, harmonic_content
+from lg_avc.studies.cancellation.plants import avc_plant
+
+__all__ = ["ERROR_SIGNALS", "FXLMSSettings", "damped_plant", "error_filter", "secondary_path",
+    "model_secondary_path", "FXLMSResult", "simulate_fxlms_batch", "simulate_fxlms",
+    "discrete_paths", "model_response"]
+
+
+#: Error signals the canceller can minimise.
+ERROR_SIGNALS = ("z2", "FT")
+
+
+@dataclasses.dataclass(frozen=True)
+class FXLMSSettings(ParameterSet):
+    """Settings of the filtered-x LMS canceller.
+
+    Parameters
+    ----------
+    orders : tuple of int
+        Harmonic orders in the reference (default the fundamental).
+    samples_per_cycle : int
+        Samples per PRA cycle ``N`` (>= 8).
+    cycles : int
+        Simulated cycles (>= 1).
+    step : float
+        Normalised step ``alpha`` (> 0): average fraction of the error removed per cycle.
+    model_gain : float
+        ``|S^| / |S|`` of the canceller's secondary-path model (> 0).
+    model_phase_deg : float
+        Phase error of the model, degrees (finite).
+    error : {"z2", "FT"}
+        Signal minimised.
+    damping_gain : float
+        LM velocity-loop gain ``g`` (N s/m, >= 0): ``F1 = u + g z1'``.
+    highpass_order : int
+        Order of the Butterworth high-pass on the error (0: none).
+    highpass_fraction : float
+        Its cut-off as a fraction of ``omega_0`` (0 < fraction < 1).
+    """
+
+    orders: tuple[int, ...] = param(integers(ge=1), (1,))
+    samples_per_cycle: int = param(integer(ge=8), 64)
+    cycles: int = param(integer(ge=1), 60)
+    step: float = param(POSITIVE, 0.2)
+    model_gain: float = param(POSITIVE, 1.0)
+    model_phase_deg: float = param(FINITE, 0.0)
+    error: str = param(choice(ERROR_SIGNALS), "z2")
+    damping_gain: float = param(NONNEGATIVE, 80.0)
+    highpass_order: int = param(integer(ge=0), 4)
+    highpass_fraction: float = param(real(gt=0, lt=1), 0.7)
+
+    def _check(self) -> None:
+        if 2 * max(self.orders) >= self.samples_per_cycle:
+            raise ParameterError("FXLMSSettings.samples_per_cycle must exceed twice the highest "
+                                 f"reference order {max(self.orders)} (Nyquist)")
+
+
+def damped_plant(p: AVCParameters | str, damping_gain: float) -> ct.StateSpace:
+    """The AVC plant with the LM velocity loop ``F1 = u + g z1'`` closed.
+
+    The loop pushes the LM with ``-F1 = -u - g z1'`` (eq. 4.1), a viscous damper
+    on the LM alone (collocated: stable for every ``g >= 0`` and every
+    stiffness). Built with ``control.interconnect``.
+
+    Returns
+    -------
+    control.StateSpace
+        Inputs ``u`` (LM command, N), ``F2`` (N); outputs ``z1``, ``z2`` (m),
+        ``FT`` and ``F1`` (total LM force, N).
+    """
+    p = get_case(p)
+    if not (isinstance(damping_gain, numbers.Real) and math.isfinite(damping_gain)
+            and damping_gain >= 0):
+        raise ParameterError(f"damping_gain must be a finite number >= 0 (N s/m); got {damping_gain!r}")
+    velocity = ct.ss([], [], [], [[float(damping_gain)]], inputs=["z1_dot"], outputs=["Fv"],
+                     name="velocity_loop")
+    junction = ct.summing_junction(inputs=["u", "Fv"], output="F1", name="lm_force")
+    return ct.interconnect([avc_plant(p), velocity, junction], inplist=["u", "F2"],
+                           outlist=["z1", "z2", "FT", "F1"], inputs=["u", "F2"],
+                           outputs=["z1", "z2", "FT", "F1"], name="damped_plant",
+                           check_unused=False)
+
+
+def _dt(p: AVCParameters, settings: FXLMSSettings) -> float:
+    return p.cycle_time / settings.samples_per_cycle if p.cycle_time else \
+        2 * math.pi / p.operating_frequency / settings.samples_per_cycle
+
+
+def error_filter(settings: FXLMSSettings, omega: float, dt: float) -> ct.StateSpace:
+    """Discrete Butterworth high-pass on the error (``scipy.signal.butter``), unity if order 0."""
+    if settings.highpass_order == 0:
+        return ct.ss([], [], [], [[1.0]], dt, inputs=["e"], outputs=["ef"], name="error_filter")
+    z, p, k = scipy.signal.butter(settings.highpass_order,
+                                  settings.highpass_fraction * omega / (2 * math.pi),
+                                  btype="highpass", output="zpk", fs=1.0 / dt)
+    A, B, C, D = scipy.signal.zpk2ss(z, p, k)
+    return ct.ss(A, B, C, D, dt, inputs=["e"], outputs=["ef"], name="error_filter")
+
+
+def discrete_paths(p: AVCParameters, settings: FXLMSSettings):
+    """(damped plant, its discretised LM-command path, error filter) for one plant."""
+    plant = damped_plant(p, settings.damping_gain)
+    j = plant.input_index["u"]
+    path = ct.ss(plant.A, plant.B[:, [j]], plant.C, plant.D[:, [j]], inputs=["u"],
+                 outputs=list(plant.output_labels), name="secondary_path")
+    S = ct.c2d(path, _dt(p, settings), "zoh")
+    return plant, S, error_filter(settings, p.operating_frequency, S.dt)
+
+
+def model_response(S: ct.StateSpace, Fe: ct.StateSpace, settings: FXLMSSettings,
+                    omega: float) -> np.ndarray:
+    z = np.exp(1j * omega * S.dt * np.asarray(settings.orders, dtype=float))
+    Sz = np.asarray(S(z, squeeze=False))[S.output_index[settings.error], 0]
+    Fz = np.asarray(Fe(z, squeeze=False))[0, 0]
+    return Sz * Fz * settings.model_gain * np.exp(1j * math.radians(settings.model_phase_deg))
+
+
+def secondary_path(p: AVCParameters | str, settings: FXLMSSettings) -> ct.StateSpace:
+    """ZOH discretisation (``control.c2d``) of the damped plant's LM-command path.
+
+    Returns
+    -------
+    control.StateSpace (discrete, ``dt = T/N``)
+        Input ``u``; outputs ``z1``, ``z2``, ``FT``, ``F1``.
+    """
+    return discrete_paths(get_case(p), settings)[1]
+
+
+def model_secondary_path(p: AVCParameters | str, settings: FXLMSSettings) -> np.ndarray:
+    """The canceller's model ``S^_h``: error filter times secondary path (plant ``p``)
+    at each reference order, times ``model_gain * exp(j model_phase)``.
+
+    Returns
+    -------
+    ndarray, shape (len(orders),), complex
+    """
+    p = get_case(p)
+    _, S, Fe = discrete_paths(p, settings)
+    return model_response(S, Fe, settings, p.operating_frequency)
+
+
+@dataclasses.dataclass(frozen=True)
+class FXLMSResult:
+    """A simulated run of the canceller.
+
+    Attributes
+    ----------
+    settings : FXLMSSettings
+    omega : float
+        Cycle rate, rad/s.
+    t : ndarray
+        Sample times, s.
+    signals : dict of str to ndarray
+        ``z1``, ``z2`` (m), ``FT``, ``F1`` (total LM force, N), ``u`` (LM command,
+        N), ``error_filtered`` (filtered error, m or N), sampled at ``t``.
+    weights : ndarray, shape (cycles + 1, len(orders)), complex
+        Weights at the start of each cycle and at the end, N.
+    cycle_phasors : dict of str to ndarray, shape (cycles, max_order), complex
+        Per-cycle DFT of ``z1``, ``z2``, ``FT``, ``F1`` at every harmonic of the profile.
+    baseline : HarmonicResponse
+        The plant without any control (no velocity loop): the reference for dB.
+    steady_state : HarmonicResponse
+        Harmonic content of the last simulated cycle.
+    true_path, model_path : ndarray, shape (len(orders),), complex
+        Filtered secondary path ``F_e S_d`` of the true plant at the reference
+        orders, and the canceller's model of it ``S^_h``.
+    """
+
+    settings: FXLMSSettings
+    omega: float
+    t: np.ndarray
+    signals: dict
+    weights: np.ndarray
+    cycle_phasors: dict
+    baseline: HarmonicResponse
+    steady_state: HarmonicResponse
+    true_path: np.ndarray
+    model_path: np.ndarray
+
+    @property
+    def model_phase_error_deg(self) -> np.ndarray:
+        """``angle(S^_h / (F_e S_d)_h)`` per reference order, degrees."""
+        return np.degrees(np.angle(self.model_path / self.true_path))
+
+    def attenuation_db(self, name: str = "z2", order: int = 1) -> np.ndarray:
+        """Per-cycle attenuation of ``name`` at ``order`` against the uncontrolled plant, dB."""
+        i = order - 1
+        return db_ratio(self.baseline.signals[name][i], self.cycle_phasors[name][:, i])
+
+
+def _error_path(S: ct.StateSpace, Fe: ct.StateSpace, error: str) -> ct.StateSpace:
+    """Secondary path plus error filter: inputs ``u``, ``pe`` (primary error);
+    outputs ``ef`` and the plant outputs (``control.interconnect``)."""
+    plant = ct.ss(S.A, S.B, S.C, S.D, S.dt, inputs=["u"],
+                  outputs=[f"{n}_s" for n in S.output_labels], name="secondary")
+    junction = ct.summing_junction(inputs=[f"{error}_s", "pe"], output="e", dt=S.dt,
+                                   name="error_sum")
+    outputs = ["ef"] + [f"{n}_s" for n in S.output_labels]
+    return ct.interconnect([plant, junction, Fe], inplist=["u", "pe"], outlist=outputs,
+                           inputs=["u", "pe"], outputs=outputs, dt=S.dt, name="error_path",
+                           check_unused=False)
+
+
+def simulate_fxlms_batch(runs, profile: ImpactProfile,
+                         settings: FXLMSSettings = FXLMSSettings()) -> list[FXLMSResult]:
+    """Simulate several cancellers side by side, sample by sample.
+
+    The LMS recursion of the module docstring is run for every entry of
+    ``runs`` at once (numpy arrays over the runs, one Python loop over the
+    samples), which is what keeps a study of model errors cheap.
+
+    Parameters
+    ----------
+    runs : sequence of (plant, model, model_phase_deg, model_gain)
+        ``plant`` and ``model`` are AVCParameters or case names (``model=None``:
+        the plant itself); the phase (deg) and gain errors of the model replace
+        those of ``settings``.
+    profile : ImpactProfile
+        The impact force; all its harmonics act on the plant.
+    settings : FXLMSSettings
+        Shared by every run (except the model error).
+
+    Returns
+    -------
+    list of FXLMSResult
+    """
+    if not isinstance(settings, FXLMSSettings):
+        raise ParameterError(f"settings must be FXLMSSettings; got {type(settings).__name__}")
+    if max(settings.orders) > profile.max_order:
+        raise ParameterError(f"FXLMSSettings.orders must be within the profile's 1..{profile.max_order}")
+    N, cycles, w0 = settings.samples_per_cycle, settings.cycles, profile.omega
+    k = np.arange(cycles * N)
+    orders = np.asarray(settings.orders, dtype=float)
+    F2 = profile.phasors()
+    E_profile = np.exp(1j * w0 * np.outer(profile.orders, k * (profile.cycle_time / N)))
+    built: dict = {}
+
+    def paths(q: AVCParameters):
+        if q not in built:
+            plant, S, Fe = discrete_paths(q, settings)
+            built[q] = (plant, S, Fe, _error_path(S, Fe, settings.error))
+        return built[q]
+
+    prepared = []
+    for plant_p, model_p, phase, gain in runs:
+        p = get_case(plant_p)
+        q = p if model_p is None else get_case(model_p)
+        if not np.isclose(profile.omega, p.operating_frequency, rtol=1e-12):
+            raise ParameterError("profile.cycle_time must equal the plant's cycle_time")
+        run_settings = settings.replace(model_phase_deg=phase, model_gain=gain)
+        plant, S, Fe, path = paths(p)
+        # Primary: periodic steady state of the damped plant under the PRA force.
+        Hp = frequency_response(plant, profile.frequencies)[:, plant.input_index["F2"], :]
+        primary_phasors = Hp * F2[None, :]
+        # Start in the periodic steady state of the error filter under the primary error.
+        ie = plant.output_index[settings.error]
+        zf = np.exp(1j * w0 * S.dt * profile.orders)
+        n_s, n_f = S.nstates, Fe.nstates
+        s0 = np.zeros(path.nstates)
+        if n_f:
+            Xf = np.linalg.solve(zf[:, None, None] * np.eye(n_f)[None] - Fe.A[None],
+                                 np.broadcast_to(Fe.B, (zf.size,) + Fe.B.shape))[..., 0]
+            s0[n_s:] = np.real(np.sum(Xf * primary_phasors[ie][:, None], axis=0))
+        _, Sq, Feq, _ = paths(q)
+        Shat = model_response(Sq, Feq, run_settings, w0)
+        exact = model_response(S, Fe, settings.replace(model_phase_deg=0.0, model_gain=1.0), w0)
+        prepared.append((p, S, path, primary_phasors, ie, s0, Shat, exact))
+    dims = {item[2].nstates for item in prepared}
+    if len(dims) != 1:
+        raise ParameterError("every run of a batch must have the same number of states")
+    dt = prepared[0][1].dt
+    t = k * dt
+    R = len(prepared)
+    n = prepared[0][2].nstates
+    # All runs in one block-diagonal state vector: one matrix product per sample.
+    A = scipy.linalg.block_diag(*[item[2].A for item in prepared])
+    Bu = scipy.linalg.block_diag(*[item[2].B[:, [0]] for item in prepared])
+    Bp = scipy.linalg.block_diag(*[item[2].B[:, [1]] for item in prepared])
+    Ce = scipy.linalg.block_diag(*[item[2].C[[0]] for item in prepared])
+    Du = np.array([item[2].D[0, 0] for item in prepared])
+    Dp = np.array([item[2].D[0, 1] for item in prepared])
+    primary = np.real(np.stack([item[3] for item in prepared]) @ E_profile)  # (R, outputs, K)
+    pe = np.ascontiguousarray(primary[np.arange(R), [item[4] for item in prepared]].T)  # (K, R)
+    Shat = np.stack([item[6] for item in prepared])
+    mu = 2.0 * settings.step / (N * np.abs(Shat) ** 2)
+    E = np.exp(1j * w0 * dt * np.outer(k, orders))
+    Rc = mu[None, :, :] * np.conj(Shat[None, :, :] * E[:, None, :])   # (K, R, H)
+    x = np.concatenate([item[5] for item in prepared])
+    W = np.zeros((R, orders.size), dtype=complex)
+    states = np.empty((k.size, R * n))
+    U = np.empty((k.size, R))
+    EF = np.empty((k.size, R))
+    weights = np.empty((cycles + 1, R, orders.size), dtype=complex)
+    for i in range(k.size):
+        if i % N == 0:
+            weights[i // N] = W
+        u = (W @ E[i]).real
+        pi = pe[i]
+        ef = Ce @ x + Du * u + Dp * pi
+        states[i], U[i], EF[i] = x, u, ef
+        x = A @ x + Bu @ u + Bp @ pi
+        W = W - ef[:, None] * Rc[i]
+    weights[cycles] = W
+    results = []
+    for r, (p, S, path, primary_phasors, ie, s0, Sh, exact) in enumerate(prepared):
+        Y = states[:, r * n:(r + 1) * n] @ path.C.T + U[:, r, None] * path.D[:, 0][None] \
+            + pe[:, r, None] * path.D[:, 1][None]
+        total = {name: primary[r, j] + Y[:, 1 + j] for j, name in enumerate(S.output_labels)}
+        signals = {**total, "u": U[:, r].copy(), "error_filtered": EF[:, r].copy()}
+        per_cycle = {name: harmonic_content(total[name].reshape(cycles, N), profile.orders, N)
+                     for name in ("z1", "z2", "FT", "F1")}
+        last = {name: per_cycle[name][-1] for name in per_cycle}
+        steady = HarmonicResponse(profile.orders, w0, {"F2": F2, "Fc": np.zeros_like(F2), **last})
+        run_settings = settings.replace(model_phase_deg=runs[r][2], model_gain=runs[r][3])
+        results.append(FXLMSResult(run_settings, w0, t, signals, weights[:, r], per_cycle,
+                                   harmonic_response(p, profile), steady, exact, Sh))
+    return results
+
+
+def simulate_fxlms(p: AVCParameters | str, profile: ImpactProfile,
+                   settings: FXLMSSettings = FXLMSSettings(),
+                   model: AVCParameters | str | None = None) -> FXLMSResult:
+    """Simulate the filtered-x LMS canceller sample by sample.
+
+    Parameters
+    ----------
+    p : AVCParameters or str
+        The true plant.
+    profile : ImpactProfile
+        The impact force (all its harmonics act on the plant).
+    settings : FXLMSSettings
+    model : AVCParameters or str, optional
+        Parameters of the canceller's secondary-path model (default: the true
+        plant; ``settings.model_gain`` and ``model_phase_deg`` apply on top).
+
+    Returns
+    -------
+    FXLMSResult
+    """
+    return simulate_fxlms_batch([(p, model, settings.model_phase_deg, settings.model_gain)],
+                                profile, settings)[0]
+

@@ -1,0 +1,89 @@
+"""The quantities Chapter V's numeric claims are about: resonance bands, the
+settling-time ratio of [44], the [45] displacement range and resonance.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from lg_avc.core.validation import ParameterError
+from lg_avc.studies.quarter_car.h2_46 import closed_loop_46, h2_design_46, passive_46
+from lg_avc.studies.quarter_car.lqr_45 import closed_loop_45, passive_45
+from lg_avc.studies.quarter_car.parameters import (
+    DEFAULT_H2_WEIGHTS,
+    TABLE_5_1,
+    TABLE_5_3,
+)
+from lg_avc.studies.quarter_car.responses import (
+    CLAIM_GRID,
+    resonance_band,
+    resonance_peaks,
+    road_frequency_response,
+    road_step_response,
+    settling_time,
+)
+from lg_avc.studies.quarter_car.smart_44 import passive_44
+
+__all__ = ["claim_band", "settling_ratio_44", "step_range_45", "resonance_45", "CLAIM_T"]
+
+
+#: Time grid for the settling and range computations, s.
+CLAIM_T = np.linspace(0.0, 20.0, 10001)
+
+
+def claim_band(model: str, unit: str = "Hz", road: str = "velocity", **changes) -> tuple[float, float]:
+    """Resonance band of the suspension travel for a claim of section 5.1.5 / 5.3.1.
+
+    Parameters
+    ----------
+    model : {"[44] passive", "[46] passive", "[46] active"}
+        ``"[46] active"`` is the H2 stand-in (:func:`closed_loop_46`).
+    unit : {"Hz", "rad/s"}
+    road : {"velocity", "displacement"}
+    **changes
+        Parameter changes applied to the model's table (e.g. ``mu=36.0``).
+    """
+    if model == "[44] passive":
+        sys = passive_44(TABLE_5_1.replace(**changes))
+    elif model == "[46] passive":
+        sys = passive_46(TABLE_5_3.replace(**changes))
+    elif model == "[46] active":
+        p = TABLE_5_3.replace(**changes)
+        sys = closed_loop_46(h2_design_46(DEFAULT_H2_WEIGHTS, p), p)
+    else:
+        raise ParameterError(f"unknown model {model!r}")
+    return resonance_band(sys, "travel", road, unit)
+
+
+def settling_ratio_44(numerator: dict, denominator: dict) -> float:
+    """Ratio of 2 % settling times of the [44] passive suspension deflection.
+
+    Each argument is ``{"road": "velocity"|"displacement", **parameter
+    changes}``, a unit road step of that kind.
+    """
+    def t_s(spec):
+        spec = dict(spec)
+        road = spec.pop("road")
+        sys = passive_44(TABLE_5_1.replace(**spec))
+        return settling_time(road_step_response(sys, CLAIM_T, "travel", road))
+    return t_s(numerator) / t_s(denominator)
+
+
+def step_range_45(design: str | None = None, output: str = "travel",
+                  amplitude: float = 1.0) -> tuple[float, float]:
+    """Minimum and maximum of an output of [45] under a road-displacement step.
+
+    ``design=None`` is the plant alone (``Fu = 0``); otherwise an LQR name.
+    """
+    sys = passive_45() if design is None else closed_loop_45(design)
+    r = road_step_response(sys, CLAIM_T[:2501], output, "displacement", amplitude)
+    return float(np.min(r.y)), float(np.max(r.y))
+
+
+def resonance_45(design: str | None = "C", output: str = "travel") -> float:
+    """Frequency (rad/s) of the highest resonance peak of ``output / zt`` of [45]."""
+    sys = passive_45() if design is None else closed_loop_45(design)
+    H = road_frequency_response(sys, CLAIM_GRID, output, "displacement")
+    w, mag = resonance_peaks(CLAIM_GRID, H)
+    return float(w[np.argmax(mag)])
+

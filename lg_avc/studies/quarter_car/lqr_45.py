@@ -1,0 +1,131 @@
+"""[45] active suspension with LQR (section 5.2, Table 5.2, eq. 5.13-5.17).
+
+States ``(Zs', Zs, Zu', Zu)`` (the ordering implied by the printed ``A``),
+inputs the actuator force ``Fu`` and the road *displacement* ``Zt``. Five LQR
+weightings A-E, designed with :func:`control.lqr`, closed with
+:func:`control.interconnect`.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import control as ct
+import numpy as np
+
+from lg_avc.studies.quarter_car.parameters import (
+    LQR_WEIGHTS,
+    TABLE_5_2,
+    LQRSuspensionParameters,
+    SuspensionLQRWeights,
+)
+from lg_avc.studies.quarter_car.two_mass import absolute_model, check_type, gain_block
+
+__all__ = ["plant_45", "passive_45", "SuspensionLQRDesign", "lqr_design_45", "closed_loop_45",
+    "STATES_45"]
+
+
+STATES_45 = ("zs_dot", "zs", "zu_dot", "zu")
+
+
+_OUTPUTS_45 = STATES_45 + ("travel", "tyre_defl", "zs_ddot")
+
+
+def plant_45(p: LQRSuspensionParameters = TABLE_5_2) -> ct.StateSpace:
+    """[45] active quarter car, eq. 5.13-5.17, derived from ``M``, ``C``, ``K``.
+
+    States ``(Zs', Zs, Zu', Zu)``; inputs ``Fu`` (N, acting ``-Fu`` on the
+    sprung and ``+Fu`` on the unsprung mass, eq. 5.15-5.16) and ``zt`` (road
+    displacement, m). Outputs the states, ``travel = Zs - Zu``,
+    ``tyre_defl = Zu - Zt`` and ``zs_ddot`` (m/s^2).
+    """
+    check_type(p, LQRSuspensionParameters)
+    absolute = absolute_model(p.ms, p.mu, p.ks, p.cst, p.kt, 0.0, -1.0, "abs45")
+    # inputs (zr, zr_dot, f) -> (Fu, zt); the tyre has no damper, so zr_dot drops out
+    sys = ct.ss(absolute.A, absolute.B[:, [2, 0]], np.eye(4), np.zeros((4, 2)))
+    # reorder (zs, zs', zu, zu') -> (zs', zs, zu', zu): z = T x
+    T = np.eye(4)[[1, 0, 3, 2]]
+    sys = ct.similarity_transform(sys, T)
+    A, B = sys.A, sys.B
+    idx = {n: i for i, n in enumerate(STATES_45)}
+    C_travel = np.eye(4)[idx["zs"]] - np.eye(4)[idx["zu"]]
+    C = np.vstack([np.eye(4), C_travel, np.eye(4)[idx["zu"]], A[idx["zs_dot"]]])
+    D = np.zeros((7, 2))
+    D[5, 1] = -1.0                       # tyre_defl = zu - zt
+    D[6] = B[idx["zs_dot"]]              # zs'' has the direct force term
+    return ct.ss(A, B, C, D, inputs=["Fu", "zt"], outputs=list(_OUTPUTS_45),
+                 states=list(STATES_45), name="plant45")
+
+
+def passive_45(p: LQRSuspensionParameters = TABLE_5_2) -> ct.StateSpace:
+    """[45] with ``Fu = 0``: the plant of eq. 5.17 driven by the road alone.
+
+    This is what the thesis's "state-space approach" simulates (no
+    controller; "only one feedback loop, A").
+    """
+    return plant_45(p)[list(_OUTPUTS_45), ["zt"]]
+
+
+@dataclasses.dataclass(frozen=True)
+class SuspensionLQRDesign:
+    """An LQR design: ``u = -K x`` minimising ``int x'Qx + u'Ru + 2x'Nu dt``.
+
+    Attributes
+    ----------
+    name : str
+    Q, R, N : ndarray
+        Weights (``N`` the cross weight).
+    K : ndarray
+        Gain, shape (1, 4).
+    S : ndarray
+        Riccati solution.
+    poles : ndarray
+        Closed-loop eigenvalues ``eig(A - B K)``.
+    """
+
+    name: str
+    Q: np.ndarray
+    R: np.ndarray
+    N: np.ndarray
+    K: np.ndarray
+    S: np.ndarray
+    poles: np.ndarray
+
+
+def lqr_design_45(weights: str | SuspensionLQRWeights = "C",
+                  p: LQRSuspensionParameters = TABLE_5_2) -> SuspensionLQRDesign:
+    """LQR A-E of section 5.2.2 (or any :class:`SuspensionLQRWeights`), via :func:`control.lqr`.
+
+    Raises
+    ------
+    KeyError
+        For an unknown weighting name (the message lists A-E).
+    """
+    if isinstance(weights, str):
+        name, weights = weights, LQR_WEIGHTS[weights]
+    else:
+        check_type(weights, SuspensionLQRWeights)
+        name = "custom"
+    plant = plant_45(p)
+    B = plant.B[:, [0]]
+    # scipy's solver: slycot's (python-control's default) leaves a relative
+    # Riccati residual of ~1e-4 on these badly scaled weights (1e8..1e9 against 1)
+    K, S, E = ct.lqr(plant.A, B, weights.Q, weights.R, method="scipy")
+    return SuspensionLQRDesign(name, weights.Q, weights.R, np.zeros((4, 1)), np.asarray(K),
+                     np.asarray(S), np.asarray(E))
+
+
+def closed_loop_45(design: SuspensionLQRDesign | str = "C",
+                   p: LQRSuspensionParameters = TABLE_5_2) -> ct.StateSpace:
+    """[45] closed loop ``Fu = -K x`` built with :func:`control.interconnect`.
+
+    Input ``zt`` (m); outputs those of :func:`plant_45` and ``Fu`` (N).
+    """
+    if isinstance(design, str):
+        design = lqr_design_45(design, p)
+    plant = plant_45(p)
+    law = gain_block(-design.K, STATES_45, ["Fu"], f"lqr_{design.name}")
+    outs = list(_OUTPUTS_45) + ["Fu"]
+    return ct.interconnect([plant, law], inplist=["zt"], inputs=["zt"], outlist=outs,
+                           outputs=outs, name=f"lqr45_{design.name}")
+

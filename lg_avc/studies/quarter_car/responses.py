@@ -1,0 +1,263 @@
+"""Frequency and time responses of the quarter cars to the road, and the
+features the claims of Chapter V read off them (settling time, resonance
+peaks and decade bands).
+
+The models of [44] and [46] take the road velocity, [45] the road
+displacement; :func:`road_frequency_response` and :func:`road_step_response`
+convert between them.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import control as ct
+import numpy as np
+
+from lg_avc.core.frequency import frequency_response, log_grid, magnitude_db
+from lg_avc.core.validation import ParameterError
+
+__all__ = ["channel_response", "road_frequency_response", "RoadResponse",
+    "channel_time_response", "road_step_response", "settling_time", "resonance_peaks",
+    "decade_band", "resonance_band", "steady_state", "highest_peak", "CLAIM_GRID", "ROADS"]
+
+
+#: Road input signal of each model and whether it is a velocity or a displacement.
+_ROAD_INPUTS = {"zr_dot": "velocity", "w_dot": "velocity", "zt": "displacement"}
+
+
+ROADS = ("velocity", "displacement")
+
+
+def _road_input(sys: ct.StateSpace) -> tuple[str, str]:
+    for name in sys.input_labels:
+        if name in _ROAD_INPUTS:
+            return name, _ROAD_INPUTS[name]
+    raise ParameterError(f"system {sys.name!r} has no road input ({', '.join(_ROAD_INPUTS)})")
+
+
+def _check_road(road: str) -> None:
+    if road not in ROADS:
+        raise ParameterError(f"road must be one of {ROADS}; got {road!r}")
+
+
+def _channel(sys: ct.StateSpace, output: str, input_: str):
+    """``(A, b, c, d)`` of one input-output channel, by signal name."""
+    try:
+        i, j = sys.output_index[output], sys.input_index[input_]
+    except KeyError:
+        raise ParameterError(f"system {sys.name!r} has outputs {sys.output_labels} and "
+                             f"inputs {sys.input_labels}; got {output!r}, {input_!r}") from None
+    return sys.A, sys.B[:, j], sys.C[i], float(sys.D[i, j])
+
+
+def _modal_gains(A, b, c):
+    """Eigenvalues and residues ``(c v_k)(w_k b)`` of one channel, or None if
+    ``A`` is (nearly) defective."""
+    lam, V = np.linalg.eig(A)
+    if np.linalg.cond(V) > 1e8:
+        return None
+    return lam, (c @ V) * np.linalg.solve(V, b.astype(complex))
+
+
+def channel_response(sys: ct.StateSpace, omega, output: str, input_: str) -> np.ndarray:
+    """``c (jw I - A)^-1 b + d`` for one named channel (see
+    :func:`lg_avc.core.frequency.frequency_response`), with this module's error
+    message for an unknown signal name."""
+    _channel(sys, output, input_)
+    return frequency_response(sys, omega, output, input_)
+
+
+def road_frequency_response(sys: ct.StateSpace, omega, output: str,
+                            road: str = "velocity") -> np.ndarray:
+    """Complex response of ``output`` per unit road velocity or displacement.
+
+    The models of [44] and [46] take the road velocity, [45] the road
+    displacement; ``H_displacement(jw) = jw H_velocity(jw)``.
+
+    Parameters
+    ----------
+    sys : control.StateSpace
+        A model of this module (it has a road input).
+    omega : array_like
+        Frequencies, rad/s.
+    output : str
+        Output signal name.
+    road : {"velocity", "displacement"}
+        What the unit input is: 1 m/s of road velocity, or 1 m of road
+        displacement.
+    """
+    _check_road(road)
+    name, native = _road_input(sys)
+    omega = np.atleast_1d(np.asarray(omega, dtype=float))
+    H = channel_response(sys, omega, output, name)
+    if native == road:
+        return H
+    return H * (1j * omega) if native == "velocity" else H / (1j * omega)
+
+
+@dataclasses.dataclass(frozen=True)
+class RoadResponse:
+    """A time response to a road step.
+
+    Attributes
+    ----------
+    t : ndarray
+        Time, s.
+    y : ndarray
+        Output, in its SI unit per the stated step.
+    final : float
+        Steady-state value (exact, from the DC gain).
+    """
+
+    t: np.ndarray
+    y: np.ndarray
+    final: float
+
+
+def channel_time_response(sys: ct.StateSpace, t, output: str, input_: str,
+                          kind: str = "step") -> np.ndarray:
+    """Exact step or impulse response of one channel from the eigen-decomposition.
+
+    ``y(t) = sum_k (c v_k)(w_k b) (e^{lam_k t} - 1) / lam_k + d`` (step) or
+    ``sum_k (c v_k)(w_k b) e^{lam_k t}`` (impulse, without the ``d delta``
+    term), vectorised over ``t``. Needs a diagonalisable, invertible ``A``
+    (true for every model here; checked); the tests compare it with
+    :func:`control.step_response`.
+    """
+    A, b, c, d = _channel(sys, output, input_)
+    modal = _modal_gains(A, b, c)
+    if modal is None or np.min(np.abs(modal[0])) < 1e-9 * np.max(np.abs(modal[0])):
+        raise ParameterError("state matrix is defective or singular; use control.step_response")
+    lam, gains = modal
+    E = np.exp(np.outer(np.asarray(t, dtype=float), lam))
+    if kind == "step":
+        return np.real(((E - 1.0) / lam) @ gains) + d
+    if kind == "impulse":
+        return np.real(E @ gains)
+    raise ParameterError(f"kind must be 'step' or 'impulse'; got {kind!r}")
+
+
+def road_step_response(sys: ct.StateSpace, t, output: str, road: str = "velocity",
+                       amplitude: float = 1.0) -> RoadResponse:
+    """Response of ``output`` to a step of road velocity or road displacement.
+
+    A road-*displacement* step of height ``h`` is, for a model driven by the
+    road velocity, the impulse ``h delta(t)``; a road-*velocity* step is a
+    step of the velocity input (a road rising at a constant rate: MATLAB's
+    ``step`` applied to eq. 5.7).
+
+    Raises
+    ------
+    ParameterError
+        For an unknown ``road``, a non-finite amplitude, or a velocity step on
+        the displacement-driven model of [45] (a ramp; not offered).
+    """
+    _check_road(road)
+    if isinstance(amplitude, bool) or not isinstance(amplitude, (int, float)) \
+            or not math.isfinite(amplitude):
+        raise ParameterError(f"amplitude must be a finite real number; got {amplitude!r}")
+    name, native = _road_input(sys)
+    t = np.asarray(t, dtype=float)
+    A, b, c, d = _channel(sys, output, name)
+    if native == road:
+        y = channel_time_response(sys, t, output, name, "step")
+        final = float(d - c @ np.linalg.solve(A, b))
+    elif native == "velocity":
+        y = channel_time_response(sys, t, output, name, "impulse")
+        final = 0.0
+    else:
+        raise ParameterError("a road-velocity step on a road-displacement model is a ramp; "
+                             "use road='displacement'")
+    return RoadResponse(t, y * amplitude, final * amplitude)
+
+
+def settling_time(response: RoadResponse, fraction: float = 0.02) -> float:
+    """Time after which the output stays within ``fraction`` of its peak |y|
+    around the final value (s).
+
+    The band is ``fraction * max|y|`` (the usual 2 % criterion, referred to
+    the peak so that it also applies to responses that return to zero).
+
+    Raises
+    ------
+    ParameterError
+        If the response has not settled by the end of the time vector.
+    """
+    t, y, final = response.t, response.y, response.final
+    band = fraction * np.max(np.abs(y))
+    outside = np.nonzero(np.abs(y - final) > band)[0]
+    if outside.size == 0:
+        return float(t[0])
+    if outside[-1] >= len(t) - 1:
+        raise ParameterError("the response has not settled within the time vector; "
+                             "lengthen t")
+    return float(t[outside[-1] + 1])
+
+
+def resonance_peaks(omega, H) -> tuple[np.ndarray, np.ndarray]:
+    """Frequencies and magnitudes (dB) of the local maxima of ``|H|``.
+
+    Interior grid points only; the frequency unit is that of ``omega``.
+    """
+    omega = np.asarray(omega, dtype=float)
+    mag = np.abs(np.asarray(H))
+    k = np.nonzero((mag[1:-1] > mag[:-2]) & (mag[1:-1] >= mag[2:]))[0] + 1
+    return omega[k], magnitude_db(mag[k])
+
+
+def decade_band(frequencies) -> tuple[float, float]:
+    """The smallest interval between powers of ten holding all ``frequencies``.
+
+    ``(10**floor(log10 f_min), 10**ceil(log10 f_max))``; NaNs if there is none.
+    """
+    f = np.asarray(frequencies, dtype=float)
+    if f.size == 0:
+        return (math.nan, math.nan)
+    lo, hi = np.log10(f.min()), np.log10(f.max())
+    return (float(10.0 ** np.floor(lo)), float(10.0 ** np.ceil(hi)))
+
+
+def resonance_band(sys: ct.StateSpace, output: str, road: str = "velocity",
+                   unit: str = "Hz", omega=None) -> tuple[float, float]:
+    """Decade band that holds every resonance peak of ``output`` per road input.
+
+    Parameters
+    ----------
+    unit : {"Hz", "rad/s"}
+        Unit of the frequency axis the band is read on.
+    omega : array_like, optional
+        Grid, rad/s (default :data:`CLAIM_GRID`).
+    """
+    if unit not in ("Hz", "rad/s"):
+        raise ParameterError(f"unit must be 'Hz' or 'rad/s'; got {unit!r}")
+    omega = CLAIM_GRID if omega is None else np.asarray(omega, dtype=float)
+    H = road_frequency_response(sys, omega, output, road)
+    axis = omega / (2.0 * math.pi) if unit == "Hz" else omega
+    return decade_band(resonance_peaks(axis, H)[0])
+
+
+def steady_state(sys: ct.StateSpace, input_: str) -> dict[str, float]:
+    """Steady-state value of every output for a unit step of ``input_``
+    (``D - C A^-1 B``; needs an invertible ``A``)."""
+    j = sys.input_index[input_]
+    g = sys.D[:, j] - sys.C @ np.linalg.solve(sys.A, sys.B[:, j])
+    return {name: float(g[i]) for i, name in enumerate(sys.output_labels)}
+
+
+def highest_peak(sys: ct.StateSpace, output: str, road: str = "velocity",
+                 omega=None) -> tuple[float, float]:
+    """Frequency (rad/s) and magnitude (dB) of the highest resonance peak of
+    ``output`` per unit road input (NaNs if the response has no peak)."""
+    omega = CLAIM_GRID if omega is None else np.asarray(omega, dtype=float)
+    w, mag = resonance_peaks(omega, road_frequency_response(sys, omega, output, road))
+    if w.size == 0:
+        return (math.nan, math.nan)
+    k = int(np.argmax(mag))
+    return float(w[k]), float(mag[k])
+
+
+#: Frequency grid for the claim computations, rad/s (0.01-10^4 rad/s, 2000/decade).
+CLAIM_GRID = log_grid(1e-2, 1e4, 2000)
+
