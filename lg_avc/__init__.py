@@ -23,43 +23,30 @@ presentation load when they are imported.
 
 from __future__ import annotations
 
+import sys
 from typing import TYPE_CHECKING
 
 __version__ = "0.1.0"
-
-#: The names of :mod:`lg_avc.core` re-exported here (a test checks the two agree).
-__all__ = [
-    # validation
-    "ParameterError", "ParameterSet", "Rule", "param", "POSITIVE", "NONNEGATIVE", "FINITE",
-    # parameters
-    "AVCParameters", "ParameterTable", "CASES", "TABLE_4_1", "get_case",
-    # the model
-    "INPUT_SCALINGS", "mass_matrix", "damping_matrix", "stiffness_matrix", "force_matrix",
-    "mechanical_state_space", "avc_state_space", "characteristic_polynomial",
-    "avc_transfer_matrix", "damping_locus_system", "poles_over_damping", "DampingSweep",
-    "damping_sweep", "static_displacement", "before_avc_state_space",
-    "before_avc_transfer_function",
-    # modes
-    "UndampedModes", "undamped_modes", "modal_damping_ratios", "modal_state_space",
-    "ComplexModes", "complex_modes", "complex_mode_motion", "free_response",
-    "modal_free_response",
-    # frequency tools
-    "log_grid", "frequency_response", "magnitude_db", "phase_deg", "lag_phase_deg", "db_ratio",
-    "oscillatory_roots", "natural_frequencies", "damping_ratios", "resonance_frequencies",
-    "antiresonance_frequencies", "Extremum", "sampled_extremum", "peak_search",
-    "round_significant", "significant_half_unit", "printed_resolution",
-    "LogspaceGrid", "LogspaceFit", "fit_logspace", "riccati_residual",
-]
 
 if TYPE_CHECKING:  # pragma: no cover - for static analysis only
     from lg_avc.core import *  # noqa: F401,F403
 
 
-def __getattr__(name: str):
-    """Load :mod:`lg_avc.core` on first use of one of its names."""
-    if name in __all__:
-        from lg_avc import core
+def _core():
+    """The core subpackage, imported on first use."""
+    import lg_avc.core  # noqa: F401  (a submodule import sets the attribute, no getattr)
 
+    return sys.modules["lg_avc.core"]
+
+
+def __getattr__(name: str):
+    """Load :mod:`lg_avc.core` on first use of one of its names (or of ``__all__``)."""
+    if name.startswith("__") and name != "__all__":
+        raise AttributeError(name)
+    core = _core()
+    if name == "__all__":
+        return list(core.__all__)
+    if name in core.__all__:
         value = getattr(core, name)
         globals()[name] = value
         return value
@@ -67,4 +54,4 @@ def __getattr__(name: str):
 
 
 def __dir__() -> list[str]:
-    return sorted(list(globals()) + __all__)
+    return sorted(set(globals()) | set(_core().__all__))

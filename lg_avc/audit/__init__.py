@@ -4,46 +4,23 @@ thesis simulated, the errata and their symbolic derivations (sympy is used
 only here), and the claim checks.
 """
 
-from lg_avc.audit.ledger import (  # noqa: F401
-    LedgerRow,
-    ledger,
-    ledger_csv,
-    status_counts,
-    write_ledger_csv,
-)
-from lg_avc.audit.printed import (  # noqa: F401
-    PRINTED_VALUES,
-    PrintedValue,
-    printed_value,
-    printed_values,
-)
-from lg_avc.audit.registry import REPRODUCERS, RegistryError  # noqa: F401
-from lg_avc.audit.reproduction import (
-    STATUSES,
-    Explanation,
-    Reproduction,
-    accepted_explanation,
-    judge,
-)  # noqa: F401
-from lg_avc.audit.rule_check import RuleCheck, table_4_1_check  # noqa: F401
+from __future__ import annotations
+
+from lg_avc.audit import printed as _printed
+from lg_avc.audit import reproduction as _reproduction
+from lg_avc.audit import ledger as _ledger
+from lg_avc.audit import registry as _registry
+from lg_avc.audit import rule_check as _rule_check
+from lg_avc.audit.printed import *  # noqa: E402,F401,F403
+from lg_avc.audit.reproduction import *  # noqa: E402,F401,F403
+from lg_avc.audit.ledger import *  # noqa: E402,F401,F403
+from lg_avc.audit.registry import *  # noqa: E402,F401,F403
+from lg_avc.audit.rule_check import *  # noqa: E402,F401,F403
 
 __all__ = [
-    "PrintedValue",
-    "PRINTED_VALUES",
-    "printed_values",
-    "printed_value",
-    "STATUSES",
-    "Explanation",
-    "Reproduction",
-    "accepted_explanation",
-    "judge",
-    "LedgerRow",
-    "ledger",
-    "ledger_csv",
-    "write_ledger_csv",
-    "status_counts",
-    "REPRODUCERS",
-    "RegistryError",
-    "RuleCheck",
-    "table_4_1_check",
+    *_printed.__all__,
+    *_reproduction.__all__,
+    *_ledger.__all__,
+    *_registry.__all__,
+    *_rule_check.__all__,
 ]

@@ -3,4 +3,3 @@
 (Chapter VI) and :mod:`.cancellation` (Chapter VII and beyond). Each loads
 when it is imported; ``import lg_avc`` does not import them.
 """
-

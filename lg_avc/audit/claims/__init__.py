@@ -1,3 +1,1 @@
-"""Claims of the thesis tested against computed quantities.
-"""
-
+"""Claims of the thesis tested against computed quantities."""

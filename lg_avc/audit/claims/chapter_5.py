@@ -11,8 +11,8 @@ import numpy as np
 from lg_avc.audit.symbolic.quarter_car import printed_state_space
 from lg_avc.core.frequency import magnitude_db
 from lg_avc.studies.quarter_car.claim_quantities import CLAIM_T
-from lg_avc.studies.quarter_car.h2_46 import closed_loop_46, h2_design_46, passive_46
-from lg_avc.studies.quarter_car.lqr_45 import closed_loop_45, passive_45, plant_45
+from lg_avc.studies.quarter_car.model_46 import closed_loop_46, h2_design_46, passive_46
+from lg_avc.studies.quarter_car.model_45 import closed_loop_45, passive_45, plant_45
 from lg_avc.studies.quarter_car.parameters import (
     DEFAULT_H2_WEIGHTS,
     LQR_WEIGHTS,
@@ -28,7 +28,7 @@ from lg_avc.studies.quarter_car.responses import (
     settling_time,
     steady_state,
 )
-from lg_avc.studies.quarter_car.smart_44 import (
+from lg_avc.studies.quarter_car.model_44 import (
     SUSPENSIONS_44,
     passive_44,
     suspension_44,

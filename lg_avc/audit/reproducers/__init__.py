@@ -1,3 +1,1 @@
-"""Ledger reproducers, one module per chapter; :mod:`lg_avc.audit.registry` merges them.
-"""
-
+"""Ledger reproducers, one module per chapter; :mod:`lg_avc.audit.registry` merges them."""

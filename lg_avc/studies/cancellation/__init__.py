@@ -18,107 +18,44 @@ collocated counter-force ``Fc`` acts as ``+Fc`` on the engine block, like
 ``F2``. Phasors ``X`` stand for ``x(t) = Re(X exp(j h omega_0 t))``.
 """
 
-from lg_avc.studies.cancellation.comparison import (  # noqa: F401
-    StrategySummary,
-    compare_strategies,
-)
-from lg_avc.studies.cancellation.feedforward import (  # noqa: F401
-    STRATEGY_LABELS,
-    cancelling_counter_force,
-    operating_point,
-)
-from lg_avc.studies.cancellation.fxlms import (  # noqa: F401
-    ERROR_SIGNALS,
-    FXLMSResult,
-    FXLMSSettings,
-    damped_plant,
-    discrete_paths,
-    error_filter,
-    model_response,
-    model_secondary_path,
-    secondary_path,
-    simulate_fxlms,
-    simulate_fxlms_batch,
-)
-from lg_avc.studies.cancellation.fxlms_analysis import (  # noqa: F401
-    FXLMSComparison,
-    equivalent_controller,
-    equivalent_loop,
-    fxlms_comparison,
-    loop_radius,
-    loop_radius_over_phase,
-    perturbed_runs,
-    velocity_loop_damping,
-)
-from lg_avc.studies.cancellation.harmonic import (  # noqa: F401
-    HarmonicResponse,
-    channel,
-    closed_loop_harmonic_response,
-    harmonic_response,
-    relative_phase_deg,
-)
-from lg_avc.studies.cancellation.hinf import (  # noqa: F401
-    HinfDesign,
-    HinfWeights,
-    hinf_design,
-)
-from lg_avc.studies.cancellation.impact import (  # noqa: F401
-    ImpactProfile,
-    harmonic_content,
-    harmonic_signal,
-    impact_profile,
-)
-from lg_avc.studies.cancellation.lqr import (  # noqa: F401
-    CancellationLQRDesign,
-    CancellationLQRWeights,
-    lqr_design,
-    lqr_residuals,
-)
-from lg_avc.studies.cancellation.periodic import (  # noqa: F401
-    PeriodicSimulation,
-    simulate_periodic,
-)
-from lg_avc.studies.cancellation.plants import (  # noqa: F401
-    avc_plant,
-    collocated_plant,
-    transmitted_force,
-)
-from lg_avc.studies.cancellation.robustness import (  # noqa: F401
-    LoopMargins,
-    RobustnessRow,
-    closed_loop_robustness,
-    closed_loop_sensitivity,
-    frequency_log_grid,
-    loop_margins,
-)
-from lg_avc.studies.cancellation.sensitivity import (  # noqa: F401
-    PERTURBED_FIELDS,
-    affine_family,
-    affine_response,
-    check_factors,
-    feedforward_model_error,
-    perturbed_frequency_response,
-    perturbed_parameters,
-    perturbed_poles,
-    tracking_residual_db,
-    tracking_tolerance,
-)
+from __future__ import annotations
+
+from lg_avc.studies.cancellation import comparison as _comparison
+from lg_avc.studies.cancellation import feedforward as _feedforward
+from lg_avc.studies.cancellation import fxlms as _fxlms
+from lg_avc.studies.cancellation import fxlms_analysis as _fxlms_analysis
+from lg_avc.studies.cancellation import harmonic as _harmonic
+from lg_avc.studies.cancellation import hinf as _hinf
+from lg_avc.studies.cancellation import impact as _impact
+from lg_avc.studies.cancellation import lqr as _lqr
+from lg_avc.studies.cancellation import periodic as _periodic
+from lg_avc.studies.cancellation import plants as _plants
+from lg_avc.studies.cancellation import robustness as _robustness
+from lg_avc.studies.cancellation import sensitivity as _sensitivity
+from lg_avc.studies.cancellation.comparison import *  # noqa: E402,F401,F403
+from lg_avc.studies.cancellation.feedforward import *  # noqa: E402,F401,F403
+from lg_avc.studies.cancellation.fxlms import *  # noqa: E402,F401,F403
+from lg_avc.studies.cancellation.fxlms_analysis import *  # noqa: E402,F401,F403
+from lg_avc.studies.cancellation.harmonic import *  # noqa: E402,F401,F403
+from lg_avc.studies.cancellation.hinf import *  # noqa: E402,F401,F403
+from lg_avc.studies.cancellation.impact import *  # noqa: E402,F401,F403
+from lg_avc.studies.cancellation.lqr import *  # noqa: E402,F401,F403
+from lg_avc.studies.cancellation.periodic import *  # noqa: E402,F401,F403
+from lg_avc.studies.cancellation.plants import *  # noqa: E402,F401,F403
+from lg_avc.studies.cancellation.robustness import *  # noqa: E402,F401,F403
+from lg_avc.studies.cancellation.sensitivity import *  # noqa: E402,F401,F403
 
 __all__ = [
-    "StrategySummary", "compare_strategies", "cancelling_counter_force", "STRATEGY_LABELS",
-    "operating_point", "ERROR_SIGNALS", "FXLMSSettings", "damped_plant", "error_filter",
-    "secondary_path", "model_secondary_path", "FXLMSResult", "simulate_fxlms_batch",
-    "simulate_fxlms", "discrete_paths", "model_response", "equivalent_controller",
-    "equivalent_loop", "loop_radius", "loop_radius_over_phase", "velocity_loop_damping",
-    "FXLMSComparison", "perturbed_runs", "fxlms_comparison", "relative_phase_deg",
-    "HarmonicResponse", "harmonic_response", "closed_loop_harmonic_response", "channel",
-    "HinfWeights", "HinfDesign", "hinf_design", "ImpactProfile", "impact_profile",
-    "harmonic_signal", "harmonic_content", "CancellationLQRWeights",
-    "CancellationLQRDesign", "lqr_design", "lqr_residuals", "PeriodicSimulation",
-    "simulate_periodic", "avc_plant", "collocated_plant", "transmitted_force",
-    "LoopMargins", "loop_margins", "frequency_log_grid", "RobustnessRow",
-    "closed_loop_sensitivity", "closed_loop_robustness", "tracking_residual_db",
-    "tracking_tolerance", "PERTURBED_FIELDS", "perturbed_parameters", "affine_family",
-    "perturbed_frequency_response", "perturbed_poles", "feedforward_model_error",
-    "check_factors", "affine_response",
+    *_comparison.__all__,
+    *_feedforward.__all__,
+    *_fxlms.__all__,
+    *_fxlms_analysis.__all__,
+    *_harmonic.__all__,
+    *_hinf.__all__,
+    *_impact.__all__,
+    *_lqr.__all__,
+    *_periodic.__all__,
+    *_plants.__all__,
+    *_robustness.__all__,
+    *_sensitivity.__all__,
 ]

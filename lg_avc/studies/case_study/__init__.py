@@ -3,34 +3,15 @@ and 6.2 report, the ranking of the driven forces, the three cases as one
 system on three time scales, and Appendix A's modal form.
 """
 
-from lg_avc.studies.case_study.appendix_a import (  # noqa: F401
-    before_avc_modal_state_space,
-)
-from lg_avc.studies.case_study.features import (  # noqa: F401
-    FEATURES,
-    TABLES,
-    ExactFeature,
-    check_feature,
-    check_table,
-    exact_feature,
-    feature_bands,
-    sampled_feature,
-)
-from lg_avc.studies.case_study.ranking import (  # noqa: F401
-    RANKING_METRICS,
-    CaseResponse,
-    Ranking,
-    case_response,
-    rank_driven_forces,
-)
-from lg_avc.studies.case_study.scaling import (  # noqa: F401
-    scaling_invariants,
-    time_scaled_response,
-)
+from __future__ import annotations
 
-__all__ = [
-    "before_avc_modal_state_space", "FEATURES", "TABLES", "check_table", "check_feature",
-    "feature_bands", "ExactFeature", "exact_feature", "sampled_feature", "CaseResponse",
-    "case_response", "RANKING_METRICS", "Ranking", "rank_driven_forces",
-    "scaling_invariants", "time_scaled_response",
-]
+from lg_avc.studies.case_study import appendix_a as _appendix_a
+from lg_avc.studies.case_study import features as _features
+from lg_avc.studies.case_study import ranking as _ranking
+from lg_avc.studies.case_study import scaling as _scaling
+from lg_avc.studies.case_study.appendix_a import *  # noqa: E402,F401,F403
+from lg_avc.studies.case_study.features import *  # noqa: E402,F401,F403
+from lg_avc.studies.case_study.ranking import *  # noqa: E402,F401,F403
+from lg_avc.studies.case_study.scaling import *  # noqa: E402,F401,F403
+
+__all__ = [*_appendix_a.__all__, *_features.__all__, *_ranking.__all__, *_scaling.__all__]

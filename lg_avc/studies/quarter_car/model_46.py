@@ -11,7 +11,7 @@ import math
 import control as ct
 import numpy as np
 
-from lg_avc.studies.quarter_car.lqr_45 import SuspensionLQRDesign
+from lg_avc.studies.quarter_car.model_45 import SuspensionLQRDesign
 from lg_avc.studies.quarter_car.parameters import (
     DEFAULT_H2_WEIGHTS,
     TABLE_5_3,
