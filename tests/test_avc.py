@@ -5,6 +5,7 @@ import pytest
 import control as ct
 
 import lg_avc as la
+from helpers import random_avc_parameters
 
 CASES = la.CASES
 RNG = np.random.default_rng(20090601)
@@ -17,13 +18,7 @@ def by_frequency(z):
 
 
 def random_parameters(n=5):
-    """Random physically valid parameter sets around Table 4.1."""
-    base = la.TABLE_4_1["3BM"]
-    for _ in range(n):
-        f = RNG.uniform(0.3, 3.0, size=8)
-        yield base.replace(M1=base.M1 * f[0], M2=base.M2 * f[1], k1=base.k1 * f[2],
-                           k2=base.k2 * f[3], k3=base.k3 * f[4], c=base.c * f[5],
-                           F1=base.F1 * f[6], F2=base.F2 * f[7])
+    return random_avc_parameters(n, seed=20090601)
 
 
 ALL = [la.TABLE_4_1[c] for c in CASES] + list(random_parameters())

@@ -250,12 +250,12 @@ def test_hinf_closed_loop_is_stable_and_meets_its_norm_bound(designs):
 
 def test_comparison_table_numbers_are_consistent(pulses, designs):
     rows = cn.compare_strategies(P, pulses, lqr=designs[0], lqr_im=designs[1], hinf=designs[2])
-    by = {r.strategy: r for r in rows}
-    assert by[cn.STRATEGY_LABELS["none"]].z2_fundamental_db == 0.0
-    assert by[cn.STRATEGY_LABELS["cancel_z2"]].z2_fundamental_db == np.inf
+    by = {r.key: r for r in rows}
+    assert by["none"].z2_fundamental_db == 0.0
+    assert by["cancel_z2"].z2_fundamental_db == np.inf
     ideal = cn.operating_point(P, pulses)["cancel_z2"].amplitude("F1")
-    assert by[cn.STRATEGY_LABELS["cancel_z2"]].peak_force == pytest.approx(ideal, rel=1e-3)
-    assert by[cn.STRATEGY_LABELS["collocated_all"]].peak_force == pytest.approx(P.F2, rel=1e-2)
+    assert by["cancel_z2"].peak_force == pytest.approx(ideal, rel=1e-3)
+    assert by["collocated_all"].peak_force == pytest.approx(P.F2, rel=1e-2)
     assert rows[-1].strategy.startswith("H-infinity") and len(rows) == 10
 
 

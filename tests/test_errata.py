@@ -9,6 +9,7 @@ import pytest
 import sympy as sp
 
 import lg_avc as la
+from helpers import random_avc_parameters
 from lg_avc.audit import errata as E
 from lg_avc.audit.errata import avc_model as E_model
 from lg_avc.presentation import formulas as fm
@@ -16,17 +17,13 @@ from lg_avc.studies import methodology as lm
 from lg_avc import ParameterError
 from lg_avc.audit import ledger, PRINTED_VALUES, printed_value
 
+
+
 RNG = np.random.default_rng(2009)
 
 
-def random_parameters(n=4, rng=RNG):
-    out = []
-    for _ in range(n):
-        M1, M2 = rng.uniform(1.0, 50.0, 2)
-        k1, k2, k3 = rng.uniform(10.0, 2000.0, 3)
-        out.append(la.AVCParameters(M1=M1, M2=M2, k1=k1, k2=k2, k3=k3, c=rng.uniform(0.1, 50.0),
-                                    F1=rng.uniform(1.0, 300.0), F2=rng.uniform(1.0, 300.0)))
-    return out
+def random_parameters(n=4, seed=2009):
+    return random_avc_parameters(n, seed)
 
 
 def at(expr, values):
@@ -255,7 +252,7 @@ def test_rhp_verdict_for_every_case():
 
 
 def test_derived_polynomial_has_no_rhp_root_for_random_parameters():
-    for p in random_parameters(n=10, rng=np.random.default_rng(7)):
+    for p in random_parameters(n=10, seed=7):
         assert E.rhp_pole_count(la.characteristic_polynomial(p)) == 0
         printed = E.printed_polynomials(p)["eq. 4.8 as printed"]
         if printed[-1] < 0:  # one sign change (Descartes): exactly one positive real root

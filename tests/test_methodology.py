@@ -128,7 +128,7 @@ def test_air_spring_geometry():
 def test_air_spring_force_matches_sympy_eq_3_2():
     s = lm.TABLE_A_1_AIR_SPRING
     S = sy.air_spring_symbols()
-    F = sp.lambdify(S["x"], sy.air_spring_force().subs(
+    F = sp.lambdify(S["x"], sy.symbolic_air_spring_force().subs(
         {S["K1"]: s.K1, S["K2"]: s.K2, S["l"]: s.crevice_length, S["n"]: s.polytropic_index}))
     x = np.linspace(0.0, s.trapped_length, 7)
     np.testing.assert_allclose(lm.air_spring_force(x), F(x), rtol=1e-12)

@@ -11,8 +11,7 @@ CASES = la.CASES
 
 def upper_by_frequency(poles):
     """Poles in the upper half plane, sorted by frequency."""
-    upper = poles[poles.imag > 0]
-    return upper[np.argsort(upper.imag)]
+    return la.oscillatory_roots(poles)
 
 
 @pytest.mark.parametrize("case", CASES)

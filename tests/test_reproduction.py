@@ -92,7 +92,7 @@ def test_the_registry_refuses_a_duplicate_a_missing_and_an_unknown_reproducer():
 def test_every_printed_value_has_exactly_one_registered_reproducer():
     assert sorted(au.REPRODUCERS) == sorted(v.key for v in PRINTED_VALUES)
     counts = {}
-    for module in registry.SOURCES:
+    for module in registry.REPRODUCER_SOURCES:
         for key in module.REPRODUCERS:
             counts[key] = counts.get(key, 0) + 1
     assert set(counts.values()) == {1}

@@ -5,22 +5,15 @@ import pytest
 import sympy as sp
 
 import lg_avc as la
+from helpers import random_avc_parameters
 from lg_avc.audit.symbolic import avc as sy
 from lg_avc.studies import methodology as lm
 
 RNG = np.random.default_rng(20090601)
 
 
-def random_parameters(rng=RNG, n=4):
-    """Random positive AVC parameters (SI), spanning the scale of Table 4.1 and beyond."""
-    out = []
-    for _ in range(n):
-        M1, M2 = rng.uniform(1.0, 50.0, 2)
-        k1, k2, k3 = rng.uniform(10.0, 2000.0, 3)
-        c = rng.uniform(0.1, 50.0)
-        F1, F2 = rng.uniform(-300.0, 300.0, 2)
-        out.append(la.AVCParameters(M1=M1, M2=M2, k1=k1, k2=k2, k3=k3, c=c, F1=F1, F2=F2))
-    return out
+def random_parameters(n=4, seed=20090601):
+    return random_avc_parameters(n, seed, signed_forces=True)
 
 
 def values(p):
@@ -39,7 +32,7 @@ def evaluate(expr, p, **extra):
 def derived():
     return {
         "matrices": sy.avc_matrices(),
-        "char": sy.characteristic_polynomial(),
+        "char": sy.symbolic_characteristic_polynomial(),
         "G": sy.transfer_matrix(),
         "ss_thesis": sy.avc_state_matrices("thesis"),
         "ss_newton": sy.avc_state_matrices("newton"),
@@ -140,7 +133,7 @@ def test_natural_frequency_invariants_match_undamped_modes():
 
 def test_before_avc_forms():
     s = sy.avc_symbols()["s"]
-    tf = sy.before_avc_transfer_function()
+    tf = sy.symbolic_before_avc_transfer_function()
     A, B, C, D = sy.before_avc_modal_state_matrices()
     for p in random_parameters(n=2):
         num = la.before_avc_transfer_function(p, "newton")
@@ -211,7 +204,7 @@ def test_air_spring_slope_matches_finite_differences_of_eq_3_2():
     spring = lm.TABLE_A_1_AIR_SPRING
     vals = {S["K1"]: spring.K1, S["K2"]: spring.K2, S["l"]: spring.crevice_length,
             S["n"]: spring.polytropic_index}
-    F = sp.lambdify(S["x"], sy.air_spring_force().subs(vals))
+    F = sp.lambdify(S["x"], sy.symbolic_air_spring_force().subs(vals))
     dF = sp.lambdify(S["x"], sy.air_spring_slope().subs(vals))
     h = 1e-7
     for x0 in (0.001, 0.01, 0.03):

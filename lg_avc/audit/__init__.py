@@ -6,15 +6,15 @@ only here), and the claim checks.
 
 from __future__ import annotations
 
-from lg_avc.audit import printed as _printed
-from lg_avc.audit import reproduction as _reproduction
 from lg_avc.audit import ledger as _ledger
+from lg_avc.audit import printed as _printed
 from lg_avc.audit import registry as _registry
+from lg_avc.audit import reproduction as _reproduction
 from lg_avc.audit import rule_check as _rule_check
-from lg_avc.audit.printed import *  # noqa: E402,F401,F403
-from lg_avc.audit.reproduction import *  # noqa: E402,F401,F403
 from lg_avc.audit.ledger import *  # noqa: E402,F401,F403
+from lg_avc.audit.printed import *  # noqa: E402,F401,F403
 from lg_avc.audit.registry import *  # noqa: E402,F401,F403
+from lg_avc.audit.reproduction import *  # noqa: E402,F401,F403
 from lg_avc.audit.rule_check import *  # noqa: E402,F401,F403
 
 __all__ = [

@@ -16,17 +16,17 @@ from types import MappingProxyType
 from lg_avc.audit.printed import PRINTED_VALUES
 from lg_avc.audit.reproducers import case_study, methodology, quarter_car, stability
 
-__all__ = ["REPRODUCERS", "SOURCES", "RegistryError", "merge"]
+__all__ = ["REPRODUCERS", "REPRODUCER_SOURCES", "RegistryError", "merge"]
 
 #: The reproducer modules, in thesis order.
-SOURCES = (stability, methodology, quarter_car, case_study)
+REPRODUCER_SOURCES = (stability, methodology, quarter_car, case_study)
 
 
 class RegistryError(RuntimeError):
     """A printed value without a reproducer, or a reproducer without a printed value."""
 
 
-def merge(sources=SOURCES, values=PRINTED_VALUES) -> Mapping[str, Callable]:
+def merge(sources=REPRODUCER_SOURCES, values=PRINTED_VALUES) -> Mapping[str, Callable]:
     """Merge the ``REPRODUCERS`` of ``sources`` and check them against ``values``.
 
     Raises

@@ -34,7 +34,7 @@ from lg_avc.core.mechanics import mechanical_state_space
 from lg_avc.core.parameters import AVCParameters, get_case
 from lg_avc.core.validation import ParameterError
 
-__all__ = ["INPUT_SCALINGS", "mass_matrix", "damping_matrix", "stiffness_matrix",
+__all__ = ["INPUT_SCALINGS", "AVC_STATES", "AVC_INPUTS", "AVC_OUTPUTS", "mass_matrix", "damping_matrix", "stiffness_matrix",
     "force_matrix", "avc_state_space", "characteristic_polynomial", "avc_transfer_matrix",
     "damping_locus_system", "poles_over_damping", "DampingSweep", "damping_sweep",
     "static_displacement", "before_avc_state_space", "before_avc_transfer_function"]
@@ -44,7 +44,10 @@ __all__ = ["INPUT_SCALINGS", "mass_matrix", "damping_matrix", "stiffness_matrix"
 INPUT_SCALINGS = ("thesis", "newton")
 
 
-_STATES = ["z1", "z1_dot", "z2", "z2_dot"]
+#: Signal names of the AVC model (eq. 4.11, 4.14): states, inputs, outputs.
+AVC_STATES = ("z1", "z1_dot", "z2", "z2_dot")
+AVC_INPUTS = ("F1", "F2")
+AVC_OUTPUTS = ("z1", "z2")
 
 
 def mass_matrix(p: AVCParameters) -> np.ndarray:
@@ -86,7 +89,8 @@ def force_matrix(p: AVCParameters, input_scaling: str = "thesis") -> np.ndarray:
     return np.diag([-1.0, 1.0])
 
 
-def avc_state_space(p: AVCParameters | str, input_scaling: str = "thesis") -> ct.StateSpace:
+def avc_state_space(p: AVCParameters | str, input_scaling: str = "thesis", *,
+                    damping: np.ndarray | None = None, name: str = "avc") -> ct.StateSpace:
     """State space of the AVC model, eq. 4.13-4.17.
 
     Parameters
@@ -95,6 +99,11 @@ def avc_state_space(p: AVCParameters | str, input_scaling: str = "thesis") -> ct
         Parameters, or a Table 4.1 case name.
     input_scaling : {"thesis", "newton"}
         See the module docstring.
+    damping : ndarray, shape (2, 2), optional
+        A damping matrix in place of eq. 4.5's ``c [[1, -1], [-1, 1]]`` (N s/m),
+        for stating what a model with other damping would give.
+    name : str
+        System name.
 
     Returns
     -------
@@ -103,10 +112,13 @@ def avc_state_space(p: AVCParameters | str, input_scaling: str = "thesis") -> ct
         outputs ``z1``, ``z2`` (m).
     """
     p = get_case(p)
+    C = damping_matrix(p) if damping is None else np.asarray(damping, dtype=float)
+    if C.shape != (2, 2) or not np.all(np.isfinite(C)):
+        raise ParameterError(f"avc_state_space.damping must be a finite 2x2 matrix (N s/m); "
+                             f"got shape {C.shape}")
     return mechanical_state_space(
-        mass_matrix(p), damping_matrix(p), stiffness_matrix(p),
-        force_matrix(p, input_scaling),
-        inputs=["F1", "F2"], outputs=["z1", "z2"], states=_STATES, name="avc",
+        mass_matrix(p), C, stiffness_matrix(p), force_matrix(p, input_scaling),
+        inputs=list(AVC_INPUTS), outputs=list(AVC_OUTPUTS), states=list(AVC_STATES), name=name,
     )
 
 
@@ -151,8 +163,8 @@ def avc_transfer_matrix(p: AVCParameters | str, input_scaling: str = "thesis") -
         for i in range(2)
     ]
     num = [[n if n.size else np.array([0.0]) for n in row] for row in num]
-    return ct.tf(num, [[den, den], [den, den]], inputs=["F1", "F2"],
-                 outputs=["z1", "z2"], name="avc_tf")
+    return ct.tf(num, [[den, den], [den, den]], inputs=list(AVC_INPUTS),
+                 outputs=list(AVC_OUTPUTS), name="avc_tf")
 
 
 def damping_locus_system(p: AVCParameters | str) -> ct.TransferFunction:

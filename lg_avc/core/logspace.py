@@ -5,40 +5,37 @@ printed (rounded) frequencies all lie on one such grid.
 from __future__ import annotations
 
 import dataclasses
-import math
 from collections.abc import Iterable, Sequence
 
 import numpy as np
 
 from lg_avc.core.precision import significant_half_unit
-from lg_avc.core.validation import ParameterError
+from lg_avc.core.validation import FINITE, ParameterError, ParameterSet, integer, param
 
 __all__ = ["LogspaceGrid", "LogspaceFit", "fit_logspace"]
 
 
 @dataclasses.dataclass(frozen=True)
-class LogspaceGrid:
+class LogspaceGrid(ParameterSet):
     """The grid ``logspace(a, b, n)``: ``n`` points from ``10**a`` to ``10**b`` rad/s.
 
     Point ``i`` is ``10**(a + i (b - a) / (n - 1))`` (MATLAB's and numpy's
     ``logspace``).
+
+    Raises
+    ------
+    ParameterError
+        Unless ``a`` and ``b`` are finite real numbers with ``b > a`` and ``n``
+        is an integer >= 2.
     """
 
-    a: float
-    b: float
-    n: int
+    a: float = param(FINITE)
+    b: float = param(FINITE)
+    n: int = param(integer(ge=2))
 
-    def __post_init__(self) -> None:
-        for name in ("a", "b"):
-            value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)) \
-                    or not math.isfinite(value):
-                raise ParameterError(f"LogspaceGrid.{name} must be a finite real number; got {value!r}")
+    def _check(self) -> None:
         if not self.b > self.a:
-            raise ParameterError(f"LogspaceGrid needs b > a; got a={self.a!r}, b={self.b!r}")
-        if isinstance(self.n, bool) or int(self.n) != self.n or self.n < 2:
-            raise ParameterError(f"LogspaceGrid.n must be an integer >= 2; got {self.n!r}")
-        object.__setattr__(self, "n", int(self.n))
+            self._fail("b", f"a finite real number > a = {self.a:g}")
 
     @property
     def step(self) -> float:

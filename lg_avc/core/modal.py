@@ -23,7 +23,15 @@ import control as ct
 import numpy as np
 import scipy.linalg
 
-from lg_avc.core.avc import damping_matrix, force_matrix, mass_matrix, stiffness_matrix
+from lg_avc.assumptions import DAMPING_RATIO
+from lg_avc.core.avc import (
+    AVC_INPUTS,
+    AVC_OUTPUTS,
+    damping_matrix,
+    force_matrix,
+    mass_matrix,
+    stiffness_matrix,
+)
 from lg_avc.core.parameters import AVCParameters, get_case
 from lg_avc.core.validation import ParameterError
 
@@ -85,7 +93,7 @@ def _zeta_vector(zeta) -> np.ndarray:
 
 
 def modal_state_space(
-    p: AVCParameters | str, zeta=0.02, input_scaling: str = "thesis"
+    p: AVCParameters | str, zeta=DAMPING_RATIO.value, input_scaling: str = "thesis"
 ) -> ct.StateSpace:
     """Proportional-damped modal state space, eq. 4.41-4.45, two elastic modes.
 
@@ -98,7 +106,7 @@ def modal_state_space(
     ----------
     p : AVCParameters or str
     zeta : float or sequence of 2 floats
-        Modal damping ratio(s); the thesis assumes 0.02 (section 2.8).
+        Modal damping ratio(s); default :data:`lg_avc.assumptions.DAMPING_RATIO`.
     input_scaling : {"thesis", "newton"}
 
     Returns
@@ -121,7 +129,7 @@ def modal_state_space(
         A[2 * i + 1, 2 * i + 1] = -2.0 * zeta[i] * w[i]
         B[2 * i + 1] = Fp[i]
         C[:, 2 * i] = Phi[:, i]
-    return ct.ss(A, B, C, np.zeros((2, 2)), inputs=["F1", "F2"], outputs=["z1", "z2"],
+    return ct.ss(A, B, C, np.zeros((2, 2)), inputs=list(AVC_INPUTS), outputs=list(AVC_OUTPUTS),
                  states=["xp1", "xp1_dot", "xp2", "xp2_dot"], name="avc_modal")
 
 
@@ -217,7 +225,8 @@ def free_response(sys: ct.StateSpace, x0, t: np.ndarray) -> np.ndarray:
     return y.real
 
 
-def modal_free_response(p: AVCParameters | str, z0, t: np.ndarray, zeta=0.02) -> np.ndarray:
+def modal_free_response(p: AVCParameters | str, z0, t: np.ndarray,
+                        zeta=DAMPING_RATIO.value) -> np.ndarray:
     """Free response of the proportional-damped modal model (Figures 4.13, 4.14).
 
     The physical initial state ``z0 = (z1, z1', z2, z2')`` is transformed to

@@ -42,6 +42,9 @@ __all__ = [
     "choice",
     "instance",
     "array",
+    "text",
+    "flag",
+    "function",
     "optional",
     "POSITIVE",
     "NONNEGATIVE",
@@ -197,6 +200,38 @@ def array(ndim: int | None = None, ge: float | None = None, gt: float | None = N
         return a
 
     return Rule(wanted, test)
+
+
+def text(nonempty: bool = True) -> Rule:
+    """A string (non-empty by default)."""
+    def test(value):
+        if not isinstance(value, str):
+            raise TypeError
+        if nonempty and not value:
+            raise ValueError
+        return value
+
+    return Rule("a non-empty string" if nonempty else "a string", test)
+
+
+def flag() -> Rule:
+    """``True`` or ``False`` (NumPy booleans accepted, numbers refused)."""
+    def test(value):
+        if not isinstance(value, (bool, np.bool_)):
+            raise TypeError
+        return bool(value)
+
+    return Rule("True or False", test)
+
+
+def function() -> Rule:
+    """A callable."""
+    def test(value):
+        if not callable(value):
+            raise TypeError
+        return value
+
+    return Rule("callable", test)
 
 
 def optional(rule: Rule) -> Rule:

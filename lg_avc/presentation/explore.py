@@ -18,6 +18,7 @@ import control as ct
 import matplotlib.pyplot as plt
 import numpy as np
 
+from lg_avc.assumptions import EXPLORER_RANGES
 from lg_avc.core.avc import avc_state_space, avc_transfer_matrix
 from lg_avc.core.frequency import frequency_response, log_grid, magnitude_db, phase_deg
 from lg_avc.core.parameters import CASES, TABLE_4_1, AVCParameters
@@ -33,11 +34,7 @@ FIELDS = ("M1", "M2", "k1", "k2", "k3", "c", "F1", "F2")
 
 #: (min, max, step) of each slider; the lower ends include invalid values
 #: (a zero mass or stiffness) on purpose, to show the validation message.
-SLIDER_RANGES = {
-    "M1": (0.0, 50.0, 0.5), "M2": (0.0, 100.0, 0.5),
-    "k1": (0.0, 1000.0, 1.0), "k2": (0.0, 2000.0, 1.0), "k3": (0.0, 1500.0, 1.0),
-    "c": (0.0, 50.0, 0.01), "F1": (0.0, 400.0, 0.5), "F2": (0.0, 400.0, 0.5),
-}
+SLIDER_RANGES = EXPLORER_RANGES.value
 
 
 @dataclasses.dataclass(frozen=True)

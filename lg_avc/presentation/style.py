@@ -16,11 +16,11 @@ import matplotlib as mpl
 import matplotlib.pyplot as plt
 import numpy as np
 
-from lg_avc.core.frequency import magnitude_db, phase_deg
+from lg_avc.core.frequency import lag_phase_deg, magnitude_db, phase_deg
 from lg_avc.core.validation import ParameterError
 
 __all__ = ["STYLE", "CASE_COLORS", "CASE_LINESTYLES", "use_style", "case_style", "bode_axes",
-    "plot_bode", "plot_pole_zero", "transfer_matrix_axes", "plot_transfer_matrix"]
+    "PHASE_CONVENTIONS", "plot_bode", "add_hz_axis", "plot_pole_zero", "transfer_matrix_axes", "plot_transfer_matrix"]
 
 
 #: rcParams applied by :func:`use_style`.
@@ -92,11 +92,29 @@ def bode_axes(magnitude_unit: str = "dB re 1 m per unit input", figsize=(7.0, 5.
     return fig, (ax_mag, ax_phase)
 
 
-def plot_bode(axes, omega: np.ndarray, H: np.ndarray, **line_kwargs):
-    """Draw ``20 log10 |H|`` and the unwrapped phase on a pair of axes.
+#: Phase conventions of :func:`plot_bode`.
+PHASE_CONVENTIONS = ("unwrapped", "lag")
 
-    ``axes`` is ``(ax_mag, ax_phase)``, or a single axis for magnitude only.
+
+def plot_bode(axes, omega: np.ndarray, H: np.ndarray, phase: str = "unwrapped", **line_kwargs):
+    """Draw ``20 log10 |H|`` and the phase on a pair of axes.
+
+    Parameters
+    ----------
+    axes : (Axes, Axes) or Axes
+        ``(ax_mag, ax_phase)``, or a single axis for magnitude only.
+    omega : ndarray
+        Frequencies, rad/s.
+    H : ndarray
+        Complex response on ``omega``.
+    phase : {"unwrapped", "lag"}
+        ``"unwrapped"``: continuous from the first frequency
+        (:func:`lg_avc.phase_deg`); ``"lag"``: shifted by whole turns into
+        (-270, 90] deg (:func:`lg_avc.lag_phase_deg`), so that every curve of a
+        figure uses the same branch.
     """
+    if phase not in PHASE_CONVENTIONS:
+        raise ParameterError(f"plot_bode.phase must be one of {PHASE_CONVENTIONS}; got {phase!r}")
     if isinstance(axes, (tuple, list, np.ndarray)):
         ax_mag, ax_phase = axes
     else:
@@ -104,8 +122,17 @@ def plot_bode(axes, omega: np.ndarray, H: np.ndarray, **line_kwargs):
     lines = ax_mag.semilogx(omega, magnitude_db(H), **line_kwargs)
     if ax_phase is not None:
         line_kwargs = dict(line_kwargs, label=None)
-        ax_phase.semilogx(omega, phase_deg(H), **line_kwargs)
+        values = phase_deg(H) if phase == "unwrapped" else lag_phase_deg(H)
+        ax_phase.semilogx(omega, values, **line_kwargs)
     return lines
+
+
+def add_hz_axis(ax, label: str = "Frequency (Hz)"):
+    """A secondary frequency axis in Hz on top of an axis in rad/s."""
+    top = ax.secondary_xaxis("top", functions=(lambda w: w / (2.0 * np.pi),
+                                               lambda f: 2.0 * np.pi * f))
+    top.set_xlabel(label)
+    return top
 
 
 def plot_pole_zero(ax, poles, zeros=(), *, label: str = "", color=None,

@@ -11,7 +11,9 @@ import math
 import numbers
 from collections.abc import Sequence
 
-__all__ = ["format_value", "Table"]
+from lg_avc import assumptions
+
+__all__ = ["format_value", "Table", "choices_table"]
 
 
 def _is_zero(text: str) -> bool:
@@ -95,3 +97,17 @@ class Table:
         lines += [fmt(self.header), fmt(["-" * w for w in widths])] + [fmt(r) for r in self.cells]
         return "\n".join(lines)
 
+
+
+def choices_table(notebook: str) -> Table:
+    """The choices a notebook makes where the thesis is silent, from :mod:`lg_avc.assumptions`.
+
+    Parameters
+    ----------
+    notebook : str
+        The notebook's file stem, for example ``"04_modeling_and_simulation"``.
+    """
+    entries = assumptions.for_notebook(notebook)
+    return Table(["input", "thesis", "chosen here", "why"],
+                 [[a.topic, a.thesis, a.choice, a.reason or "—"] for a in entries],
+                 formats=["s"] * 4, title="Choices where the thesis is silent (lg_avc.assumptions)")

@@ -10,8 +10,8 @@ import math
 import control as ct
 import numpy as np
 
+from lg_avc.assumptions import DAMPING_RATIO
 from lg_avc.audit.case_study.grid import matlab_grid
-from lg_avc.audit.case_study.hypotheses import DAMPING_RULE_ZETA
 from lg_avc.core.avc import (
     before_avc_state_space,
     before_avc_transfer_function,
@@ -61,7 +61,7 @@ class AppendixAForm:
     max_relative_difference: float
 
 
-def appendix_a_checks(p: AVCParameters | str, omega=None, zeta: float = DAMPING_RULE_ZETA) -> list[AppendixAForm]:
+def appendix_a_checks(p: AVCParameters | str, omega=None, zeta: float = DAMPING_RATIO.value) -> list[AppendixAForm]:
     """Appendix A, computed: the three forms of the LG before AVC compared.
 
     Rows: the transfer function (eq. A.3), the state space (eq. A.6, A.7),

@@ -36,10 +36,9 @@ from lg_avc.audit.printed import (
     printed_value,
     printed_values,
 )
-from lg_avc.core.avc import force_matrix, mass_matrix, stiffness_matrix
+from lg_avc.core.avc import avc_state_space
 from lg_avc.core.frequency import frequency_response, magnitude_db
 from lg_avc.core.logspace import LogspaceGrid
-from lg_avc.core.mechanics import mechanical_state_space
 from lg_avc.core.parameters import CASES, AVCParameters, get_case
 from lg_avc.core.resonance import Extremum
 from lg_avc.core.validation import ParameterError
@@ -313,9 +312,7 @@ def fit_damping_matrix(case: str, hypothesis: ModelHypothesis = HYPOTHESES[0],
 
     def residual(x):
         C = np.array([[x[0], x[1]], [x[1], x[2]]])
-        sys = mechanical_state_space(mass_matrix(p), C, stiffness_matrix(p), force_matrix(p),
-                                     inputs=["F1", "F2"], outputs=["z1", "z2"],
-                                     states=["z1", "z1_dot", "z2", "z2_dot"], name="fit")
+        sys = avc_state_space(p, damping=C, name="fit")
         return magnitude_db(frequency_response(sys, omega, "z2", "F2")) - target
 
     sol = scipy.optimize.least_squares(residual, [p.c, -p.c, p.c], x_scale=p.c, xtol=1e-12,
@@ -349,10 +346,7 @@ def coupling_variant_misses(values=PRINTED_VALUES) -> dict[str, dict[str, float]
         worst = {}
         for case in ("3BM", "3BC", "5BM"):
             p = ModelHypothesis("v", "v", k2_parallel=True, c_rule=rule).parameters(case)
-            sys = mechanical_state_space(
-                mass_matrix(p), p.c * np.array(shape), stiffness_matrix(p), force_matrix(p),
-                inputs=["F1", "F2"], outputs=["z1", "z2"],
-                states=["z1", "z1_dot", "z2", "z2_dot"], name="variant")[1, 1]
+            sys = avc_state_space(p, damping=p.c * np.array(shape), name="variant")[1, 1]
             got = [sampled_feature(sys, "6.2", f, omega).magnitude_db for f in FEATURES["6.2"]]
             worst[case] = float(np.max(np.abs(np.array(got) - _printed_6_2(case, values))))
         out[name] = worst

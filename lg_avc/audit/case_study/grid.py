@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import functools
 
+from lg_avc.assumptions import TABLE_TOLERANCE
 from lg_avc.audit.printed import PRINTED_VALUES, PrintedValue, printed_values
 from lg_avc.core.logspace import LogspaceFit, LogspaceGrid, fit_logspace
 from lg_avc.core.precision import significant_half_unit
@@ -20,7 +21,7 @@ __all__ = ["TABLE_DIGITS", "GRID_SEARCH", "table_tolerance", "printed_table_freq
 
 #: Significant digits of every cell of Tables 6.1 and 6.2 (2.583, 6.080,
 #: 10.84, -1.144, ...): the default precision of a MATLAB data tip.
-TABLE_DIGITS = 4
+TABLE_DIGITS = TABLE_TOLERANCE.value
 
 
 #: The ``logspace(a, b, n)`` candidates searched by :func:`grid_fit`: whole

@@ -14,28 +14,31 @@ import functools
 import control as ct
 import numpy as np
 
+from lg_avc.assumptions import DAMPING_RATIO
 from lg_avc.core.avc import (
+    avc_state_space,
     before_avc_state_space,
-    force_matrix,
-    mass_matrix,
-    stiffness_matrix,
 )
-from lg_avc.core.mechanics import mechanical_state_space
 from lg_avc.core.parameters import AVCParameters, get_case
 from lg_avc.core.precision import round_significant
-from lg_avc.core.validation import ParameterError
+from lg_avc.core.validation import (
+    ParameterSet,
+    choice,
+    flag,
+    param,
+    text,
+)
 from lg_avc.studies.case_study.features import check_table
 from lg_avc.studies.methodology.rule import rule_damping_rate
 
-__all__ = ["DAMPING_RULE_ZETA", "damping_rule", "ModelHypothesis", "AS_PRINTED", "HYPOTHESES",
+__all__ = ["damping_rule", "ModelHypothesis", "AS_PRINTED", "HYPOTHESES",
     "lg_system"]
 
 
 #: Damping ratio of the parameter rule (Table 4.1 footnote: "zeta = 2 %").
-DAMPING_RULE_ZETA = 0.02
 
 
-def damping_rule(p: AVCParameters | str, zeta: float = DAMPING_RULE_ZETA, digits: int = 3) -> float:
+def damping_rule(p: AVCParameters | str, zeta: float = DAMPING_RATIO.value, digits: int = 3) -> float:
     """``c = 2 zeta sqrt(k2 M2)`` rounded to ``digits`` significant digits, N s/m.
 
     Our reading of the Table 4.1 footnote ("zeta = 2 %"); it gives the
@@ -50,7 +53,7 @@ _COUPLINGS = (None, "lg", "lm")
 
 
 @dataclasses.dataclass(frozen=True)
-class ModelHypothesis:
+class ModelHypothesis(ParameterSet):
     """A stated guess at what the author simulated, applied to Table 4.1.
 
     Attributes
@@ -74,16 +77,11 @@ class ModelHypothesis:
         Replace ``c`` by :func:`damping_rule` (applied after ``k2_parallel``).
     """
 
-    name: str
-    description: str
-    k2_parallel: bool = False
-    dropped_coupling: str | None = None
-    c_rule: bool = False
-
-    def __post_init__(self) -> None:
-        if self.dropped_coupling not in _COUPLINGS:
-            raise ParameterError(f"ModelHypothesis.dropped_coupling must be one of {_COUPLINGS}; "
-                                 f"got {self.dropped_coupling!r}")
+    name: str = param(text())
+    description: str = param(text())
+    k2_parallel: bool = param(flag(), False)
+    dropped_coupling: str | None = param(choice(_COUPLINGS), None)
+    c_rule: bool = param(flag(), False)
 
     def parameters(self, p: AVCParameters | str) -> AVCParameters:
         """Table 4.1 parameters as the hypothesis reads them."""
@@ -107,11 +105,7 @@ class ModelHypothesis:
     def after_avc(self, p: AVCParameters | str) -> ct.StateSpace:
         """State space of eq. 4.13-4.17 under the hypothesis (thesis input scaling)."""
         p = self.parameters(p)
-        return mechanical_state_space(
-            mass_matrix(p), self.damping_matrix(p), stiffness_matrix(p), force_matrix(p),
-            inputs=["F1", "F2"], outputs=["z1", "z2"],
-            states=["z1", "z1_dot", "z2", "z2_dot"], name="avc",
-        )
+        return avc_state_space(p, damping=self.damping_matrix(p))
 
     def summary(self, p: AVCParameters | str) -> str:
         """The hypothesis applied to one case, in a few words with its numbers."""
@@ -124,7 +118,7 @@ class ModelHypothesis:
         elif self.dropped_coupling == "lm":
             parts.append("c z2'/M1 missing from A")
         if self.c_rule:
-            parts.append(f"c = {q.c:g} N s/m (2(0.02)sqrt(k2 M2), 3 digits)")
+            parts.append(f"c = {q.c:g} N s/m (2({DAMPING_RATIO.value:g})sqrt(k2 M2), 3 digits)")
         return ", ".join(parts) if parts else self.description
 
     def before_avc(self, p: AVCParameters | str) -> ct.StateSpace:
@@ -141,7 +135,7 @@ HYPOTHESES: tuple[ModelHypothesis, ...] = (
     ModelHypothesis("k2 = k1 + k3", "Table 4.1's k2 read as k1 + k3", k2_parallel=True),
     ModelHypothesis("+ c z1' dropped", "k2 = k1 + k3 and the c z1'/M2 term missing from the "
                     "LG row of A (eq. 4.13)", k2_parallel=True, dropped_coupling="lg"),
-    ModelHypothesis("+ c rule", "k2 = k1 + k3, c z1'/M2 missing, and c = 2(0.02)sqrt(k2 M2) "
+    ModelHypothesis("+ c rule", f"k2 = k1 + k3, c z1'/M2 missing, and c = 2({DAMPING_RATIO.value:g})sqrt(k2 M2) "
                     "to 3 digits", k2_parallel=True, dropped_coupling="lg", c_rule=True),
 )
 

@@ -11,8 +11,13 @@ import numpy as np
 from lg_avc.audit.symbolic.quarter_car import printed_state_space
 from lg_avc.core.frequency import magnitude_db
 from lg_avc.studies.quarter_car.claim_quantities import CLAIM_T
-from lg_avc.studies.quarter_car.model_46 import closed_loop_46, h2_design_46, passive_46
+from lg_avc.studies.quarter_car.model_44 import (
+    SUSPENSIONS_44,
+    passive_44,
+    suspension_44,
+)
 from lg_avc.studies.quarter_car.model_45 import closed_loop_45, passive_45, plant_45
+from lg_avc.studies.quarter_car.model_46 import closed_loop_46, h2_design_46, passive_46
 from lg_avc.studies.quarter_car.parameters import (
     DEFAULT_H2_WEIGHTS,
     LQR_WEIGHTS,
@@ -27,11 +32,6 @@ from lg_avc.studies.quarter_car.responses import (
     road_step_response,
     settling_time,
     steady_state,
-)
-from lg_avc.studies.quarter_car.model_44 import (
-    SUSPENSIONS_44,
-    passive_44,
-    suspension_44,
 )
 
 __all__ = ["ClaimCheck", "claim_checks"]

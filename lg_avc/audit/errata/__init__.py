@@ -30,7 +30,7 @@ from lg_avc.audit.errata.quarter_car import (  # noqa: F401
     PrintedMatrix,
 )
 from lg_avc.audit.errata.registry import (  # noqa: F401
-    SOURCES,
+    ERRATA_SOURCES,
     all_confirmed,
     all_errata,
     erratum,
@@ -56,7 +56,7 @@ __all__ = [
     "input_scaling_shift_db",
     "PrintedMatrix",
     "MATRIX_AUDIT",
-    "SOURCES",
+    "ERRATA_SOURCES",
     "all_errata",
     "all_confirmed",
     "erratum",

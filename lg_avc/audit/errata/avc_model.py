@@ -432,7 +432,7 @@ CONFIRMED: tuple[Confirmation, ...] = (
         id="eqA_3_transfer_function", location="Eq. A.1-A.3", chapter="Appendix A",
         title="LG alone before AVC, Z2/F2", lhs=r"Z_2/F_2",
         printed=lambda: 1 / (avc_sympy_symbols()["M2"] * avc_sympy_symbols()["s"]**2 + avc_sympy_symbols()["k3"]),
-        derived=lambda: symbolic.before_avc_transfer_function(),
+        derived=lambda: symbolic.symbolic_before_avc_transfer_function(),
         check="Laplace transform of eq. A.1 (sympy).", consequence="-"),
     Confirmation(
         id="eqA_6_state_matrices", location="Eq. A.4-A.6", chapter="Appendix A",

@@ -10,12 +10,18 @@ checked the same way and found to agree.
 from __future__ import annotations
 
 import dataclasses
-import math
 from collections.abc import Callable
 from typing import Any
 
 from lg_avc.audit.errata.compare import differs, latex
-from lg_avc.core.validation import ParameterError
+from lg_avc.core.validation import (
+    NONNEGATIVE,
+    ParameterSet,
+    choice,
+    function,
+    param,
+    text,
+)
 
 __all__ = ["IMPACTS", "Erratum", "Confirmation"]
 
@@ -25,7 +31,7 @@ IMPACTS = ("none", "number", "figure", "conclusion", "unassessed")
 
 
 @dataclasses.dataclass(frozen=True)
-class Erratum:
+class Erratum(ParameterSet):
     """One discrepancy between the printed thesis and its own equations.
 
     Attributes
@@ -62,30 +68,17 @@ class Erratum:
         For an empty ``id`` or an unknown ``impact``.
     """
 
-    id: str
-    location: str
-    chapter: str
-    title: str
-    printed: Callable[[], Any]
-    derived: Callable[[], Any]
-    check: str
-    consequence: str
-    lhs: str = ""
-    tolerance: float = 0.0
-    impact: str = "unassessed"
-
-    def __post_init__(self) -> None:
-        if not isinstance(self.id, str) or not self.id:
-            raise ParameterError(f"Erratum.id must be a non-empty string; got {self.id!r}")
-        if self.impact not in IMPACTS:
-            raise ParameterError(f"Erratum.impact must be one of {IMPACTS}; got {self.impact!r}")
-        if not (isinstance(self.tolerance, (int, float)) and math.isfinite(self.tolerance)
-                and self.tolerance >= 0):
-            raise ParameterError(f"Erratum.tolerance must be a finite number >= 0; "
-                                 f"got {self.tolerance!r}")
-        for name in ("printed", "derived"):
-            if not callable(getattr(self, name)):
-                raise ParameterError(f"Erratum.{name} must be callable")
+    id: str = param(text())
+    location: str = param(text())
+    chapter: str = param(text())
+    title: str = param(text())
+    printed: Callable[[], Any] = param(function())
+    derived: Callable[[], Any] = param(function())
+    check: str = param(text())
+    consequence: str = param(text())
+    lhs: str = param(text(nonempty=False), "")
+    tolerance: float = param(NONNEGATIVE, 0.0)
+    impact: str = param(choice(IMPACTS), "unassessed")
 
     def holds(self) -> bool:
         """Re-derive and confirm the printed form still differs."""
@@ -105,7 +98,7 @@ class Erratum:
 class Confirmation(Erratum):
     """A printed form checked like an erratum and found to agree."""
 
-    impact: str = "none"
+    impact: str = param(choice(IMPACTS), "none")
 
     def agrees(self) -> bool:
         """Re-derive and confirm the printed form equals the derived one."""

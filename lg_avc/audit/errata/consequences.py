@@ -12,6 +12,7 @@ import control as ct
 import numpy as np
 import sympy as sp
 
+from lg_avc.assumptions import DAMPING_RATIO
 from lg_avc.audit.errata.printed_forms import (
     modal_symbols,
     printed_eq_4_8_expanded,
@@ -145,7 +146,7 @@ def _modal_values(p: AVCParameters, zeta: float) -> tuple[np.ndarray, np.ndarray
     return modes.frequencies, modes.shapes, Fp
 
 
-def printed_modal_state_space(p: AVCParameters | str, zeta: float = 0.02) -> ct.StateSpace:
+def printed_modal_state_space(p: AVCParameters | str, zeta: float = DAMPING_RATIO.value) -> ct.StateSpace:
     """The printed eq. 4.44 at the model's parameters, back-transformed to ``z1, z2``.
 
     ``omega2`` is the model's second natural frequency, ``zeta2 = zeta``,
@@ -167,7 +168,7 @@ def printed_modal_state_space(p: AVCParameters | str, zeta: float = 0.02) -> ct.
                  states=["xp1", "xp1_dot", "xp2", "xp2_dot"], name="printed_modal")
 
 
-def derived_modal_z22(p: AVCParameters | str, zeta: float = 0.02) -> ct.StateSpace:
+def derived_modal_z22(p: AVCParameters | str, zeta: float = DAMPING_RATIO.value) -> ct.StateSpace:
     """The derived modal model (two elastic modes) in the same form as :func:`printed_modal_state_space`."""
 
     return modal_state_space(get_case(p), zeta, "newton")

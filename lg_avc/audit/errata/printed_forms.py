@@ -138,11 +138,11 @@ def derived_det_unexpanded():
 
 
 def derived_constant_term():
-    return symbolic.characteristic_polynomial().subs(avc_sympy_symbols()["s"], 0)
+    return symbolic.symbolic_characteristic_polynomial().subs(avc_sympy_symbols()["s"], 0)
 
 
 def derived_coefficients(powers=(4, 3, 2, 1, 0)):
-    poly = sp.Poly(symbolic.characteristic_polynomial(), avc_sympy_symbols()["s"])
+    poly = sp.Poly(symbolic.symbolic_characteristic_polynomial(), avc_sympy_symbols()["s"])
     return [sp.factor(poly.coeff_monomial(avc_sympy_symbols()["s"] ** k)) for k in powers]
 
 
@@ -206,12 +206,12 @@ def printed_A_11_AB():
 def derived_before_avc_sign():
     """``sign(max Re p)`` over the poles of eq. A.3 (0: on the imaginary axis)."""
     s = avc_sympy_symbols()["s"]
-    den = sp.denom(symbolic.before_avc_transfer_function())
+    den = sp.denom(symbolic.symbolic_before_avc_transfer_function())
     return sp.Max(*[sp.sign(sp.re(r)) for r in sp.roots(sp.Poly(den, s))])
 
 
 def derived_rhp_count():
-    return sp.Integer(symbolic.routh_sign_changes(symbolic.characteristic_polynomial()))
+    return sp.Integer(symbolic.routh_sign_changes(symbolic.symbolic_characteristic_polynomial()))
 
 
 def printed_count(key: str):

@@ -5,20 +5,20 @@ from __future__ import annotations
 from lg_avc.audit.errata import avc_model, quarter_car
 from lg_avc.audit.errata.base import Confirmation, Erratum
 
-__all__ = ["SOURCES", "all_errata", "all_confirmed", "erratum"]
+__all__ = ["ERRATA_SOURCES", "all_errata", "all_confirmed", "erratum"]
 
 #: The modules whose ``ERRATA`` and ``CONFIRMED`` tuples are collected, in thesis order.
-SOURCES = (avc_model, quarter_car)
+ERRATA_SOURCES = (avc_model, quarter_car)
 
 
 def all_errata() -> tuple[Erratum, ...]:
-    """Every erratum of :data:`SOURCES`, in thesis order."""
-    return tuple(e for module in SOURCES for e in getattr(module, "ERRATA", ()))
+    """Every erratum of :data:`ERRATA_SOURCES`, in thesis order."""
+    return tuple(e for module in ERRATA_SOURCES for e in getattr(module, "ERRATA", ()))
 
 
 def all_confirmed() -> tuple[Confirmation, ...]:
-    """Every confirmation of :data:`SOURCES`."""
-    return tuple(e for module in SOURCES for e in getattr(module, "CONFIRMED", ()))
+    """Every confirmation of :data:`ERRATA_SOURCES`."""
+    return tuple(e for module in ERRATA_SOURCES for e in getattr(module, "CONFIRMED", ()))
 
 
 def erratum(id: str) -> Erratum:

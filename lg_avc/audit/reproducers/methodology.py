@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import math
 
+from lg_avc.assumptions import DAMPING_RATIO
 from lg_avc.audit.printed import PrintedValue
 from lg_avc.audit.reproduction import Explanation, Reproduction
 from lg_avc.core.parameters import TABLE_4_1
@@ -31,7 +32,7 @@ def _table_4_1_reproducer(pv: PrintedValue) -> Reproduction:
             "printed digits)", p.k1 + p.k3))
     if name == "c":
         explanations += [
-            Explanation("c = 2 zeta sqrt(k2 M2) with the printed k2", 2 * 0.02 * math.sqrt(p.k2 * p.M2)),
+            Explanation("c = 2 zeta sqrt(k2 M2) with the printed k2", 2 * DAMPING_RATIO.value * math.sqrt(p.k2 * p.M2)),
             Explanation("c scaled from the printed 3BM value as 1/T",
                         TABLE_4_1["3BM"].c * TABLE_4_1["3BM"].cycle_time / p.cycle_time),
             Explanation("zeta = 0.02032, the measured value quoted in section 2.8",

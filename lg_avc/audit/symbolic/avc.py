@@ -28,11 +28,11 @@ import sympy as sp
 from lg_avc.core.validation import ParameterError
 
 __all__ = ["avc_symbols", "avc_eom", "matrices_from_eom", "avc_matrices", "dynamic_stiffness",
-    "characteristic_polynomial", "polynomial_coefficients", "transfer_matrix",
+    "symbolic_characteristic_polynomial", "polynomial_coefficients", "transfer_matrix",
     "transfer_numerators", "first_order_form", "avc_state_matrices", "modal_state_matrices",
     "natural_frequency_invariants", "before_avc_eom", "before_avc_matrices",
-    "before_avc_transfer_function", "before_avc_modal_state_matrices", "hurwitz_determinants",
-    "routh_sign_changes", "conjugate_pair_motion", "air_spring_symbols", "air_spring_force",
+    "symbolic_before_avc_transfer_function", "before_avc_modal_state_matrices", "hurwitz_determinants",
+    "routh_sign_changes", "conjugate_pair_motion", "air_spring_symbols", "symbolic_air_spring_force",
     "air_spring_slope"]
 
 
@@ -128,7 +128,7 @@ def dynamic_stiffness() -> sp.Matrix:
     return M * s**2 + C * s + K
 
 
-def characteristic_polynomial() -> sp.Expr:
+def symbolic_characteristic_polynomial() -> sp.Expr:
     """``det(M s^2 + C s + K)`` expanded in ``s`` (what eq. 4.8 should read)."""
     return sp.expand(dynamic_stiffness().det())
 
@@ -292,7 +292,7 @@ def before_avc_matrices() -> tuple[sp.Matrix, ...]:
     return matrices_from_eom(before_avc_eom(), 1, [avc_symbols()["F2"]])
 
 
-def before_avc_transfer_function() -> sp.Expr:
+def symbolic_before_avc_transfer_function() -> sp.Expr:
     """``Z2/F2`` of eq. A.3 from eq. A.1."""
     s = avc_symbols()["s"]
     M, C, K, Bf = before_avc_matrices()
@@ -391,7 +391,7 @@ def air_spring_symbols() -> dict[str, sp.Symbol]:
     return dict(zip(names, sp.symbols(names, positive=True)))
 
 
-def air_spring_force() -> sp.Expr:
+def symbolic_air_spring_force() -> sp.Expr:
     """Eq. 3.2, ``F(x) = K1 (K2/(x + l))^n``: compression force at ``x`` from TDC."""
     S = air_spring_symbols()
     return S["K1"] * (S["K2"] / (S["x"] + S["l"])) ** S["n"]
@@ -399,5 +399,5 @@ def air_spring_force() -> sp.Expr:
 
 def air_spring_slope() -> sp.Expr:
     """``dF/dx`` of eq. 3.2 (negative: the force grows towards TDC)."""
-    return sp.diff(air_spring_force(), air_spring_symbols()["x"])
+    return sp.diff(symbolic_air_spring_force(), air_spring_symbols()["x"])
 

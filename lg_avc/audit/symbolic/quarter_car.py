@@ -18,9 +18,9 @@ import numpy as np
 import sympy as sp
 
 from lg_avc.core.validation import ParameterError
+from lg_avc.studies.quarter_car.model_44 import STATES_44
 from lg_avc.studies.quarter_car.model_45 import STATES_45
 from lg_avc.studies.quarter_car.parameters import TABLE_5_1, TABLE_5_2
-from lg_avc.studies.quarter_car.model_44 import STATES_44
 
 __all__ = ["derived_matrices", "printed_matrices", "numeric_matrix", "printed_state_space"]
 

@@ -9,6 +9,7 @@ import math
 
 import numpy as np
 
+from lg_avc.assumptions import MODEL_ERROR
 from lg_avc.core.frequency import db_ratio, frequency_response
 from lg_avc.core.parameters import AVCParameters, get_case
 from lg_avc.studies.cancellation.feedforward import STRATEGY_LABELS, operating_point
@@ -23,7 +24,14 @@ from lg_avc.studies.cancellation.plants import avc_plant, collocated_plant
 from lg_avc.studies.cancellation.robustness import closed_loop_robustness
 from lg_avc.studies.cancellation.sensitivity import perturbed_parameters
 
-__all__ = ["StrategySummary", "compare_strategies"]
+__all__ = ["FEEDBACK_LABELS", "StrategySummary", "compare_strategies"]
+
+#: Feedback strategies of :func:`compare_strategies`, key -> label.
+FEEDBACK_LABELS: dict[str, str] = {
+    "lqr": "LQR state feedback",
+    "lqr_internal_model": "LQR + internal model of the cycle rate",
+    "hinf": "H-infinity output feedback (z2 measured)",
+}
 
 
 @dataclasses.dataclass(frozen=True)
@@ -32,7 +40,11 @@ class StrategySummary:
 
     Attributes
     ----------
+    key : str
+        Stable identifier: a key of :data:`STRATEGY_LABELS`, or ``"fxlms"``,
+        ``"lqr"``, ``"lqr_internal_model"``, ``"hinf"`` (see :data:`FEEDBACK_LABELS`).
     strategy : str
+        The label shown in tables.
     z2_fundamental_db : float
         Attenuation of ``z2`` at the cycle rate, dB (``inf``: exact).
     z2_total_db : float
@@ -49,6 +61,7 @@ class StrategySummary:
     note : str
     """
 
+    key: str
     strategy: str
     z2_fundamental_db: float
     z2_total_db: float
@@ -59,12 +72,12 @@ class StrategySummary:
     note: str = ""
 
 
-def _summary(name: str, base: HarmonicResponse, r: HarmonicResponse, worst, note="",
+def _summary(key: str, name: str, base: HarmonicResponse, r: HarmonicResponse, worst, note="",
              force: str | None = None) -> StrategySummary:
     if force is None:
         force = "Fc" if np.any(r.signals["Fc"] != 0) else "F1"
     return StrategySummary(
-        name,
+        key, name,
         db_ratio(base.signals["z2"][0], r.signals["z2"][0]),
         db_ratio(base.rms("z2"), r.rms("z2")),
         db_ratio(base.rms("FT"), r.rms("FT")),
@@ -73,7 +86,7 @@ def _summary(name: str, base: HarmonicResponse, r: HarmonicResponse, worst, note
 
 def compare_strategies(p: AVCParameters | str, profile: ImpactProfile, *, fxlms=None,
                        lqr: CancellationLQRDesign | None = None, lqr_im: CancellationLQRDesign | None = None,
-                       hinf: HinfDesign | None = None, fraction: float = 0.2
+                       hinf: HinfDesign | None = None, fraction: float = MODEL_ERROR.value
                        ) -> list[StrategySummary]:
     """The comparison table: every strategy at the operating point.
 
@@ -114,16 +127,14 @@ def compare_strategies(p: AVCParameters | str, profile: ImpactProfile, *, fxlms=
         return float(min(db_ratio(g2 * A1, g1 * F1 + g2 * A1 + gc * Fc)
                          for g1, g2, gc in responses))
 
-    rows = [_summary(STRATEGY_LABELS["none"], base, base, None)]
+    rows = [_summary("none", STRATEGY_LABELS["none"], base, base, None)]
     for key in ("thesis", "cancel_z2", "cancel_z2_all", "cancel_ft", "collocated",
                 "collocated_all"):
-        rows.append(_summary(STRATEGY_LABELS[key], base, op[key], worst_feedforward(key)))
+        rows.append(_summary(key, STRATEGY_LABELS[key], base, op[key], worst_feedforward(key)))
     if fxlms is not None:
-        rows.append(_summary(fxlms.label, base, fxlms.steady_state, fxlms.worst_model_error_db,
-                             fxlms.note, force="F1"))
-    for design, label in ((lqr, "LQR state feedback"),
-                          (lqr_im, "LQR + internal model of the cycle rate"),
-                          (hinf, "H-infinity output feedback (z2 measured)")):
+        rows.append(_summary("fxlms", fxlms.label, base, fxlms.steady_state,
+                             fxlms.worst_model_error_db, fxlms.note, force="F1"))
+    for key, design in (("lqr", lqr), ("lqr_internal_model", lqr_im), ("hinf", hinf)):
         if design is None:
             continue
         robust = closed_loop_robustness(design, fraction)
@@ -131,6 +142,6 @@ def compare_strategies(p: AVCParameters | str, profile: ImpactProfile, *, fxlms=
         worst = min(r.attenuation_db for r in robust[1:]) if not unstable else -math.inf
         note = f"unstable for {', '.join(unstable)}" if unstable else "stable for every error"
         steady = closed_loop_harmonic_response(design.closed_loop(), profile)
-        rows.append(_summary(label, base, steady, worst, note))
+        rows.append(_summary(key, FEEDBACK_LABELS[key], base, steady, worst, note))
     return rows
 

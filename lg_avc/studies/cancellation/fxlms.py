@@ -47,6 +47,7 @@ import numpy as np
 import scipy.linalg
 import scipy.signal
 
+from lg_avc.assumptions import FXLMS_SETTINGS
 from lg_avc.core.frequency import db_ratio, frequency_response
 from lg_avc.core.parameters import AVCParameters, get_case
 from lg_avc.core.validation import (
@@ -63,7 +64,7 @@ from lg_avc.core.validation import (
 )
 from lg_avc.studies.cancellation.harmonic import HarmonicResponse, harmonic_response
 from lg_avc.studies.cancellation.impact import ImpactProfile, harmonic_content
-from lg_avc.studies.cancellation.plants import avc_plant
+from lg_avc.studies.cancellation.plants import LOOP_OUTPUTS, avc_plant
 
 __all__ = ["ERROR_SIGNALS", "FXLMSSettings", "damped_plant", "error_filter", "secondary_path",
     "model_secondary_path", "FXLMSResult", "simulate_fxlms_batch", "simulate_fxlms",
@@ -103,15 +104,15 @@ class FXLMSSettings(ParameterSet):
     """
 
     orders: tuple[int, ...] = param(integers(ge=1), (1,))
-    samples_per_cycle: int = param(integer(ge=8), 64)
-    cycles: int = param(integer(ge=1), 60)
-    step: float = param(POSITIVE, 0.2)
+    samples_per_cycle: int = param(integer(ge=8), FXLMS_SETTINGS["samples_per_cycle"])
+    cycles: int = param(integer(ge=1), FXLMS_SETTINGS["cycles"])
+    step: float = param(POSITIVE, FXLMS_SETTINGS["step"])
     model_gain: float = param(POSITIVE, 1.0)
     model_phase_deg: float = param(FINITE, 0.0)
     error: str = param(choice(ERROR_SIGNALS), "z2")
-    damping_gain: float = param(NONNEGATIVE, 80.0)
-    highpass_order: int = param(integer(ge=0), 4)
-    highpass_fraction: float = param(real(gt=0, lt=1), 0.7)
+    damping_gain: float = param(NONNEGATIVE, FXLMS_SETTINGS["damping_gain"])
+    highpass_order: int = param(integer(ge=0), FXLMS_SETTINGS["highpass_order"])
+    highpass_fraction: float = param(real(gt=0, lt=1), FXLMS_SETTINGS["highpass_fraction"])
 
     def _check(self) -> None:
         if 2 * max(self.orders) >= self.samples_per_cycle:
@@ -140,8 +141,8 @@ def damped_plant(p: AVCParameters | str, damping_gain: float) -> ct.StateSpace:
                      name="velocity_loop")
     junction = ct.summing_junction(inputs=["u", "Fv"], output="F1", name="lm_force")
     return ct.interconnect([avc_plant(p), velocity, junction], inplist=["u", "F2"],
-                           outlist=["z1", "z2", "FT", "F1"], inputs=["u", "F2"],
-                           outputs=["z1", "z2", "FT", "F1"], name="damped_plant",
+                           outlist=list(LOOP_OUTPUTS), inputs=["u", "F2"],
+                           outputs=list(LOOP_OUTPUTS), name="damped_plant",
                            check_unused=False)
 
 
@@ -372,7 +373,7 @@ def simulate_fxlms_batch(runs, profile: ImpactProfile,
         total = {name: primary[r, j] + Y[:, 1 + j] for j, name in enumerate(S.output_labels)}
         signals = {**total, "u": U[:, r].copy(), "error_filtered": EF[:, r].copy()}
         per_cycle = {name: harmonic_content(total[name].reshape(cycles, N), profile.orders, N)
-                     for name in ("z1", "z2", "FT", "F1")}
+                     for name in LOOP_OUTPUTS}
         last = {name: per_cycle[name][-1] for name in per_cycle}
         steady = HarmonicResponse(profile.orders, w0, {"F2": F2, "Fc": np.zeros_like(F2), **last})
         run_settings = settings.replace(model_phase_deg=runs[r][2], model_gain=runs[r][3])

@@ -11,6 +11,7 @@ import math
 import control as ct
 import numpy as np
 
+from lg_avc.assumptions import MODEL_ERROR
 from lg_avc.core.parameters import AVCParameters, get_case
 from lg_avc.core.validation import ParameterError
 from lg_avc.studies.cancellation.fxlms import (
@@ -144,7 +145,7 @@ class FXLMSComparison:
 
 
 def perturbed_runs(p: AVCParameters | str, settings: FXLMSSettings = FXLMSSettings(),
-                   fraction: float = 0.2) -> list[tuple]:
+                   fraction: float = MODEL_ERROR.value) -> list[tuple]:
     """Run specifications for :func:`simulate_fxlms_batch`: every one-at-a-time
     perturbed plant, each with the nominal plant as the canceller's model."""
     p = get_case(p)
@@ -153,7 +154,8 @@ def perturbed_runs(p: AVCParameters | str, settings: FXLMSSettings = FXLMSSettin
 
 
 def fxlms_comparison(p: AVCParameters | str, profile: ImpactProfile,
-                     settings: FXLMSSettings = FXLMSSettings(), fraction: float = 0.2,
+                     settings: FXLMSSettings = FXLMSSettings(),
+                     fraction: float = MODEL_ERROR.value,
                      nominal: FXLMSResult | None = None,
                      perturbed: list[FXLMSResult] | None = None) -> FXLMSComparison:
     """Run the canceller on the nominal and on every perturbed plant.

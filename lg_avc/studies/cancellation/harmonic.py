@@ -19,7 +19,7 @@ from lg_avc.core.frequency import frequency_response
 from lg_avc.core.parameters import AVCParameters, get_case
 from lg_avc.core.validation import ParameterError
 from lg_avc.studies.cancellation.impact import ImpactProfile, harmonic_signal
-from lg_avc.studies.cancellation.plants import avc_plant, collocated_plant
+from lg_avc.studies.cancellation.plants import LOOP_OUTPUTS, avc_plant, collocated_plant
 
 __all__ = ["relative_phase_deg", "HarmonicResponse", "harmonic_response",
     "closed_loop_harmonic_response", "channel"]
@@ -138,7 +138,7 @@ def closed_loop_harmonic_response(closed_loop: ct.StateSpace,
     w = profile.frequencies
     F2 = profile.phasors()
     H = frequency_response(closed_loop, w)
-    sig = {name: channel(H, closed_loop, name, "F2") * F2 for name in ("z1", "z2", "FT", "F1")}
+    sig = {name: channel(H, closed_loop, name, "F2") * F2 for name in LOOP_OUTPUTS}
     return HarmonicResponse(profile.orders, profile.omega,
                             {"F2": F2, "Fc": np.zeros_like(F2), **sig})
 

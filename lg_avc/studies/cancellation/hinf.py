@@ -9,11 +9,12 @@ import dataclasses
 import control as ct
 import numpy as np
 
+from lg_avc.assumptions import HINF_WEIGHTS
 from lg_avc.core.frequency import frequency_response
 from lg_avc.core.parameters import AVCParameters, get_case
 from lg_avc.core.validation import POSITIVE, ParameterError, ParameterSet, param, real
 from lg_avc.studies.cancellation.harmonic import channel
-from lg_avc.studies.cancellation.plants import avc_plant
+from lg_avc.studies.cancellation.plants import LOOP_OUTPUTS, avc_plant
 
 __all__ = ["HinfWeights", "HinfDesign", "hinf_design"]
 
@@ -48,12 +49,12 @@ class HinfWeights(ParameterSet):
         ``control.hinfsyn``'s near-optimal controller).
     """
 
-    floor: float = param(POSITIVE, 0.03)
-    peak: float = param(POSITIVE, 30.0)
-    bandwidth: float = param(POSITIVE, 0.05)
-    effort: float = param(POSITIVE, 0.5)
-    noise: float = param(POSITIVE, 0.01)
-    gamma_factor: float = param(real(ge=1), 1.1)
+    floor: float = param(POSITIVE, HINF_WEIGHTS["floor"])
+    peak: float = param(POSITIVE, HINF_WEIGHTS["peak"])
+    bandwidth: float = param(POSITIVE, HINF_WEIGHTS["bandwidth"])
+    effort: float = param(POSITIVE, HINF_WEIGHTS["effort"])
+    noise: float = param(POSITIVE, HINF_WEIGHTS["noise"])
+    gamma_factor: float = param(real(ge=1), HINF_WEIGHTS["gamma_factor"])
 
 
 @dataclasses.dataclass(frozen=True)
@@ -101,8 +102,8 @@ class HinfDesign:
         """Closed loop ``F2 -> (z1, z2, FT, F1)`` on plant ``p`` (default nominal)."""
         p = self.p if p is None else get_case(p)
         return ct.interconnect([avc_plant(p), self.controller], inplist=["F2"],
-                               outlist=["z1", "z2", "FT", "F1"], inputs=["F2"],
-                               outputs=["z1", "z2", "FT", "F1"], name="hinf_loop",
+                               outlist=list(LOOP_OUTPUTS), inputs=["F2"],
+                               outputs=list(LOOP_OUTPUTS), name="hinf_loop",
                                check_unused=False)
 
     def loop(self) -> ct.StateSpace:

@@ -10,6 +10,7 @@ import math
 
 import numpy as np
 
+from lg_avc.assumptions import IMPACT_PROFILE
 from lg_avc.core.parameters import AVCParameters, get_case
 from lg_avc.core.validation import (
     POSITIVE,
@@ -55,7 +56,7 @@ class ImpactProfile(ParameterSet):
         PRA cycle ``T``, s. Must be > 0.
     impact_width : float
         Width of each impact as a fraction of the cycle, ``0 < tau/T <= 0.5``.
-        Not stated in the thesis; the default 0.125 (one eighth of a cycle per
+        Not stated in the thesis; the default (:data:`lg_avc.assumptions.IMPACT_PROFILE`: one eighth of a cycle per
         impact, 27.5 ms for 3BM and 3BC, 17.5 ms for 5BM) is a choice.
     max_order : int
         Highest harmonic order kept in the Fourier series, >= 1.
@@ -68,8 +69,8 @@ class ImpactProfile(ParameterSet):
 
     amplitude: float = param(POSITIVE)
     cycle_time: float = param(POSITIVE)
-    impact_width: float = param(real(gt=0, le=0.5), 0.125)
-    max_order: int = param(integer(ge=1), 15)
+    impact_width: float = param(real(gt=0, le=0.5), IMPACT_PROFILE["impact_width"])
+    max_order: int = param(integer(ge=1), IMPACT_PROFILE["max_order"])
 
     @property
     def omega(self) -> float:
@@ -115,8 +116,8 @@ class ImpactProfile(ParameterSet):
         return first + second
 
 
-def impact_profile(p: AVCParameters | str, impact_width: float = 0.125,
-                   max_order: int = 15) -> ImpactProfile:
+def impact_profile(p: AVCParameters | str, impact_width: float = IMPACT_PROFILE["impact_width"],
+                   max_order: int = IMPACT_PROFILE["max_order"]) -> ImpactProfile:
     """The :class:`ImpactProfile` of a Table 4.1 case: peak ``F2``, cycle ``T``.
 
     Raises

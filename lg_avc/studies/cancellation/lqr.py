@@ -11,6 +11,8 @@ import control as ct
 import numpy as np
 import scipy.linalg
 
+from lg_avc.assumptions import LQR_WEIGHTS_AVC
+from lg_avc.core.avc import AVC_STATES
 from lg_avc.core.parameters import AVCParameters, get_case
 from lg_avc.core.riccati import riccati_residual as are_residual
 from lg_avc.core.validation import (
@@ -21,12 +23,12 @@ from lg_avc.core.validation import (
     optional,
     param,
 )
-from lg_avc.studies.cancellation.plants import avc_plant
+from lg_avc.studies.cancellation.plants import LOOP_OUTPUTS, avc_plant
 
 __all__ = ["CancellationLQRWeights", "CancellationLQRDesign", "lqr_design", "lqr_residuals"]
 
 
-_STATE_OUTPUTS = ["z1", "z1_dot", "z2", "z2_dot"]
+_STATE_OUTPUTS = list(AVC_STATES)
 
 
 def _resonator(omega: float, orders: Sequence[int]) -> ct.StateSpace:
@@ -59,8 +61,8 @@ class CancellationLQRWeights(ParameterSet):
         Harmonic orders of the internal model (default the fundamental).
     """
 
-    z2_scale: float = param(POSITIVE, 1e-4)
-    force_scale: float = param(POSITIVE, 1.0)
+    z2_scale: float = param(POSITIVE, LQR_WEIGHTS_AVC["z2_scale"])
+    force_scale: float = param(POSITIVE, LQR_WEIGHTS_AVC["force_scale"])
     internal_model_scale: float | None = param(optional(POSITIVE), None)
     internal_model_orders: tuple[int, ...] = param(integers(ge=1), (1,))
 
@@ -118,8 +120,8 @@ class CancellationLQRDesign:
         """Closed loop ``F2 -> (z1, z2, FT, F1)`` on plant ``p`` (default nominal)."""
         p = self.p if p is None else get_case(p)
         return ct.interconnect(self._blocks(p), inplist=["F2"],
-                               outlist=["z1", "z2", "FT", "F1"], inputs=["F2"],
-                               outputs=["z1", "z2", "FT", "F1"], name="lqr_loop",
+                               outlist=list(LOOP_OUTPUTS), inputs=["F2"],
+                               outputs=list(LOOP_OUTPUTS), name="lqr_loop",
                                check_unused=False)
 
     def loop(self) -> ct.StateSpace:

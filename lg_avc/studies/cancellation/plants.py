@@ -8,6 +8,8 @@ import control as ct
 import numpy as np
 
 from lg_avc.core.avc import (
+    AVC_INPUTS,
+    AVC_STATES,
     avc_state_space,
     damping_matrix,
     mass_matrix,
@@ -16,7 +18,14 @@ from lg_avc.core.avc import (
 from lg_avc.core.mechanics import mechanical_state_space
 from lg_avc.core.parameters import AVCParameters, get_case
 
-__all__ = ["avc_plant", "collocated_plant", "transmitted_force"]
+__all__ = ["PLANT_OUTPUTS", "LOOP_OUTPUTS", "avc_plant", "collocated_plant", "transmitted_force"]
+
+
+#: Outputs of :func:`avc_plant`: displacements (m), transmitted force (N), velocities (m/s).
+PLANT_OUTPUTS = ("z1", "z2", "FT", "z1_dot", "z2_dot")
+
+#: Outputs of every closed loop driven by the impact force: displacements, base force, LM force.
+LOOP_OUTPUTS = ("z1", "z2", "FT", "F1")
 
 
 def _mount_block(p: AVCParameters, name: str = "mount") -> ct.StateSpace:
@@ -41,12 +50,11 @@ def avc_plant(p: AVCParameters | str) -> ct.StateSpace:
     sys = avc_state_space(p, "newton")
     velocity_rows = np.eye(4)[[1, 3]]
     full = ct.ss(sys.A, sys.B, np.vstack([sys.C, velocity_rows]), np.zeros((4, 2)),
-                 inputs=["F1", "F2"], outputs=["z1", "z2", "z1_dot", "z2_dot"],
+                 inputs=list(AVC_INPUTS), outputs=["z1", "z2", "z1_dot", "z2_dot"],
                  states=list(sys.state_labels), name="avc")
-    return ct.interconnect([full, _mount_block(p)], inplist=["F1", "F2"],
-                           outlist=["z1", "z2", "FT", "z1_dot", "z2_dot"],
-                           inputs=["F1", "F2"],
-                           outputs=["z1", "z2", "FT", "z1_dot", "z2_dot"], name="avc_plant")
+    return ct.interconnect([full, _mount_block(p)], inplist=list(AVC_INPUTS),
+                           outlist=list(PLANT_OUTPUTS), inputs=list(AVC_INPUTS),
+                           outputs=list(PLANT_OUTPUTS), name="avc_plant")
 
 
 def collocated_plant(p: AVCParameters | str) -> ct.StateSpace:
@@ -66,7 +74,7 @@ def collocated_plant(p: AVCParameters | str) -> ct.StateSpace:
     sys = mechanical_state_space(
         mass_matrix(p), damping_matrix(p), stiffness_matrix(p), np.array([[0.0, 0.0], [1.0, 1.0]]),
         inputs=["Fc", "F2"], outputs=["z1", "z2"],
-        states=["z1", "z1_dot", "z2", "z2_dot"], name="collocated")
+        states=list(AVC_STATES), name="collocated")
     return ct.interconnect([sys, _mount_block(p)], inplist=["Fc", "F2"],
                            outlist=["z1", "z2", "FT"], inputs=["Fc", "F2"],
                            outputs=["z1", "z2", "FT"], name="collocated_plant")

@@ -11,6 +11,7 @@ import numbers
 import control as ct
 import numpy as np
 
+from lg_avc.assumptions import MODEL_ERROR
 from lg_avc.core.frequency import db_ratio, frequency_response, log_grid
 from lg_avc.core.validation import ParameterError
 from lg_avc.studies.cancellation.plants import avc_plant
@@ -129,7 +130,7 @@ def closed_loop_sensitivity(design, field: str, factors) -> tuple[np.ndarray, np
     return db_ratio(Ho, Hc), np.max(poles.real, axis=1)
 
 
-def closed_loop_robustness(design, fraction: float = 0.2) -> list[RobustnessRow]:
+def closed_loop_robustness(design, fraction: float = MODEL_ERROR.value) -> list[RobustnessRow]:
     """The nominal controller of ``design`` on the one-at-a-time perturbed plants.
 
     Parameters

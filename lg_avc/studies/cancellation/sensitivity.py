@@ -12,6 +12,7 @@ from collections.abc import Callable, Sequence
 import control as ct
 import numpy as np
 
+from lg_avc.assumptions import MODEL_ERROR
 from lg_avc.core.frequency import db_ratio
 from lg_avc.core.parameters import AVCParameters, get_case
 from lg_avc.core.validation import ParameterError
@@ -76,7 +77,7 @@ def tracking_tolerance(attenuation_db: float, omega: float | None = None) -> dic
 PERTURBED_FIELDS: tuple[str, ...] = ("k1", "k2", "k3", "c")
 
 
-def perturbed_parameters(p: AVCParameters | str, fraction: float = 0.2,
+def perturbed_parameters(p: AVCParameters | str, fraction: float = MODEL_ERROR.value,
                          fields: Sequence[str] = PERTURBED_FIELDS
                          ) -> list[tuple[str, AVCParameters]]:
     """One-at-a-time perturbations ``field * (1 -/+ fraction)``.

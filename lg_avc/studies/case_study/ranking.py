@@ -8,9 +8,8 @@ import dataclasses
 
 import control as ct
 import numpy as np
-import scipy.linalg
-import scipy.optimize
 
+from lg_avc.assumptions import RANKING_TIE
 from lg_avc.core.avc import avc_state_space, before_avc_state_space
 from lg_avc.core.frequency import frequency_response, magnitude_db
 from lg_avc.core.parameters import CASES, AVCParameters, get_case
@@ -154,9 +153,9 @@ class Ranking:
         return " > ".join(" = ".join(group) for group in self.orders[metric])
 
 
-def rank_driven_forces(cases=CASES, input_scaling: str = "thesis", tie_db: float = 0.05,
+def rank_driven_forces(cases=CASES, input_scaling: str = "thesis", tie_db: float = RANKING_TIE.value,
                        tie_rel: float = 1e-6) -> Ranking:
-    """Rank the driven forces by the LG response after AVC (issue 3, item 4).
+    """Rank the driven forces by the LG response after AVC (section 6.2).
 
     Two cases tie for a dB criterion if they differ by less than ``tie_db``
     (0.05 dB: well below anything a reader of a Bode plot can see, above the

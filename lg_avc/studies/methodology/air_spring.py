@@ -9,6 +9,7 @@ import math
 
 import numpy as np
 
+from lg_avc.assumptions import POLYTROPIC_INDEX, TRAPPED_LENGTH, TRAPPED_PRESSURE
 from lg_avc.core.validation import POSITIVE, ParameterError, ParameterSet, param, real
 from lg_avc.studies.methodology.impact import THESIS_STROKE, OperatingStroke
 
@@ -51,9 +52,9 @@ class AirSpring(ParameterSet):
     bore: float = param(POSITIVE, 0.076)
     stroke: float = param(POSITIVE, 0.069)
     compression_ratio: float = param(real(gt=1), 14.0)
-    trapped_length: float = param(POSITIVE, 0.040)
-    p_atm: float = param(POSITIVE, 101325.0)
-    polytropic_index: float = param(POSITIVE, 1.4)
+    trapped_length: float = param(POSITIVE, TRAPPED_LENGTH.value)
+    p_atm: float = param(POSITIVE, TRAPPED_PRESSURE.value)
+    polytropic_index: float = param(POSITIVE, POLYTROPIC_INDEX.value)
 
     def _check(self) -> None:
         if self.trapped_length > self.stroke:

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import dataclasses
 
+from lg_avc.assumptions import PRA_TRAVEL
 from lg_avc.core.parameters import AVCParameters, get_case
 from lg_avc.core.validation import POSITIVE, ParameterSet, param
 from lg_avc.studies.methodology.rule import THESIS_RULE, ParameterRule
@@ -43,7 +44,7 @@ class OperatingStroke(ParameterSet):
         If ``pra_travel`` is not a finite number > 0.
     """
 
-    pra_travel: float = param(POSITIVE, 0.060)
+    pra_travel: float = param(POSITIVE, PRA_TRAVEL.value)
 
 
 

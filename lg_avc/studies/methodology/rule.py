@@ -25,14 +25,15 @@ import math
 
 import numpy as np
 
+from lg_avc.assumptions import DAMPING_RATIO, MASS_SPLIT, TABLE_4_1_RULE
 from lg_avc.core.avc import avc_transfer_matrix
 from lg_avc.core.modal import undamped_modes
 from lg_avc.core.parameters import AVCParameters, get_case
+from lg_avc.core.resonance import oscillatory_roots
 from lg_avc.core.validation import (
     POSITIVE,
     ParameterError,
     ParameterSet,
-    check_real,
     param,
 )
 
@@ -64,10 +65,10 @@ class ParameterRule(ParameterSet):
         If a field is not a finite real number > 0.
     """
 
-    lg_block_over_pra: float = param(POSITIVE, 4.0)
-    lm_block_over_forcer: float = param(POSITIVE, 7.1 / 2.9)
-    zeta: float = param(POSITIVE, 0.02)
-    factor: float = param(POSITIVE, 2.0)
+    lg_block_over_pra: float = param(POSITIVE, MASS_SPLIT["lg_block_over_pra"])
+    lm_block_over_forcer: float = param(POSITIVE, MASS_SPLIT["lm_block_over_forcer"])
+    zeta: float = param(POSITIVE, DAMPING_RATIO.value)
+    factor: float = param(POSITIVE, TABLE_4_1_RULE.value)
 
 
 
@@ -87,7 +88,7 @@ class RuleValues:
     c: float
 
 
-def rule_damping_rate(k2: float, M2: float, zeta: float = 0.02) -> float:
+def rule_damping_rate(k2: float, M2: float, zeta: float = DAMPING_RATIO.value) -> float:
     """The damping part of the rule, ``c = 2 zeta sqrt(k2 M2)``, N s/m.
 
     ``k2`` in N/m, ``M2`` in kg, ``zeta`` dimensionless (all > 0).
@@ -152,10 +153,8 @@ def rule_consequences(case: str) -> dict[str, dict[str, np.ndarray]]:
     for label, p in (("printed", get_case(case)), ("rule", rule_parameters(case))):
         G = avc_transfer_matrix(p, "newton")
         zeros = G[1, 1].zeros()
-        poles = G[1, 1].poles()
-        upper = poles[poles.imag > 0]
         out[label] = {
-            "poles": upper[np.argsort(upper.imag)],
+            "poles": oscillatory_roots(G[1, 1].poles()),
             "natural_frequencies": undamped_modes(p).frequencies,
             "lg_zero": float(np.max(np.abs(zeros))),
         }

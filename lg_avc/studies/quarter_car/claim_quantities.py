@@ -7,8 +7,9 @@ from __future__ import annotations
 import numpy as np
 
 from lg_avc.core.validation import ParameterError
-from lg_avc.studies.quarter_car.model_46 import closed_loop_46, h2_design_46, passive_46
+from lg_avc.studies.quarter_car.model_44 import passive_44
 from lg_avc.studies.quarter_car.model_45 import closed_loop_45, passive_45
+from lg_avc.studies.quarter_car.model_46 import closed_loop_46, h2_design_46, passive_46
 from lg_avc.studies.quarter_car.parameters import (
     DEFAULT_H2_WEIGHTS,
     TABLE_5_1,
@@ -22,7 +23,6 @@ from lg_avc.studies.quarter_car.responses import (
     road_step_response,
     settling_time,
 )
-from lg_avc.studies.quarter_car.model_44 import passive_44
 
 __all__ = ["claim_band", "settling_ratio_44", "step_range_45", "resonance_45", "CLAIM_T"]
 

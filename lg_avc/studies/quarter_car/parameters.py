@@ -9,6 +9,7 @@ import dataclasses
 
 import numpy as np
 
+from lg_avc.assumptions import H2_WEIGHTS_46, VARIABLE_ELEMENTS_44
 from lg_avc.core.parameters import ParameterTable
 from lg_avc.core.validation import NONNEGATIVE, POSITIVE, ParameterSet, optional, param
 
@@ -87,7 +88,7 @@ class VariableElements(ParameterSet):
 #: Representative constants: each controllable element at the middle of a
 #: range that at most doubles the passive element it acts beside
 #: (``v = v1 = bs``, ``v2 = ks / 2``). A choice, not a printed value.
-REPRESENTATIVE_ELEMENTS = VariableElements(v=1000.0, v1=1000.0, v2=8000.0)
+REPRESENTATIVE_ELEMENTS = VariableElements(**VARIABLE_ELEMENTS_44.value)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -231,5 +232,5 @@ class H2Weights(ParameterSet):
 #: Weights that make each term of the cost comparable for the passive car of
 #: Table 5.3 (peak acceleration ~20 (m/s^2)/(m/s), travel ~0.3 s, tyre
 #: deflection ~0.03 s). A choice; the paper's weights are not printed.
-DEFAULT_H2_WEIGHTS = H2Weights(rho_travel=1e4, rho_tyre=1e5)
+DEFAULT_H2_WEIGHTS = H2Weights(**H2_WEIGHTS_46.value)
 

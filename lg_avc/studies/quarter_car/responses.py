@@ -15,6 +15,7 @@ import math
 import control as ct
 import numpy as np
 
+from lg_avc.assumptions import SETTLING_BAND
 from lg_avc.core.frequency import frequency_response, log_grid, magnitude_db
 from lg_avc.core.validation import ParameterError
 
@@ -173,7 +174,7 @@ def road_step_response(sys: ct.StateSpace, t, output: str, road: str = "velocity
     return RoadResponse(t, y * amplitude, final * amplitude)
 
 
-def settling_time(response: RoadResponse, fraction: float = 0.02) -> float:
+def settling_time(response: RoadResponse, fraction: float = SETTLING_BAND.value) -> float:
     """Time after which the output stays within ``fraction`` of its peak |y|
     around the final value (s).
 

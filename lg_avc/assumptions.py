@@ -1,0 +1,408 @@
+"""Every choice the workbook makes where the thesis is silent, once, with its reason.
+
+Each :class:`Assumption` records what the thesis says, what is chosen here and
+why, the value the code uses, and the notebooks whose "choices" table lists it.
+Modules and notebooks read the values from here (``DAMPING_RATIO.value``); no
+other place types them. The choices tables at the top of the notebooks are
+generated from :data:`REGISTER` (:func:`lg_avc.presentation.choices_table`).
+
+This module imports nothing from :mod:`lg_avc`: every layer may read it.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Mapping
+from types import MappingProxyType
+from typing import Any
+
+
+@dataclasses.dataclass(frozen=True)
+class Assumption:
+    """One choice made where the thesis is silent.
+
+    Attributes
+    ----------
+    key : str
+        Stable identifier (lower case, ``snake_case``).
+    topic : str
+        What is chosen, in a few words (first column of a choices table).
+    thesis : str
+        What the thesis says about it (Markdown).
+    choice : str
+        What is chosen here, in words (Markdown).
+    reason : str
+        Why (Markdown; may be empty when the choice explains itself).
+    value : object
+        The value the code uses (a number, a string, or a read-only mapping
+        of named values); ``None`` for a reading that has no number.
+    unit : str
+        Unit of ``value`` ("" if dimensionless or not a number).
+    notebooks : tuple of str
+        Notebook stems whose choices table lists the entry.
+    """
+
+    key: str
+    topic: str
+    thesis: str
+    choice: str
+    reason: str
+    value: Any
+    unit: str
+    notebooks: tuple[str, ...]
+
+    def __getitem__(self, name: str) -> Any:
+        """``value[name]`` for an assumption that bundles named values."""
+        return self.value[name]
+
+
+def _a(key, topic, thesis, choice, reason="", value=None, unit="", notebooks=()):
+    if isinstance(value, Mapping):
+        value = MappingProxyType(dict(value))
+    return Assumption(key, topic, thesis, choice, reason, value, unit, tuple(notebooks))
+
+
+_NB03, _NB04, _NB05 = "03_methodology", "04_modeling_and_simulation", "05_quarter_car_validation"
+_NB06, _NB07, _NB08 = "06_case_study", "07_conclusion_and_future_work", "08_reproduction_audit"
+_NB09 = "09_explore"
+
+# --- Chapter III and the parameters --------------------------------------------------
+
+#: The damping ratio of the thesis, used wherever it needs one.
+DAMPING_RATIO = _a(
+    "damping_ratio", "damping ratio ζ",
+    "ζ = 2 % (Table 4.1 footnote; section 2.8 quotes 0.02032 measured); section 4.4.6 "
+    "\"assumed 2 % or 0.02\"",
+    "ζ = 0.02: the design ratio of the Table 4.1 rule, the modal damping of both elastic "
+    "modes (section 4.4) and of Appendix A's modal form",
+    "the thesis's own value; the damper really gives other ratios (computed in notebook 03)",
+    0.02, "1", (_NB03, _NB04, _NB06, _NB08))
+
+#: The mass ratios of section 4.1.4, read as masses.
+MASS_SPLIT = _a(
+    "mass_split", "masses behind the ratios",
+    "PRA/LG block = 1/4, forcer/LM block = 2.9/7.1 (section 4.1.4)",
+    "$M_2$ = PRA + block (5 + 20 kg), $M_1$ = forcer + block (2.9 + 7.1 kg)",
+    "the 5 kg PRA is Table A.1's \"moving mass ≈ 5 kg\"",
+    {"lg_block_over_pra": 4.0, "lm_block_over_forcer": 7.1 / 2.9}, "1", (_NB03,))
+
+#: The factor of the recovered Table 4.1 rule ``k = 2 r / T^2``.
+TABLE_4_1_RULE = _a(
+    "table_4_1_rule", "Table 4.1 rule",
+    "\"based on the mass ratio, damping ratio and time for a complete single full cycle\"",
+    "$k=2r/T^2$, $k_2=k_1+k_3$, $c=2\\zeta\\sqrt{k_2M_2}$",
+    "the constant-acceleration relation $x = aT^2/2$; it reproduces 8 of the 12 printed "
+    "entries to the last digit (recovered in notebook 03)",
+    2.0, "1", (_NB03,))
+
+#: The PRA travel of eq. 3.6.
+PRA_TRAVEL = _a(
+    "pra_travel", "PRA motion for eq. 3.6", "\"120 mm of stroke\"",
+    "the PRA travels 60 mm, harmonic at $2\\pi/T$",
+    "120 mm counted over both cylinders, as Chapter VI's 138 mm = 2 × 69 mm (Table A.1)",
+    0.060, "m", (_NB03,))
+
+#: Where the exhaust port closes, from TDC.
+TRAPPED_LENGTH = _a(
+    "trapped_length", "trapped volume of eq. 3.1", "\"just before the exhaust port is closed\"",
+    "the charge is trapped 40 mm from TDC",
+    "exhaust port 5.5–34.5 mm \"from origin\" (Table A.1), the origin read as mid-stroke",
+    0.040, "m", (_NB03,))
+
+#: The crevice length of eq. 3.2.
+CREVICE_LENGTH = _a(
+    "crevice_length", "crevice length $l$ of eq. 3.2", "\"equivalent crevice length\"",
+    "$l$ = stroke/(CR − 1) with Table A.1's maximum compression ratio 14",
+    "the clearance volume over the bore area", None, "", (_NB03,))
+
+#: The exponent of eq. 3.1.
+POLYTROPIC_INDEX = _a(
+    "polytropic_index", "exponent $k$ of eq. 3.1", "\"adiabatic constant\"",
+    "1.4 (air); 1.3 shown for comparison", "", 1.4, "1", (_NB03,))
+
+#: The pressure of the trapped charge.
+TRAPPED_PRESSURE = _a(
+    "trapped_pressure", "trapped pressure", "atmospheric (eq. 3.1)", "101 325 Pa", "",
+    101325.0, "Pa", (_NB03,))
+
+#: The frequency axis scaled by the cycle rate (Chapter III).
+CYCLE_RATE_AXIS = _a(
+    "cycle_rate_axis", "frequency axis scaled by the cycle rate", "—",
+    "$\\omega/(2\\pi/T)$ from 0.02 to 5, 400 points per decade",
+    "both resonances and the first harmonics of the cycle rate",
+    {"w_min": 0.02, "w_max": 5.0, "points_per_decade": 400}, "1", (_NB03,))
+
+# --- Chapter IV ------------------------------------------------------------------------
+
+#: The frequency axis of the Chapter IV figures.
+CHAPTER_4_AXIS = _a(
+    "chapter_4_axis", "frequency axis", "rad/s, range not stated",
+    "0.5–50 rad/s, 500 points per decade", "covers both resonances and the anti-resonance",
+    {"w_min": 0.5, "w_max": 50.0, "points_per_decade": 500}, "rad/s", (_NB04,))
+
+#: The input of the transfer-function approach.
+TF_INPUT_SCALING = _a(
+    "tf_input_scaling", "input of the transfer-function approach (Figures 4.6–4.8)",
+    "\"does not consider the magnitude of the forces\"; 3BM and 3BC overlap",
+    "1 N at each input (`input_scaling=\"newton\"`): dB re 1 m/N",
+    "only inputs in newtons make 3BM and 3BC overlap, as the thesis says", "newton", "",
+    (_NB04,))
+
+#: The input of the state-space and modal approaches.
+SS_INPUT_SCALING = _a(
+    "ss_input_scaling", "input of the state-space and modal approaches",
+    "$B$ holds $-F_1/M_1$ and $F_2/M_2$ (eq. 4.13)",
+    "unit input = the Table 4.1 force (`input_scaling=\"thesis\"`): dB re 1 m per unit input",
+    "eq. 4.13 as printed", "thesis", "", (_NB04, _NB06))
+
+#: Scaling and span of the complex-mode plots.
+MODE_PLOTS = _a(
+    "mode_plots", "complex-mode time responses (Figures 4.9, 4.10)",
+    "initial condition and span not stated",
+    "each mode with unit modal amplitude (eigenvector normalised so its largest displacement "
+    "entry is 1), 0–20 s", "", {"t_end": 20.0, "samples": 2001}, "s", (_NB04,))
+
+#: The span of the free responses.
+FREE_RESPONSE_SPAN = _a(
+    "free_response_span", "free response (exact against proportional)",
+    "not computed", "released from the static deflection under $F_2$, 0–60 s",
+    "long enough to see the in-phase mode ring after the proportional model has died out",
+    {"t_end": 60.0, "samples": 3001}, "s", (_NB04,))
+
+#: The range of the root locus over the damping rate.
+ROOT_LOCUS_RANGE = _a(
+    "root_locus_range", "root locus (Figure 4.5)", "\"a range of damping rates\"",
+    "$c$ from 0 to $10^4$ N s/m", "past the breakaway of the anti-phase pair",
+    {"c_max": 1e4, "points": 800}, "N s/m", (_NB04,))
+
+# --- Chapter V -------------------------------------------------------------------------
+
+#: The plausible unsprung mass of [44].
+UNSPRUNG_MASS_44 = _a(
+    "unsprung_mass_44", "unsprung mass of [44]", "Table 5.1: $m_u$ = 360 kg",
+    "printed value (the reproduction), with 36 kg side by side",
+    "36 kg is the value of [46] for the same springs; 360 kg gives a 3.5 Hz wheel hop",
+    36.0, "kg", (_NB05,))
+
+#: Constant values of the controlled elements of [44].
+VARIABLE_ELEMENTS_44 = _a(
+    "variable_elements_44", "semi-active damper $v$, smart damper $v_1$ and spring $v_2$ of [44]",
+    "time-varying, \"$0<v(t)<v_{max}$\", not given",
+    "constants $v=v_1=b_s$ = 1000 N s/m, $v_2=k_s/2$ = 8000 N/m; swept in `ext5_01`",
+    "each element at mid-range of a device that at most doubles the passive one",
+    {"v": 1000.0, "v1": 1000.0, "v2": 8000.0}, "N s/m, N/m", (_NB05,))
+
+#: The road inputs of Chapter V.
+ROAD_INPUTS = _a(
+    "road_inputs", "road input and step of Figures 5.5, 5.11",
+    "$\\dot z_r$, $\\dot w$: road **velocity** (eq. 5.7, 5.21); \"step response\", size not stated",
+    "velocity as printed; unit steps (MATLAB's `step`): 1 m/s of road velocity for [44], "
+    "1 m of road displacement for [45] (eq. 5.17 takes $Z_t$)",
+    "a road **displacement** step is the impulse of the velocity input",
+    {"velocity_step": 1.0, "displacement_step": 1.0}, "m/s, m", (_NB05,))
+
+#: The output of [45].
+SUSPENSION_OUTPUT_45 = _a(
+    "output_45", "output of [45]",
+    "\"suspension displacement\" (section 5.2.2); \"sprung mass acceleration\" (section 5.2.1)",
+    "suspension travel $Z_s-Z_u$", "", "travel", "", (_NB05,))
+
+#: The frequency axes of Chapter V.
+CHAPTER_5_AXIS = _a(
+    "chapter_5_axis", "frequency axis", "Hz in the papers, MATLAB's `bode` in rad/s",
+    "both shown (0.1–100 Hz); the ledger states which", "",
+    {"f_min": 0.1, "f_max": 100.0, "points": 900}, "Hz", (_NB05,))
+
+#: The time spans of Chapter V.
+CHAPTER_5_TIMES = _a(
+    "chapter_5_times", "time spans", "not stated",
+    "0–5 s ([44]), 0–3 s ([45]); 0–20 s with 10 001 points for settling times",
+    "each response settles within its span", {"t_44": 5.0, "t_45": 3.0, "t_long": 20.0},
+    "s", (_NB05,))
+
+#: The state ordering of eq. 5.17.
+STATE_ORDER_45 = _a(
+    "state_order_45", "state ordering of eq. 5.17", "not stated",
+    "$(\\dot Z_s, Z_s, \\dot Z_u, Z_u)$", "forced by rows 2 and 4 of the printed $A$ and by Appendix E",
+    None, "", (_NB05,))
+
+#: The tyre damping of [46].
+TYRE_DAMPING_46 = _a(
+    "tyre_damping_46", "tyre damping of [46]",
+    "Table 5.3: $c_t$ = 980 N s/m, while the text says the table holds every value \"except "
+    "$c_t$\" and the paper's figure is \"without tire damping\"",
+    "printed value for the \"state-space approach\"; $c_t = 0$ for the paper's figure (5.16)",
+    "", 0.0, "N s/m", (_NB05,))
+
+#: The weights of the H2 stand-in for [46]'s controllers.
+H2_WEIGHTS_46 = _a(
+    "h2_weights_46", "active controller of [46]",
+    "the paper's Youla / coprime-factorisation designs, not given",
+    "a full-state H2 (LQR) design, cost $E[\\ddot z_s^2+\\rho_1 (z_s-z_u)^2+\\rho_2 (z_u-w)^2]$, "
+    "$\\rho_1=10^4$, $\\rho_2=10^5$ s$^{-4}$ — a stand-in, not the paper's controller",
+    "each term of the cost comparable for the passive car (peak acceleration ~20 (m/s²)/(m/s), "
+    "travel ~0.3 s, tyre deflection ~0.03 s)",
+    {"rho_travel": 1e4, "rho_tyre": 1e5}, "1/s^4", (_NB05,))
+
+#: The settling band of the time-response claims.
+SETTLING_BAND = _a(
+    "settling_band", "settling time", "\"settling time\", criterion not stated",
+    "2 % of the peak |y| around the final value", "the usual 2 % criterion, referred to the "
+    "peak so that it applies to responses that return to zero", 0.02, "1", (_NB05,))
+
+# --- Chapter VI ------------------------------------------------------------------------
+
+#: The parameters of the case study.
+PRINTED_PARAMETERS = _a(
+    "printed_parameters", "parameters", "Table 4.1",
+    "Table 4.1 as printed; corrections appear only as stated hypotheses", "", None, "", (_NB06,))
+
+#: The grid of Figures 6.1 and 6.2.
+FIGURE_6_GRID = _a(
+    "figure_6_grid", "frequency grid of Figures 6.1, 6.2", "not stated",
+    "`logspace(0, 2, 200)`, the grid on which every printed frequency lies (found in section "
+    "6.3), labelled as such; exact peaks are marked beside it", "", None, "", (_NB06,))
+
+#: How a pole or zero's frequency and magnitude are read.
+FEATURE_READINGS = _a(
+    "feature_readings", "\"frequency\" and \"magnitude\" of a pole or zero", "not stated",
+    "(a) $\\lvert\\lambda\\rvert$ or $\\lvert z\\rvert$ from the roots, as MATLAB's `damp` reports; "
+    "(b) the model at the printed frequency, (c) the true peak or dip, and the plotted value "
+    "on the MATLAB grid", "", None, "", (_NB06,))
+
+#: The tolerance of the ledger's Table 6 rows.
+TABLE_TOLERANCE = _a(
+    "table_tolerance", "tolerance of the ledger", "—",
+    "half a unit in the 4th significant digit of the printed cell",
+    "every cell has 4 (2.583, 6.080, 10.84, −1.144), the precision of a MATLAB data tip",
+    4, "digits", (_NB06,))
+
+#: Ties in the ranking of the driven forces.
+RANKING_TIE = _a(
+    "ranking_tie", "ties in the ranking", "—", "two cases within 0.05 dB tie",
+    "below anything a reader of a Bode plot can see, above the effect of Table 4.1's rounding",
+    0.05, "dB", (_NB06,))
+
+# --- Chapter VII -------------------------------------------------------------------------
+
+#: The impact-force profile.
+IMPACT_PROFILE = _a(
+    "impact_profile", "impact-force profile",
+    "\"the forces acting on one side of the engine block\" are 75, 87.5, 212.5 N over a cycle "
+    "of 0.22 or 0.14 s (section 3.3, Figures 3.3–3.5)",
+    "two half-sine impacts per cycle, one at each stroke end, of opposite sign, peak = the "
+    "Table 4.1 force, each lasting 1/8 of the cycle; harmonics up to 15",
+    "the gas springs reverse the PRA near each dead centre, so its acceleration comes in two "
+    "short impacts", {"impact_width": 0.125, "max_order": 15}, "cycle, 1", (_NB07,))
+
+#: The force read as a sinusoid.
+SINUSOIDAL_READING = _a(
+    "sinusoidal_reading", "the force as a sinusoid",
+    "Bode analysis with the Table 4.1 force as input amplitude",
+    "the same profile with `impact_width=0.5`, which is exactly $F\\sin\\omega_0 t$",
+    "the reading under which the thesis's Bode plots apply", 0.5, "cycle", (_NB07,))
+
+#: The thesis's counter-force, read in time.
+THESIS_COUNTER_FORCE = _a(
+    "thesis_counter_force", "the thesis's counter-force",
+    "\"$F_1$ is counter force from LM which is anti-phase to the impact force $F_2$\", $F_1 = F_2$",
+    "$F_1(t) = F_2(t)$ fed to the $F_1$ input, which pushes the LM with $-F_2(t)$ (eq. 4.1)",
+    "", None, "", (_NB07,))
+
+#: The collocated counter-force.
+COLLOCATED_FORCE = _a(
+    "collocated_force", "collocated counter-force", "not considered",
+    "a force $F_c$ on the engine block $M_2$ (an inertial actuator), same masses, springs and "
+    "damper", "the thesis's \"anti-phase momentum\" put where the impact force acts", None, "",
+    (_NB07,))
+
+#: The force on the base.
+TRANSMITTED_FORCE = _a(
+    "transmitted_force", "force transmitted to the base", "not considered",
+    "$F_T = k_1z_1 + k_3z_2$; the LM's own reaction is excluded (printed separately)",
+    "only $k_1$ and $k_3$ touch the base; $k_2$ and $c$ are internal", None, "", (_NB07,))
+
+#: The frequency axes of Chapter VII.
+CHAPTER_7_AXES = _a(
+    "chapter_7_axes", "frequency axes", "—",
+    "0.5–500 rad/s beyond the cycle rate; 0.3–300 rad/s for the feedback designs",
+    "the cycle rate and its first harmonics lie above Chapter IV's axis",
+    {"beyond": {"w_min": 0.5, "w_max": 500.0, "points_per_decade": 200},
+     "feedback": {"w_min": 0.3, "w_max": 300.0, "points_per_decade": 100}}, "rad/s", (_NB07,))
+
+#: The parameter errors of the robustness studies.
+MODEL_ERROR = _a(
+    "model_error", "model errors", "not considered",
+    "±20 % in $k_1$, $k_2$, $k_3$, $c$, one at a time", "", 0.2, "1", (_NB07,))
+
+#: The filtered-x LMS canceller.
+FXLMS_SETTINGS = _a(
+    "fxlms_settings", "FXLMS canceller", "not considered",
+    "64 samples per cycle, zero-order hold, harmonic reference at $\\omega_0$, normalised step "
+    "0.2 per cycle, 60 cycles, LM velocity loop 80 N s/m, 4th-order Butterworth high-pass on "
+    "the error at $0.7\\,\\omega_0$",
+    "without the velocity loop and the high-pass the canceller diverges (notebook 07, "
+    "section 7.5)",
+    {"samples_per_cycle": 64, "cycles": 60, "step": 0.2, "damping_gain": 80.0,
+     "highpass_order": 4, "highpass_fraction": 0.7}, "", (_NB07,))
+
+#: The LQR weights.
+LQR_WEIGHTS_AVC = _a(
+    "lqr_weights_avc", "LQR", "\"optimal control law\" (section 7.4)",
+    "Bryson scales 0.1 mm on $z_2$, 1 N on $F_1$; with an internal model of $\\omega_0$ "
+    "(scale $10^{-6}$ m s)", "",
+    {"z2_scale": 1e-4, "force_scale": 1.0, "internal_model_scale": 1e-6}, "m, N, m s", (_NB07,))
+
+#: The H-infinity weights.
+HINF_WEIGHTS = _a(
+    "hinf_weights", "H-infinity", "\"robust control theory\" (section 7.4)",
+    "$z_2$ measured; performance weight with a band-pass peak of 30 at $\\omega_0$ over a floor "
+    "of 0.03, effort weight 0.5, sensor noise 0.01 (normalised units), central controller at "
+    "1.1 times the optimal $\\gamma$",
+    "SLICOT's near-optimal controller comes from nearly singular Riccati equations",
+    {"floor": 0.03, "peak": 30.0, "bandwidth": 0.05, "effort": 0.5, "noise": 0.01,
+     "gamma_factor": 1.1}, "", (_NB07,))
+
+# --- the audit and the explorer --------------------------------------------------------------
+
+#: The frequency axis of the audit's figures.
+AUDIT_AXIS = _a(
+    "audit_axis", "frequency axis of the audit's figures", "not stated",
+    "0.1–50 rad/s, 400 points per decade", "", {"w_min": 0.1, "w_max": 50.0,
+                                                "points_per_decade": 400}, "rad/s", (_NB08,))
+
+#: Slider ranges of the explorer.
+EXPLORER_RANGES = _a(
+    "explorer_ranges", "slider ranges", "—",
+    "from 0 to about 4 times the largest Table 4.1 value; the lower ends are invalid values "
+    "(a zero mass or stiffness) on purpose, to show the validation message", "",
+    {"M1": (0.0, 50.0, 0.5), "M2": (0.0, 100.0, 0.5), "k1": (0.0, 1000.0, 1.0),
+     "k2": (0.0, 2000.0, 1.0), "k3": (0.0, 1500.0, 1.0), "c": (0.0, 50.0, 0.01),
+     "F1": (0.0, 400.0, 0.5), "F2": (0.0, 400.0, 0.5)}, "", (_NB09,))
+
+#: Every assumption, in notebook order.
+REGISTER: tuple[Assumption, ...] = tuple(
+    v for v in list(globals().values()) if isinstance(v, Assumption))
+
+
+def assumption(key: str) -> Assumption:
+    """The entry of :data:`REGISTER` with this key.
+
+    Raises
+    ------
+    KeyError
+        For an unknown key (the message lists the known ones).
+    """
+    for a in REGISTER:
+        if a.key == key:
+            return a
+    raise KeyError(f"no assumption {key!r}; known: {', '.join(a.key for a in REGISTER)}")
+
+
+def for_notebook(notebook: str) -> tuple[Assumption, ...]:
+    """The entries a notebook's choices table lists (``notebook`` is its file stem)."""
+    return tuple(a for a in REGISTER if notebook in a.notebooks)
+
+
+__all__ = ["Assumption", "REGISTER", "assumption", "for_notebook",
+           *(name for name, value in globals().items() if isinstance(value, Assumption))]

@@ -1,0 +1,27 @@
+"""Helpers shared by the tests: one way to draw random AVC parameter sets."""
+
+from __future__ import annotations
+
+import numpy as np
+
+import lg_avc as la
+
+FIELDS = ("M1", "M2", "k1", "k2", "k3", "c", "F1", "F2")
+
+
+def random_avc_parameters(n: int, seed: int, signed_forces: bool = False) -> list:
+    """``n`` physically valid parameter sets around Table 4.1.
+
+    Every field of the 3BM row is scaled by a factor drawn log-uniformly in
+    [0.3, 3] (so masses, stiffnesses and damping stay positive and span an order
+    of magnitude); with ``signed_forces`` the forces also get a random sign.
+    """
+    rng = np.random.default_rng(seed)
+    base = la.TABLE_4_1["3BM"]
+    out = []
+    for _ in range(n):
+        factors = np.exp(rng.uniform(np.log(0.3), np.log(3.0), size=len(FIELDS)))
+        if signed_forces:
+            factors[-2:] *= rng.choice([-1.0, 1.0], size=2)
+        out.append(base.replace(**{f: getattr(base, f) * x for f, x in zip(FIELDS, factors)}))
+    return out
