@@ -1,11 +1,11 @@
 """Physics of the 2-DOF AVC model (eq. 4.1-4.17) and the before-AVC model (App. A)."""
 
+import control as ct
 import numpy as np
 import pytest
-import control as ct
+from helpers import random_avc_parameters
 
 import lg_avc as la
-from helpers import random_avc_parameters
 
 CASES = la.CASES
 RNG = np.random.default_rng(20090601)

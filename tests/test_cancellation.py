@@ -2,13 +2,13 @@
 
 import math
 
+import control as ct
 import numpy as np
 import pytest
-import control as ct
 
 import lg_avc as la
-from lg_avc.studies import cancellation as cn
 from lg_avc import ParameterError
+from lg_avc.studies import cancellation as cn
 
 P = la.TABLE_4_1["3BM"]
 

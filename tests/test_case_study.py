@@ -4,16 +4,16 @@ frequency functions, the ranking and Appendix A."""
 import dataclasses
 import math
 
+import control as ct
 import numpy as np
 import pytest
-import control as ct
 
 import lg_avc as la
 from lg_avc import audit as au
+from lg_avc.audit import PRINTED_VALUES, printed_values
 from lg_avc.audit import case_study as acs
 from lg_avc.audit.reproducers import case_study as rp_case_study
 from lg_avc.studies import case_study as cs
-from lg_avc.audit import PRINTED_VALUES, printed_values
 
 TABLE_KEYS = [v.key for v in printed_values("table_6_1.") + printed_values("table_6_2.")]
 

@@ -5,8 +5,8 @@ from pathlib import Path
 import nbformat
 import pytest
 
-from lg_avc.presentation import catalog
 from lg_avc.audit import ledger
+from lg_avc.presentation import catalog
 
 ROOT = Path(__file__).resolve().parents[1]
 FIGURES = ROOT / "figures"

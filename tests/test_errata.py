@@ -7,17 +7,15 @@ import math
 import numpy as np
 import pytest
 import sympy as sp
+from helpers import random_avc_parameters
 
 import lg_avc as la
-from helpers import random_avc_parameters
+from lg_avc import ParameterError
 from lg_avc.audit import errata as E
+from lg_avc.audit import ledger, printed_value
 from lg_avc.audit.errata import avc_model as E_model
 from lg_avc.presentation import formulas as fm
 from lg_avc.studies import methodology as lm
-from lg_avc import ParameterError
-from lg_avc.audit import ledger, PRINTED_VALUES, printed_value
-
-
 
 RNG = np.random.default_rng(2009)
 

@@ -1,7 +1,7 @@
 """The explorer's update logic (a pure function from parameters to figure data)."""
 
-import numpy as np
 import matplotlib.pyplot as plt
+import numpy as np
 import pytest
 
 import lg_avc as la

@@ -1,8 +1,8 @@
 """The vectorised frequency response equals python-control's own evaluation."""
 
+import control as ct
 import numpy as np
 import pytest
-import control as ct
 
 import lg_avc as la
 

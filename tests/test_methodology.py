@@ -8,12 +8,12 @@ import pytest
 import sympy as sp
 
 import lg_avc as la
+from lg_avc import ParameterError
 from lg_avc import audit as au
+from lg_avc.audit import PRINTED_VALUES, ledger, printed_values
 from lg_avc.audit.reproducers import methodology as rp_methodology
 from lg_avc.audit.symbolic import avc as sy
 from lg_avc.studies import methodology as lm
-from lg_avc import ParameterError
-from lg_avc.audit import ledger, PRINTED_VALUES, printed_values
 
 #: Printed Table 4.1 values that do not follow the unrounded rule.
 BREAKS = {"table_4_1.3bm.k2", "table_4_1.3bc.k2", "table_4_1.5bm.k2", "table_4_1.5bm.c"}

@@ -1,8 +1,8 @@
 """Modal analysis (eq. 4.18-4.45): normalisation, limits, agreement with the exact model."""
 
+import control as ct
 import numpy as np
 import pytest
-import control as ct
 
 import lg_avc as la
 

@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 
 import lg_avc as la
-from lg_avc import presentation as lp
 from lg_avc import ParameterError
+from lg_avc import presentation as lp
 
 GOOD = dict(la.TABLE_4_1["3BM"].__dict__)
 

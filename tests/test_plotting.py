@@ -2,8 +2,8 @@
 
 import hashlib
 
-import numpy as np
 import matplotlib.pyplot as plt
+import numpy as np
 
 import lg_avc as la
 from lg_avc import presentation as lp

@@ -2,21 +2,21 @@
 
 import math
 
+import control as ct
 import numpy as np
 import pytest
-import control as ct
 
 import lg_avc as la
+from lg_avc import ParameterError
+from lg_avc.audit import Reproduction, ledger, printed_values
 from lg_avc.audit import errata as E
 from lg_avc.audit.claims import chapter_5 as claims5
 from lg_avc.audit.errata import quarter_car as E_qc
+from lg_avc.audit.errata.compare import differs
+from lg_avc.audit.errata.registry import all_errata
 from lg_avc.audit.reproducers import quarter_car as rp_quarter_car
 from lg_avc.audit.symbolic import quarter_car as sq
 from lg_avc.studies import quarter_car as qc
-from lg_avc import ParameterError
-from lg_avc.audit import Reproduction, ledger, printed_values
-from lg_avc.audit.errata.compare import differs
-from lg_avc.audit.errata.registry import all_errata
 
 RNG = np.random.default_rng(20090705)
 P44, P45, P46 = qc.TABLE_5_1, qc.TABLE_5_2, qc.TABLE_5_3

@@ -4,15 +4,13 @@ import csv
 import dataclasses
 import io
 import math
-import sys
 import types
 
 import pytest
 
 from lg_avc import audit as au
-from lg_avc.audit import registry
+from lg_avc.audit import PRINTED_VALUES, PrintedValue, registry
 from lg_avc.presentation import ledger_view as lv
-from lg_avc.audit import PRINTED_VALUES, PrintedValue
 
 
 def pv(value, key="x.case.q", unit="dB"):

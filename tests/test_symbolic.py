@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 import sympy as sp
+from helpers import random_avc_parameters
 
 import lg_avc as la
-from helpers import random_avc_parameters
 from lg_avc.audit.symbolic import avc as sy
 from lg_avc.studies import methodology as lm
 

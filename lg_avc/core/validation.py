@@ -51,7 +51,6 @@ __all__ = [
     "FINITE",
     "param",
     "ParameterSet",
-    "check_real",
     "check_integer",
 ]
 
@@ -283,12 +282,6 @@ class ParameterSet:
     def replace(self, **changes: Any):
         """A validated copy with some fields changed."""
         return dataclasses.replace(self, **changes)
-
-
-def check_real(owner: str, name: str, value: Any, rule: str = "positive") -> float:
-    """``value`` as a float under ``"positive"``, ``"nonnegative"`` or ``"finite"``."""
-    rules = {"positive": POSITIVE, "nonnegative": NONNEGATIVE, "finite": FINITE}
-    return rules[rule](owner, name, value)
 
 
 def check_integer(owner: str, name: str, value: Any, minimum: int) -> int:

@@ -12,7 +12,7 @@ import dataclasses
 from lg_avc.audit.ledger import ledger
 from lg_avc.audit.reproduction import STATUSES
 
-__all__ = ["CatalogEntry", "NOTEBOOKS", "CATALOG", "entries_for_notebook",
+__all__ = ["CatalogEntry", "NOTEBOOKS", "CATALOG",
     "notebooks_markdown", "ledger_status", "results_markdown", "README_START", "README_END",
     "readme_with_results"]
 
@@ -229,11 +229,6 @@ _AUDIT: tuple[CatalogEntry, ...] = (
 CATALOG: tuple[CatalogEntry, ...] = (
     _CHAPTER_3 + _CHAPTER_4 + _CHAPTER_5 + _CHAPTER_6 + _CHAPTER_7 + _AUDIT
 )
-
-
-def entries_for_notebook(notebook: str) -> tuple[CatalogEntry, ...]:
-    """The catalog entries made by one notebook."""
-    return tuple(e for e in CATALOG if e.notebook == notebook)
 
 
 def notebooks_markdown(notebooks_prefix: str = "notebooks/") -> str:

@@ -66,8 +66,7 @@ from lg_avc.studies.cancellation.harmonic import HarmonicResponse, harmonic_resp
 from lg_avc.studies.cancellation.impact import ImpactProfile, harmonic_content
 from lg_avc.studies.cancellation.plants import LOOP_OUTPUTS, avc_plant
 
-__all__ = ["ERROR_SIGNALS", "FXLMSSettings", "damped_plant", "error_filter", "secondary_path",
-    "model_secondary_path", "FXLMSResult", "simulate_fxlms_batch", "simulate_fxlms",
+__all__ = ["ERROR_SIGNALS", "FXLMSSettings", "damped_plant", "error_filter", "secondary_path", "FXLMSResult", "simulate_fxlms_batch", "simulate_fxlms",
     "discrete_paths", "model_response"]
 
 
@@ -189,19 +188,6 @@ def secondary_path(p: AVCParameters | str, settings: FXLMSSettings) -> ct.StateS
         Input ``u``; outputs ``z1``, ``z2``, ``FT``, ``F1``.
     """
     return discrete_paths(get_case(p), settings)[1]
-
-
-def model_secondary_path(p: AVCParameters | str, settings: FXLMSSettings) -> np.ndarray:
-    """The canceller's model ``S^_h``: error filter times secondary path (plant ``p``)
-    at each reference order, times ``model_gain * exp(j model_phase)``.
-
-    Returns
-    -------
-    ndarray, shape (len(orders),), complex
-    """
-    p = get_case(p)
-    _, S, Fe = discrete_paths(p, settings)
-    return model_response(S, Fe, settings, p.operating_frequency)
 
 
 @dataclasses.dataclass(frozen=True)

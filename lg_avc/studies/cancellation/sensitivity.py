@@ -21,7 +21,7 @@ from lg_avc.studies.cancellation.impact import ImpactProfile
 from lg_avc.studies.cancellation.plants import avc_plant
 
 __all__ = ["tracking_residual_db", "tracking_tolerance", "PERTURBED_FIELDS",
-    "perturbed_parameters", "affine_family", "perturbed_frequency_response", "perturbed_poles",
+    "perturbed_parameters", "affine_family", "perturbed_frequency_response",
     "feedforward_model_error", "check_factors", "affine_response"]
 
 
@@ -164,13 +164,6 @@ def affine_response(family, factors, omega) -> np.ndarray:
     M = 1j * w[None, :, None, None] * np.eye(n)[None, None] - Af[:, None]
     X = np.linalg.solve(M, np.broadcast_to(Bf[:, None], M.shape[:2] + B.shape))
     return np.einsum("fij,fwjk->fikw", Cf, X) + Df[..., None]
-
-
-def perturbed_poles(builder, p, field: str, factors) -> np.ndarray:
-    """Eigenvalues of ``A(f)`` for every factor, shape ``(len(factors), n)``."""
-    (A, dA), _, _, _ = affine_family(builder, p, field)
-    f = check_factors(factors)
-    return np.linalg.eigvals(A[None] + (f - 1.0)[:, None, None] * dA[None])
 
 
 def feedforward_model_error(p: AVCParameters | str, profile: ImpactProfile, field: str,
