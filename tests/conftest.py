@@ -9,6 +9,7 @@ that kernels started by nbval hash strings as the report builder's do.
 import os
 
 os.environ.setdefault("PYTHONHASHSEED", "0")
+os.environ["LG_AVC_FIGURE_LINT"] = "1"   # save_figure checks every figure (nbval kernels inherit this)
 
 import matplotlib  # noqa: E402
 

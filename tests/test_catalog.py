@@ -74,3 +74,12 @@ def test_results_table_has_one_row_per_entry(rows):
 def test_readme_markers_are_required():
     with pytest.raises(ValueError, match="markers"):
         catalog.readme_with_results("no markers here")
+
+
+def test_every_committed_artifact_is_what_the_package_renders():
+    from lg_avc.presentation.artifacts import render
+
+    root = Path(__file__).resolve().parents[1]
+    read = lambda rel: (root / rel).read_text(encoding="utf-8") if (root / rel).exists() else ""  # noqa: E731
+    for relative, text in render(read).items():
+        assert read(relative) == text, f"{relative} is stale: run the report command"

@@ -32,7 +32,9 @@ import zmq
 from jupyter_client.manager import KernelManager
 from nbclient import NotebookClient
 from nbclient.exceptions import CellExecutionError
-from nbconvert import HTMLExporter
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from html_export import export_html  # noqa: E402  (tools/ is not a package)
 
 ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOKS = ROOT / "notebooks"
@@ -95,19 +97,22 @@ def execute(path: Path, timeout: int = 600) -> float:
     elapsed = time.perf_counter() - start
     normalise(nb)
     nbformat.write(nb, path)
-    REPORTS.mkdir(exist_ok=True)
-    html, _ = HTMLExporter(template_name="lab").from_notebook_node(nb)
-    (REPORTS / f"{path.stem}.html").write_text(html, encoding="utf-8")
+    export_html(nb, path, REPORTS)
     return elapsed
 
 
-def update_readme(rows) -> None:
-    """Regenerate the README's results section from :data:`lg_avc.catalog.CATALOG`."""
-    from lg_avc.presentation.catalog import readme_with_results
+def write_artifacts() -> list[str]:
+    """Write every file of :data:`lg_avc.presentation.artifacts.ARTIFACTS`; return their paths."""
+    from lg_avc.presentation.artifacts import render
 
-    readme = ROOT / "README.md"
-    readme.write_text(readme_with_results(readme.read_text(encoding="utf-8"), rows),
-                      encoding="utf-8")
+    def read(relative: str) -> str:
+        path = ROOT / relative
+        return path.read_text(encoding="utf-8") if path.exists() else ""
+
+    texts = render(read)
+    for relative, text in texts.items():
+        (ROOT / relative).write_text(text, encoding="utf-8", newline="")
+    return list(texts)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -126,13 +131,8 @@ def main(argv: list[str] | None = None) -> int:
             return 1
         total += elapsed
         print(f"{path.relative_to(ROOT).as_posix():<52} {elapsed:6.1f} s", flush=True)
-    from lg_avc.audit import ledger, write_ledger_csv
-
-    rows = ledger()
-    write_ledger_csv(FIGURES / "reproduction_ledger.csv", rows)
-    print(f"{'figures/reproduction_ledger.csv':<52} written")
-    update_readme(rows)
-    print(f"{'README.md (results section)':<52} written")
+    for relative in write_artifacts():
+        print(f"{relative:<52} written")
     print(f"{'total':<52} {total:6.1f} s")
     return 0
 

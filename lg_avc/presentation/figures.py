@@ -10,6 +10,7 @@ from pathlib import Path
 import matplotlib.pyplot as plt
 
 from lg_avc.core.validation import ParameterError
+from lg_avc.presentation.figure_lint import lint_figure
 
 __all__ = ["project_root", "SavedFigure", "save_figure"]
 
@@ -93,6 +94,10 @@ def save_figure(fig, name: str, directory: str | os.PathLike | None = None,
     else:
         path = Path(directory) / f"{name}.png"
         shown = path.name
+    if os.environ.get("LG_AVC_FIGURE_LINT") == "1":
+        problems = lint_figure(fig)
+        if problems:
+            raise ValueError(f"figure {name!r} fails the figure lint: " + "; ".join(problems))
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, format="png", metadata={"Software": None})
     if close:
