@@ -128,17 +128,45 @@ TRAPPED_PRESSURE = _a(
 #: The frequency axis scaled by the cycle rate (Chapter III).
 CYCLE_RATE_AXIS = _a(
     "cycle_rate_axis", "frequency axis scaled by the cycle rate", "—",
-    "$\\omega/(2\\pi/T)$ from 0.02 to 5, 400 points per decade",
-    "both resonances and the first harmonics of the cycle rate",
-    {"w_min": 0.02, "w_max": 5.0, "points_per_decade": 400}, "1", (_NB03,))
+    "$\\omega/(2\\pi/T)$ from 0.02 to 5, on a resolving grid",
+    "both resonances and the first harmonics of the cycle rate; no thesis figure has this axis",
+    {"w_min": 0.02, "w_max": 5.0}, "1", (_NB03,))
 
 # --- Chapter IV ------------------------------------------------------------------------
+
+#: The grid of every Bode figure and every reported peak or dip.
+RESOLVED_GRID = _a(
+    "resolved_grid", "frequency grid of the Bode figures",
+    "not stated; the data tips of Tables 6.1, 6.2 lie on MATLAB's `logspace(0, 2, 200)`",
+    "a resolving grid (`lg_avc.resolved_response`): 100 points per decade and, around every "
+    "oscillatory pole and zero $r$, offsets from $\\mathrm{Im}\\,r$ growing geometrically "
+    "(6 per octave) from 0.05 $|\\mathrm{Re}\\,r|$ to 3 grid steps, plus $\\mathrm{Im}\\,r$, "
+    "$|r|$ and every extremum refined to a relative $10^{-10}$; an undamped root is approached to "
+    "$10^{-7}|r|$; `logspace(0, 2, 200)` only where the thesis's data tips are reproduced, "
+    "labelled as such",
+    "the in-phase mode's half-power bandwidth, about 8e-4 rad/s, is far below any grid step: "
+    "on a plain grid the drawn peak is an accident of the grid",
+    {"points_per_decade": 100, "finest": 0.05, "points_per_octave": 6, "reach": 3.0,
+     "undamped_offset": 1e-7}, "", (_NB03, _NB04, _NB05, _NB06))
+
+#: The one phase convention of the Bode figures.
+PHASE_CONVENTION = _a(
+    "phase_convention", "phase of the Bode figures",
+    "\"from 0 deg to 180 deg\" (section 4.2.5), \"from 0 deg to −180 deg\" (sections 4.3.5, 6.2)",
+    "one convention in every panel: continuous in frequency, a step of exactly 180° (an undamped "
+    "root, where the response is real and changes sign) taken as a lag, the whole curve shifted by "
+    "whole turns to start in (−270°, 90°] (`lg_avc.lag_phase_deg`)",
+    "±180° are the same angle; a damped pole always lags, so the undamped limit is drawn the same way",
+    None, "deg", (_NB04, _NB06))
 
 #: The frequency axis of the Chapter IV figures.
 CHAPTER_4_AXIS = _a(
     "chapter_4_axis", "frequency axis", "rad/s, range not stated",
-    "0.5–50 rad/s, 500 points per decade", "covers both resonances and the anti-resonance",
-    {"w_min": 0.5, "w_max": 50.0, "points_per_decade": 500}, "rad/s", (_NB04,))
+    "1–100 rad/s, the axis of Chapter VI (the same state-space plots: \"Figures 4.12 and 4.13 "
+    "show Bode plots for all functions\", section 6)",
+    "the axis of the thesis's figures, so that ours compare with them; it holds both "
+    "resonances and the anti-resonance of every case",
+    {"w_min": 1.0, "w_max": 100.0}, "rad/s", (_NB04,))
 
 #: The input of the transfer-function approach.
 TF_INPUT_SCALING = _a(
@@ -172,8 +200,10 @@ FREE_RESPONSE_SPAN = _a(
 #: The range of the root locus over the damping rate.
 ROOT_LOCUS_RANGE = _a(
     "root_locus_range", "root locus (Figure 4.5)", "\"a range of damping rates\"",
-    "$c$ from 0 to $10^4$ N s/m", "past the breakaway of the anti-phase pair",
-    {"c_max": 1e4, "points": 800}, "N s/m", (_NB04,))
+    "$c$ from 0 to $10^4$ N s/m, 800 logarithmic steps refined (`lg_avc.refine_gains`) until no "
+    "pole in the map moves more than 0.05 1/s between neighbouring gains (the in-phase branch: "
+    "2e-5 1/s)", "past the breakaway of the anti-phase pair; the breakaway drawn as it is, not as a chord",
+    {"c_max": 1e4, "points": 800, "max_step": 0.05, "branch_step": 2e-5}, "N s/m, 1/s", (_NB04,))
 
 # --- Chapter V -------------------------------------------------------------------------
 
@@ -207,11 +237,24 @@ SUSPENSION_OUTPUT_45 = _a(
     "\"suspension displacement\" (section 5.2.2); \"sprung mass acceleration\" (section 5.2.1)",
     "suspension travel $Z_s-Z_u$", "", "travel", "", (_NB05,))
 
+#: The physical formulation of [45].
+PHYSICAL_WEIGHTS_45 = _a(
+    "physical_weights_45", "[45] in physical coordinates",
+    "eq. 5.17 regulates the absolute displacements $(\\dot Z_s, Z_s, \\dot Z_u, Z_u)$; LQR A–E "
+    "weight them with Q = diag[…] (section 5.2.2)",
+    "the same car with states relative to the road, $(\\dot Z_s, Z_s-Z_u, \\dot Z_u, Z_u-Z_t)$, "
+    "and the same Q and R, the weights of $Z_s$ and $Z_u$ moved to the travel and the tyre deflection",
+    "a raised road leaves the car at rest at $Z_s=Z_u=Z_t$: only relative states can be regulated "
+    "to zero; every Chapter V verdict is still judged on the thesis's formulation", None, "",
+    (_NB05,))
+
 #: The frequency axes of Chapter V.
 CHAPTER_5_AXIS = _a(
     "chapter_5_axis", "frequency axis", "Hz in the papers, MATLAB's `bode` in rad/s",
-    "both shown (0.1–100 Hz); the ledger states which", "",
-    {"f_min": 0.1, "f_max": 100.0, "points": 900}, "Hz", (_NB05,))
+    "both shown (0.1–100 Hz), on resolving grids; the ledger states which",
+    "not Chapter VI's 1–100 rad/s: the papers' figures are in Hz and the bands the chapter "
+    "quotes span 0.1–100 Hz",
+    {"f_min": 0.1, "f_max": 100.0}, "Hz", (_NB05,))
 
 #: The time spans of Chapter V.
 CHAPTER_5_TIMES = _a(
@@ -261,7 +304,8 @@ PRINTED_PARAMETERS = _a(
 FIGURE_6_GRID = _a(
     "figure_6_grid", "frequency grid of Figures 6.1, 6.2", "not stated",
     "`logspace(0, 2, 200)`, the grid on which every printed frequency lies (found in section "
-    "6.3), labelled as such; exact peaks are marked beside it", "", None, "", (_NB06,))
+    "6.3): the left column of the figures, labelled as such; the right column is resolved", "",
+    None, "", (_NB06,))
 
 #: How a pole or zero's frequency and magnitude are read.
 FEATURE_READINGS = _a(

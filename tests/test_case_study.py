@@ -319,3 +319,14 @@ def test_appendix_a_modal_form_built_properly_is_eq_a3():
         np.testing.assert_array_equal(stiffer.A, printed.A)
     with pytest.raises(la.ParameterError, match="zeta"):
         cs.before_avc_modal_state_space("3BM", zeta=-0.1)
+
+
+def test_resolved_normalised_response_is_the_normalised_response_on_a_resolving_grid():
+    r = cs.resolved_time_scaled_response("5BM", 0.2, 20.0)
+    np.testing.assert_allclose(np.abs(r.response), cs.time_scaled_response("5BM", r.frequency), rtol=1e-12)
+    T = la.TABLE_4_1["5BM"].cycle_time
+    (w1, _) = la.resonance_frequencies(la.avc_state_space("5BM")[1, 1])
+    assert r.peaks[0].frequency == pytest.approx(w1 * T, rel=1e-3)
+    # the first peak is the exact one, not what a 3000-point grid shows
+    grid = np.geomspace(0.2, 20.0, 3000)
+    assert r.peaks[0].magnitude > np.max(cs.time_scaled_response("5BM", grid))

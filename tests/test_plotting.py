@@ -20,9 +20,8 @@ def test_thesis_line_conventions():
 
 def _bode_figure():
     lp.use_style()
-    w = la.log_grid(1.0, 10.0, 50)
     fig, axes = lp.bode_axes()
-    lp.plot_bode(axes, w, la.frequency_response(la.avc_state_space("3BM"), w, "z2", "F2"),
+    lp.plot_bode(axes, la.resolved_response(la.avc_state_space("3BM"), 1.0, 10.0, "z2", "F2"),
                  **lp.case_style("3BM"))
     axes[0].legend()
     return fig

@@ -269,9 +269,68 @@ def test_sweep_matches_the_interconnected_models():
     for i, v1 in enumerate((0.0, 1500.0)):
         for j, v2 in enumerate((0.0, 6000.0)):
             sys = qc.smart_44(P44, v1, v2)
+            exact = qc.resolved_road_response(sys, 0.5, 500.0, "travel").highest_peak()
             H = qc.road_frequency_response(sys, la.log_grid(0.5, 500.0, 400), "travel")
-            assert sweep["peak_db"][i, j] == pytest.approx(20 * np.log10(np.max(np.abs(H))), abs=1e-9)
+            # the sweep's peak is the exact one, never below what the grid shows
+            assert sweep["peak_db"][i, j] == pytest.approx(exact.magnitude_db, abs=1e-9)
+            assert sweep["peak_hz"][i, j] == pytest.approx(exact.frequency / (2 * np.pi), rel=1e-6)
+            assert sweep["peak_db"][i, j] >= 20 * np.log10(np.max(np.abs(H)))
             assert sweep["settling_s"][i, j] == pytest.approx(4.0 / -np.max(sys.poles().real))
+
+
+# --------------------------------------------------------------------------- [45] in physical coordinates
+
+def test_45_physical_plant_is_the_same_car():
+    absolute, physical = qc.plant_45(P45), qc.plant_45(P45, "physical")
+    np.testing.assert_allclose(np.sort_complex(absolute.poles()), np.sort_complex(physical.poles()), rtol=1e-10)
+    w = np.logspace(-1, 3, 9)
+    for out in ("travel", "zs_ddot"):
+        np.testing.assert_allclose(qc.road_frequency_response(qc.passive_45(P45, "physical"), w, out, "displacement"),
+                                   qc.road_frequency_response(qc.passive_45(P45), w, out, "displacement"),
+                                   rtol=1e-9)
+        np.testing.assert_allclose(qc.channel_response(physical, w, out, "Fu"),
+                                   qc.channel_response(absolute, w, out, "Fu"), rtol=1e-9)
+
+
+def test_45_physical_lqr_settles_to_zero_travel_and_absolute_lqr_keeps_an_offset():
+    for name in qc.LQR_WEIGHTS:
+        phys = qc.closed_loop_45(qc.lqr_design_45(name, P45, "physical"), P45)
+        r = qc.road_step_response(phys, qc.CLAIM_T, "travel", "displacement")
+        assert r.final == 0.0 and abs(r.y[-1]) < 1e-4          # the slowest pole of LQR C: -0.63 1/s
+        d = qc.lqr_design_45(name, P45)
+        absolute = qc.closed_loop_45(d, P45)
+        # the absolute LQR holds the static travel that balances K against the raised road:
+        # at rest zu = zt = 1 (tyre), and Fu = -K x = -(K_zs zs + K_zu) must equal -ks (zs - 1)
+        K = d.K.ravel()
+        zs = (P45.ks + K[3]) / (P45.ks - K[1])
+        assert qc.steady_state(absolute, "zt")["travel"] == pytest.approx(zs - 1.0, rel=1e-9)
+    with pytest.raises(ParameterError, match="coordinates"):
+        qc.plant_45(P45, "relative")
+
+
+def test_45_formulations_table():
+    rows = {(r.model, r.coordinates): r for r in qc.formulations_45(P45)}
+    assert len(rows) == 2 * (1 + len(qc.LQR_WEIGHTS))
+    for name in ("Fu = 0", *(f"LQR {n}" for n in qc.LQR_WEIGHTS)):
+        a, p = rows[(name, "absolute")], rows[(name, "physical")]
+        assert p.travel_final == pytest.approx(0.0, abs=1e-12)
+        assert a.max_real_pole == pytest.approx(p.max_real_pole, rel=1e-6) and a.max_real_pole < 0
+    assert rows[("LQR C", "absolute")].travel_final == pytest.approx(2.952, abs=5e-4)
+    plant = rows[("Fu = 0", "absolute")]
+    assert math.isnan(plant.force_peak) and plant.travel_min == pytest.approx(-1.182, abs=5e-4)
+
+
+def test_road_channel_is_the_resolved_response_of_the_road_input():
+    sys = qc.passive_46()
+    w = np.logspace(0, 2, 7)
+    for road in ("velocity", "displacement"):
+        np.testing.assert_allclose(la.frequency_response(qc.road_channel(sys, "travel", road), w, 0, 0),
+                                   qc.road_frequency_response(sys, w, "travel", road), rtol=1e-10)
+    r = qc.resolved_road_response(sys, 1.0, 500.0, "travel", "displacement")
+    assert r.resolved and r.highest_peak().magnitude >= np.max(np.abs(
+        qc.road_frequency_response(sys, la.log_grid(1.0, 500.0, 400), "travel", "displacement")))
+    with pytest.raises(ParameterError, match="road"):
+        qc.road_channel(qc.passive_45(), "travel", "velocity")
 
 
 def test_decade_band_and_settling_time():

@@ -12,6 +12,7 @@ from lg_avc.core import mechanics as _mechanics
 from lg_avc.core import modal as _modal
 from lg_avc.core import parameters as _parameters
 from lg_avc.core import precision as _precision
+from lg_avc.core import resolved as _resolved
 from lg_avc.core import resonance as _resonance
 from lg_avc.core import riccati as _riccati
 from lg_avc.core import validation as _validation
@@ -22,6 +23,7 @@ from lg_avc.core.mechanics import *  # noqa: E402,F401,F403
 from lg_avc.core.modal import *  # noqa: E402,F401,F403
 from lg_avc.core.parameters import *  # noqa: E402,F401,F403
 from lg_avc.core.precision import *  # noqa: E402,F401,F403
+from lg_avc.core.resolved import *  # noqa: E402,F401,F403
 from lg_avc.core.resonance import *  # noqa: E402,F401,F403
 from lg_avc.core.riccati import *  # noqa: E402,F401,F403
 from lg_avc.core.validation import *  # noqa: E402,F401,F403
@@ -34,6 +36,7 @@ __all__ = [
     *_modal.__all__,
     *_parameters.__all__,
     *_precision.__all__,
+    *_resolved.__all__,
     *_resonance.__all__,
     *_riccati.__all__,
     *_validation.__all__,

@@ -116,14 +116,25 @@ def phase_deg(H: np.ndarray, unwrap: bool = True) -> np.ndarray:
 
 
 def lag_phase_deg(H: np.ndarray, upper: float = 90.0) -> np.ndarray:
-    """Unwrapped phase (deg) shifted by whole turns into ``(upper - 360, upper]``.
+    """The phase convention of every Bode figure: continuous, half-turn steps as lags (deg).
 
-    At an undamped resonance the response is real and changes sign, so its
-    angle jumps by exactly 180 deg and ``+180`` and ``-180`` are the same
-    angle; this picks the lag (``-180``) for every curve alike.
+    The phase is unwrapped along the last axis, except that a step of exactly
+    half a turn between neighbouring points is taken as a lag of 180 deg: at an
+    undamped root the response is real and changes sign, so ``+180`` and
+    ``-180`` are the same angle, and a damped pole always lags. The whole curve
+    is then shifted by whole turns so that it starts in ``(upper - 360, upper]``.
+    A curve that stays in that interval (before AVC: 0 and -180) is unchanged by
+    the shift; one that goes on lagging (``z12``, ``z21`` after AVC) stays
+    continuous instead of wrapping.
     """
-    phase = phase_deg(H)
-    return phase - 360.0 * np.ceil((phase - upper) / 360.0)
+    angle = np.angle(np.asarray(H))
+    step = np.diff(angle, axis=-1)
+    step = (step + np.pi) % (2.0 * np.pi) - np.pi           # in [-pi, pi)
+    step = np.where(np.abs(np.abs(step) - np.pi) <= 1e-9, -np.pi, step)
+    phase = np.degrees(np.concatenate([angle[..., :1], angle[..., :1] + np.cumsum(step, axis=-1)],
+                                      axis=-1))
+    first = phase[..., :1]
+    return phase - 360.0 * np.ceil((first - upper) / 360.0)
 
 
 def db_ratio(reference, value, floor: float = 1e-12):

@@ -21,7 +21,7 @@ import numpy as np
 from lg_avc.core.frequency import frequency_response, magnitude_db, signal_index
 from lg_avc.core.validation import ParameterError
 
-__all__ = ["oscillatory_roots", "natural_frequencies", "damping_ratios",
+__all__ = ["oscillatory_roots", "natural_frequencies", "damping_ratios", "siso_channel",
     "resonance_frequencies", "antiresonance_frequencies", "Extremum", "sampled_extremum",
     "peak_search"]
 
@@ -58,8 +58,11 @@ def damping_ratios(roots) -> np.ndarray:
     return -upper.real / np.abs(upper)
 
 
-def _channel(sys: ct.LTI, output=None, input=None) -> ct.LTI:
-    """The SISO channel ``output <- input`` of ``sys`` (``sys`` itself if SISO)."""
+def siso_channel(sys: ct.LTI, output=None, input=None) -> ct.LTI:
+    """The SISO channel ``output <- input`` of ``sys`` (``sys`` itself if SISO).
+
+    ``output`` and ``input`` are signal names or indices (default the first).
+    """
     if sys.noutputs == 1 and sys.ninputs == 1:
         return sys
     return sys[signal_index(sys.output_index, output, "output", sys),
@@ -80,7 +83,7 @@ def antiresonance_frequencies(sys: ct.LTI, output=None, input=None) -> np.ndarra
     output, input : str or int, optional
         The channel (default: the first; required to be meaningful for MIMO).
     """
-    return natural_frequencies(_channel(sys, output, input).zeros())
+    return natural_frequencies(siso_channel(sys, output, input).zeros())
 
 
 _KINDS = ("max", "min")
@@ -188,7 +191,7 @@ def peak_search(sys: ct.LTI, band, kind: str = "max", output=None, input=None,
     """
     _check_kind(kind)
     lo, hi = _check_band(band)
-    siso = _channel(sys, output, input)
+    siso = siso_channel(sys, output, input)
     roots = oscillatory_roots(siso.poles() if kind == "max" else siso.zeros())
     in_band = roots[(roots.imag >= lo) & (roots.imag <= hi)]
     undamped = in_band[np.abs(in_band.real) <= 1e-13 * np.abs(in_band)]

@@ -81,8 +81,9 @@ _CHAPTER_3: tuple[CatalogEntry, ...] = (
     CatalogEntry("Table 4.1", "Stiffnesses and damping rate from the cycle-time rule "
                  "k = 2r/T^2, k2 = k1 + k3, c = 2 zeta sqrt(k2 M2)", _NB3,
                  ("ext3_01_table_4_1_rule.png", "reproduction_ledger.csv"), "table_4_1."),
-    CatalogEntry("Workbook", "LG response on a frequency axis scaled by the engine cycle rate: "
-                 "the three cases are one model, resonances far below 2 pi/T", _NB3,
+    CatalogEntry("Workbook", "Normalised LG response k3|z22| on a frequency axis scaled by the engine "
+                 "cycle rate, resolved: the three cases are one model, resonances far below 2 pi/T",
+                 _NB3,
                  ("ext3_02_lg_response_vs_cycle_rate.png",)),
     CatalogEntry("Workbook", "Air spring of eq. 3.1-3.4 with the Table A.1 geometry: force and "
                  "linearised stiffness against k3", _NB3, ("ext3_03_air_spring.png",)),
@@ -90,36 +91,49 @@ _CHAPTER_3: tuple[CatalogEntry, ...] = (
 
 
 _CHAPTER_4: tuple[CatalogEntry, ...] = (
-    CatalogEntry("Figure 4.3", "Pole-zero maps of 3BM and 3BC, before and after AVC",
+    CatalogEntry("Figure 4.3", "Pole-zero maps of 3BM and 3BC, before and after AVC, with the zeros "
+                 "of z22 and z11 and an inset on the in-phase pole off the imaginary axis",
                  _NB4, ("fig4_03_pole_zero_3bm_3bc.png",)),
-    CatalogEntry("Figure 4.4", "Pole-zero maps of 5BM, before and after AVC",
+    CatalogEntry("Figure 4.4", "Pole-zero maps of 5BM, before and after AVC, with the zeros of z22 "
+                 "and z11 and an inset on the in-phase pole",
                  _NB4, ("fig4_04_pole_zero_5bm.png",)),
-    CatalogEntry("Figure 4.5", "Root locus of the LG over the damping rate c",
+    CatalogEntry("Figure 4.5", "Root locus of the AVC poles over the damping rate c, gains refined "
+                 "where the poles move fast; the in-phase branch at its own scale",
                  _NB4, ("fig4_05_root_locus.png",)),
-    CatalogEntry("Figure 4.6", "Bode plot before AVC (transfer-function approach)",
+    CatalogEntry("Figure 4.6", "Bode plot before AVC (transfer-function approach, inputs in N): "
+                 "the undamped peak marked as unbounded",
                  _NB4, ("fig4_06_bode_before_avc.png",)),
-    CatalogEntry("Figure 4.7", "Magnitude after AVC, transfer-function approach",
+    CatalogEntry("Figure 4.7", "Magnitude after AVC, transfer-function approach, resolved: exact "
+                 "peaks marked, the first peak of z22 labelled with its level",
                  _NB4, ("fig4_07_magnitude_tf.png",)),
-    CatalogEntry("Figure 4.8", "Phase after AVC, transfer-function approach",
+    CatalogEntry("Figure 4.8", "Phase after AVC, transfer-function approach (one lag convention; "
+                 "3BM and 3BC are one curve)",
                  _NB4, ("fig4_08_phase_tf.png",)),
     CatalogEntry("Figure 4.9", "Complex-mode (non-proportional) time response, 3BM and 3BC",
                  _NB4, ("fig4_09_complex_modes_3bm_3bc.png",)),
     CatalogEntry("Figure 4.10", "Complex-mode (non-proportional) time response, 5BM",
                  _NB4, ("fig4_10_complex_modes_5bm.png",)),
-    CatalogEntry("Figure 4.11", "Magnitude after AVC, state-space approach",
+    CatalogEntry("Figure 4.11", "Magnitude after AVC, state-space approach, resolved: the 3BM "
+                 "spike lies under the 3BC spike, its exact peak marked below it",
                  _NB4, ("fig4_11_magnitude_ss.png",)),
-    CatalogEntry("Figure 4.12", "Phase after AVC, state-space approach",
+    CatalogEntry("Figure 4.12", "Phase after AVC, state-space approach: 3BM (dotted) lies under "
+                 "3BC in every panel",
                  _NB4, ("fig4_12_phase_ss.png",)),
-    CatalogEntry("Figure 4.13", "Proportional-damped time response, 3BM and 3BC",
+    CatalogEntry("Figure 4.13", "Proportional-damped time response, 3BM and 3BC, beside the "
+                 "thesis's rigid-body mode (eq. 4.42a: no motion)",
                  _NB4, ("fig4_13_proportional_3bm_3bc.png",)),
-    CatalogEntry("Figure 4.14", "Proportional-damped time response, 5BM",
+    CatalogEntry("Figure 4.14", "Proportional-damped time response, 5BM, beside the thesis's "
+                 "rigid-body mode (eq. 4.42a)",
                  _NB4, ("fig4_14_proportional_5bm.png",)),
-    CatalogEntry("Figure 4.15", "Magnitude after AVC, modal state-space approach",
+    CatalogEntry("Figure 4.15", "Magnitude after AVC, modal state-space approach: two elastic "
+                 "modes beside the thesis's eq. 4.44 (rigid-body mode), resolved",
                  _NB4, ("fig4_15_magnitude_modal.png",)),
-    CatalogEntry("Figure 4.16", "Phase after AVC, modal state-space approach",
+    CatalogEntry("Figure 4.16", "Phase after AVC, modal state-space approach: two elastic modes "
+                 "beside the thesis's eq. 4.44",
                  _NB4, ("fig4_16_phase_modal.png",)),
     CatalogEntry("Workbook", "Free response from the static deflection: exact "
-                 "(non-proportional) against proportional damping",
+                 "(non-proportional) against proportional damping, 3BM and 5BM (3BC is 3BM times the "
+                 "force ratio)",
                  _NB4, ("ext4_01_free_response_exact_vs_proportional.png",)),
 )
 
@@ -131,25 +145,28 @@ _CHAPTER_5: tuple[CatalogEntry, ...] = (
     CatalogEntry("Figure 5.5", "[44] suspension deflection for a road-velocity and a "
                  "road-displacement step: passive, semi-active, smart",
                  _NB5, ("fig5_05_time_response_44.png",)),
-    CatalogEntry("Figure 5.7", "[44] suspension-deflection frequency response on Hz and rad/s "
-                 "axes, with the printed resonance bands", _NB5,
+    CatalogEntry("Figure 5.7", "[44] suspension-deflection frequency response on the papers' Hz "
+                 "axis and on rad/s, resolved, with the printed resonance bands", _NB5,
                  ("fig5_07_frequency_response_44.png",)),
     CatalogEntry("Figure 5.11", "[45] suspension travel for a unit road step: plant alone "
-                 "and LQR A-E, with the printed range", _NB5,
+                 "and LQR A-E in eq. 5.17's absolute coordinates and in physical coordinates, with "
+                 "the printed range", _NB5,
                  ("fig5_11_time_response_45.png",)),
-    CatalogEntry("Figure 5.12", "[45] suspension travel per road displacement, LQR A-E",
+    CatalogEntry("Figure 5.12", "[45] suspension travel per road displacement, LQR A-E, in both "
+                 "formulations, resolved",
                  _NB5, ("fig5_12_lqr_frequency_response_45.png",)),
     CatalogEntry("Figure 5.13", "[45] eq. 5.17 without controller, per road displacement and "
-                 "per actuator force; derived and printed A", _NB5,
+                 "per actuator force; derived and printed A, resolved", _NB5,
                  ("fig5_13_frequency_response_45.png",)),
     CatalogEntry("Figure 5.16", "[46] suspension travel, passive against active (H2 stand-in), "
-                 "with and without tyre damping; the invariant point", _NB5,
+                 "with and without tyre damping; the invariant point; resolved", _NB5,
                  ("fig5_16_suspension_travel_46.png",)),
     CatalogEntry("Figure 5.17", "[46] eq. 5.20-5.23 without controller: acceleration and "
-                 "travel per road velocity, with the printed bands", _NB5,
+                 "travel per road velocity, resolved, with the printed bands", _NB5,
                  ("fig5_17_frequency_response_46.png",)),
     CatalogEntry("Workbook", "[44] sweep over the constant semi-active and smart elements "
-                 "v, v1, v2: peak, its frequency, settling time", _NB5,
+                 "v, v1, v2: exact largest peak, its frequency (broken where it jumps to another "
+                 "mode), settling time", _NB5,
                  ("ext5_01_semi_active_smart_sweep_44.png",)),
     CatalogEntry("Section 5.1.5", "[44] resonance bands and settling-time ratio, recomputed",
                  _NB5, ("reproduction_ledger.csv",), "section_5_1_5."),
@@ -164,23 +181,29 @@ _NB6 = "06_case_study.ipynb"
 
 
 _CHAPTER_6: tuple[CatalogEntry, ...] = (
-    CatalogEntry("Figure 6.1", "Bode plot of the LG before AVC, three driven forces",
+    CatalogEntry("Figure 6.1", "Bode plot of the LG before AVC, three driven forces: on "
+                 "logspace(0, 2, 200) with Table 6.1's cells, and resolved (undamped peaks marked)",
                  _NB6, ("fig6_01_bode_lg_before_avc.png",)),
-    CatalogEntry("Figure 6.2", "Bode plot of the LG (z22) after AVC, state-space approach",
+    CatalogEntry("Figure 6.2", "Bode plot of the LG (z22) after AVC, state-space approach: on "
+                 "logspace(0, 2, 200) with Table 6.2's cells, and resolved; Table 4.1's model beside "
+                 "the model of the section 6.4 hypotheses",
                  _NB6, ("fig6_02_bode_lg_after_avc.png",)),
     CatalogEntry("Table 6.1", "Magnitudes of the poles before AVC, recomputed",
                  _NB6, ("reproduction_ledger.csv",), "table_6_1."),
     CatalogEntry("Table 6.2", "Magnitudes of the poles and zeros after AVC, recomputed",
                  _NB6, ("reproduction_ledger.csv",), "table_6_2."),
     CatalogEntry("Workbook", "Every printed frequency of Tables 6.1 and 6.2 lies on "
-                 "logspace(0, 2, 200)", _NB6, ("ext6_01_grid_hypothesis.png",)),
+                 "logspace(0, 2, 200): the count per grid size (points) and each frequency's "
+                 "rounding", _NB6, ("ext6_01_grid_hypothesis.png",)),
     CatalogEntry("Workbook", "Table 6.2 magnitudes: the model as printed and under the stated "
-                 "hypotheses, on a fine grid and on the MATLAB grid",
+                 "hypotheses, resolved and on the MATLAB grid",
                  _NB6, ("ext6_02_table_6_2_hypotheses.png",)),
-    CatalogEntry("Workbook", "LG response after AVC normalised by cycle time and force: the "
-                 "three driven forces on one curve", _NB6, ("ext6_03_normalised_lg_response.png",)),
+    CatalogEntry("Workbook", "LG response after AVC normalised by cycle time and force, "
+                 "resolved: the three driven forces on one curve", _NB6,
+                 ("ext6_03_normalised_lg_response.png",)),
     CatalogEntry("Workbook", "Appendix A: the LG before AVC as transfer function, state space, "
-                 "proper modal form and the printed eq. A.11", _NB6,
+                 "proper modal form and the printed eq. A.11, resolved (the undamped peak marked)",
+                 _NB6,
                  ("ext6_04_appendix_a_modal.png",)),
 )
 

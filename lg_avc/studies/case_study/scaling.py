@@ -1,6 +1,6 @@
 """The three driven forces as one system on three time scales: the products
 Table 4.1's rule keeps equal, and the LG response on the normalised frequency
-``omega T``.
+``omega T`` (at given points, or on a resolving grid with its exact peaks).
 """
 
 from __future__ import annotations
@@ -10,9 +10,10 @@ import numpy as np
 from lg_avc.core.avc import avc_state_space
 from lg_avc.core.frequency import frequency_response
 from lg_avc.core.parameters import AVCParameters, get_case
+from lg_avc.core.resolved import ResolvedResponse, resolved_response
 from lg_avc.core.validation import ParameterError
 
-__all__ = ["scaling_invariants", "time_scaled_response"]
+__all__ = ["scaling_invariants", "time_scaled_response", "resolved_time_scaled_response"]
 
 
 def scaling_invariants(case: AVCParameters | str) -> dict[str, float]:
@@ -44,3 +45,18 @@ def time_scaled_response(case: AVCParameters | str, nu) -> np.ndarray:
     H = frequency_response(avc_state_space(p), nu / p.cycle_time, "z2", "F2")
     return np.abs(H) / (p.F2 * p.cycle_time**2)
 
+
+
+def resolved_time_scaled_response(case: AVCParameters | str, nu_min: float,
+                                  nu_max: float) -> ResolvedResponse:
+    """:func:`time_scaled_response` on a resolving grid from ``nu_min`` to ``nu_max``.
+
+    The frequency of the result is ``nu = omega T`` (rad, unit "1") and its
+    response ``z22 / (F2 T^2)`` (1/kg), with the exact peaks and dips.
+    """
+    p = get_case(case)
+    if p.cycle_time is None:
+        raise ParameterError("resolved_time_scaled_response needs AVCParameters.cycle_time > 0 s")
+    T = p.cycle_time
+    r = resolved_response(avc_state_space(p), nu_min / T, nu_max / T, "z2", "F2")
+    return r.scaled(T, 1.0 / (p.F2 * T**2), "1")

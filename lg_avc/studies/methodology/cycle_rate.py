@@ -4,7 +4,8 @@ With every stiffness proportional to ``1/T^2`` and ``c`` to ``1/T``, each
 natural frequency is a fixed fraction of the cycle rate ``2 pi / T``:
 :func:`frequency_picture` puts them side by side with the modal damping the
 damper really gives; :func:`cycle_rate_response` is the LG response on a
-frequency axis scaled by the cycle rate.
+frequency axis scaled by the cycle rate, at given ratios or
+(:func:`resolved_cycle_rate_response`) on a resolving grid with its exact peaks.
 """
 
 from __future__ import annotations
@@ -18,9 +19,11 @@ from lg_avc.core.avc import avc_transfer_matrix, mass_matrix, stiffness_matrix
 from lg_avc.core.frequency import frequency_response
 from lg_avc.core.modal import modal_damping_ratios, undamped_modes
 from lg_avc.core.parameters import AVCParameters, get_case
+from lg_avc.core.resolved import ResolvedResponse, resolved_response
 from lg_avc.core.validation import ParameterError
 
-__all__ = ["FrequencyPicture", "frequency_picture", "locked_frequency", "cycle_rate_response"]
+__all__ = ["FrequencyPicture", "frequency_picture", "locked_frequency", "cycle_rate_response",
+           "resolved_cycle_rate_response"]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -81,7 +84,11 @@ def locked_frequency(case: str | AVCParameters) -> float:
 
 
 def cycle_rate_response(case: str | AVCParameters, ratio: np.ndarray) -> np.ndarray:
-    """Dimensionless LG dynamic compliance ``k3 z22(j omega)`` at ``omega = ratio * 2 pi/T``.
+    """Normalised LG response ``k3 z22(j omega)`` at ``omega = ratio * 2 pi/T`` (1).
+
+    ``z22`` per newton times ``k3``: the LG displacement over ``F2/k3``, the
+    static deflection of the LG alone on its spring (a pure number; 1 at
+    ``omega = 0`` before AVC).
 
     With every stiffness proportional to ``1/T^2`` and ``c`` to ``1/T``, this
     curve is the same for every cycle time: a printed value that breaks the
@@ -95,3 +102,17 @@ def cycle_rate_response(case: str | AVCParameters, ratio: np.ndarray) -> np.ndar
                            "z2", "F2")
     return p.k3 * H
 
+
+
+def resolved_cycle_rate_response(case: str | AVCParameters, ratio_min: float,
+                                 ratio_max: float) -> ResolvedResponse:
+    """:func:`cycle_rate_response` on a resolving grid, with its exact peaks and dips.
+
+    The frequency of the result is the ratio ``omega / (2 pi / T)`` (unit "1")
+    and its response ``k3 z22``.
+    """
+    p = get_case(case)
+    w_op = p.operating_frequency
+    r = resolved_response(avc_transfer_matrix(p, "newton"), ratio_min * w_op, ratio_max * w_op,
+                          "z2", "F2")
+    return r.scaled(1.0 / w_op, p.k3, "1")

@@ -1,22 +1,35 @@
 """The quantities Chapter V's numeric claims are about: resonance bands, the
-settling-time ratio of [44], the [45] displacement range and resonance.
+settling-time ratio of [44], the [45] displacement range and resonance, and
+the [45] quantities in both of its formulations.
 """
 
 from __future__ import annotations
+
+import dataclasses
+import math
 
 import numpy as np
 
 from lg_avc.core.validation import ParameterError
 from lg_avc.studies.quarter_car.model_44 import passive_44
-from lg_avc.studies.quarter_car.model_45 import closed_loop_45, passive_45
+from lg_avc.studies.quarter_car.model_45 import (
+    COORDINATES_45,
+    closed_loop_45,
+    lqr_design_45,
+    passive_45,
+)
 from lg_avc.studies.quarter_car.model_46 import closed_loop_46, h2_design_46, passive_46
 from lg_avc.studies.quarter_car.parameters import (
     DEFAULT_H2_WEIGHTS,
+    LQR_WEIGHTS,
     TABLE_5_1,
+    TABLE_5_2,
     TABLE_5_3,
+    LQRSuspensionParameters,
 )
 from lg_avc.studies.quarter_car.responses import (
     CLAIM_GRID,
+    resolved_road_response,
     resonance_band,
     resonance_peaks,
     road_frequency_response,
@@ -24,7 +37,8 @@ from lg_avc.studies.quarter_car.responses import (
     settling_time,
 )
 
-__all__ = ["claim_band", "settling_ratio_44", "step_range_45", "resonance_45", "CLAIM_T"]
+__all__ = ["claim_band", "settling_ratio_44", "step_range_45", "resonance_45", "CLAIM_T",
+           "Formulation45", "formulations_45"]
 
 
 #: Time grid for the settling and range computations, s.
@@ -87,3 +101,62 @@ def resonance_45(design: str | None = "C", output: str = "travel") -> float:
     w, mag = resonance_peaks(CLAIM_GRID, H)
     return float(w[np.argmax(mag)])
 
+
+
+@dataclasses.dataclass(frozen=True)
+class Formulation45:
+    """The [45] quantities of Chapter V's verdicts for one model in one formulation.
+
+    Attributes
+    ----------
+    model : str
+        ``"Fu = 0"`` (the plant alone) or ``"LQR A"`` ... ``"LQR E"``.
+    coordinates : str
+        ``"absolute"`` (eq. 5.17) or ``"physical"`` (states relative to the road).
+    travel_min, travel_max, travel_final : float
+        Suspension travel for a 1 m road-displacement step: range over
+        :data:`CLAIM_T` and the exact final value, m.
+    settling_s : float
+        2 % settling time of that travel, s.
+    peak_frequency, peak_db : float
+        Highest exact peak of ``|travel / zt|``, rad/s and dB re 1 m/m.
+    max_real_pole : float
+        Largest real part of the closed-loop poles, 1/s.
+    force_peak : float
+        Largest ``|Fu / zt|`` on the resolving grid, N/m (``nan`` for ``Fu = 0``).
+    """
+
+    model: str
+    coordinates: str
+    travel_min: float
+    travel_max: float
+    travel_final: float
+    settling_s: float
+    peak_frequency: float
+    peak_db: float
+    max_real_pole: float
+    force_peak: float
+
+
+def formulations_45(p: LQRSuspensionParameters = TABLE_5_2,
+                    coordinates=COORDINATES_45) -> tuple[Formulation45, ...]:
+    """The plant alone and LQR A-E of [45] in each formulation (absolute, physical).
+
+    The weights of section 5.2.2 are applied to the states of each formulation
+    in order (:func:`lg_avc.studies.quarter_car.lqr_design_45`); the plant
+    alone is the same car in both.
+    """
+    band = (float(CLAIM_GRID[0]), float(CLAIM_GRID[-1]))
+    rows = []
+    for coords in coordinates:
+        models = [("Fu = 0", passive_45(p, coords))]
+        models += [(f"LQR {n}", closed_loop_45(lqr_design_45(n, p, coords), p)) for n in LQR_WEIGHTS]
+        for name, sys in models:
+            step = road_step_response(sys, CLAIM_T, "travel", "displacement")
+            peak = resolved_road_response(sys, *band, "travel", "displacement").highest_peak()
+            force = (math.nan if "Fu" not in sys.output_labels else float(np.max(np.abs(
+                resolved_road_response(sys, *band, "Fu", "displacement").response))))
+            rows.append(Formulation45(name, coords, float(step.y.min()), float(step.y.max()),
+                                      step.final, settling_time(step), peak.frequency,
+                                      peak.magnitude_db, float(np.max(sys.poles().real)), force))
+    return tuple(rows)

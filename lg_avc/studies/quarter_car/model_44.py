@@ -18,6 +18,7 @@ import control as ct
 import numpy as np
 
 from lg_avc.core.frequency import log_grid, magnitude_db
+from lg_avc.core.resolved import refine_extrema
 from lg_avc.core.validation import ParameterError
 from lg_avc.studies.quarter_car.parameters import (
     REPRESENTATIVE_ELEMENTS,
@@ -149,14 +150,15 @@ def sweep_44(p: SmartSuspensionParameters, damping, stiffness, omega=None) -> di
 
     The frequency response ``x1 / zr'`` is computed for all grid points at once
     from the eigen-decomposition of the stacked state matrices (partial
-    fractions); the settling time is the slowest-pole estimate ``4 /
+    fractions), its largest value on ``omega`` refined to the exact peak
+    (:func:`lg_avc.refine_extrema`); the settling time is the slowest-pole estimate ``4 /
     sigma_min`` (2 % envelope).
 
     Returns
     -------
     dict
-        ``"peak_db"`` (largest ``|x1/zr'|``, dB re 1 m/(m/s)), ``"peak_hz"``
-        (its frequency, Hz), ``"settling_s"`` (s), each of shape
+        ``"peak_db"`` (largest ``|x1/zr'|``, exact, dB re 1 m/(m/s)), ``"peak_hz"``
+        (its frequency, Hz; it jumps where another mode's peak becomes the largest), ``"settling_s"`` (s), each of shape
         ``(len(damping), len(stiffness))``, and ``"damping"``,
         ``"stiffness"``.
     """
@@ -169,9 +171,16 @@ def sweep_44(p: SmartSuspensionParameters, damping, stiffness, omega=None) -> di
     residues = V[..., 0, :] * np.linalg.solve(V, rhs)[..., 0]
     s = 1j * omega
     H = np.abs(np.sum(residues[..., None, :] / (s[:, None] - lam[..., None, :]), axis=-1))
-    k = np.argmax(H, axis=-1)
+    k = np.clip(np.argmax(H, axis=-1), 1, omega.size - 2)
+    # refine every grid maximum to the exact peak (one vectorised zoom for all settings)
+    res, poles = residues.reshape(-1, lam.shape[-1]), lam.reshape(-1, lam.shape[-1])
+
+    def magnitude(W):
+        return np.abs(np.sum(res[:, None, :] / (1j * W[..., None] - poles[:, None, :]), axis=-1))
+
+    w_peak, peak = refine_extrema(magnitude, omega[k - 1].ravel(), omega[k + 1].ravel())
     sigma = -np.max(lam.real, axis=-1)
     return {"damping": np.atleast_1d(damping), "stiffness": np.atleast_1d(stiffness),
-            "peak_db": magnitude_db(np.max(H, axis=-1)),
-            "peak_hz": omega[k] / (2.0 * math.pi), "settling_s": 4.0 / sigma}
+            "peak_db": magnitude_db(peak.reshape(k.shape)),
+            "peak_hz": w_peak.reshape(k.shape) / (2.0 * math.pi), "settling_s": 4.0 / sigma}
 

@@ -17,15 +17,18 @@ import numpy as np
 
 from lg_avc.assumptions import SETTLING_BAND
 from lg_avc.core.frequency import frequency_response, log_grid, magnitude_db
+from lg_avc.core.resolved import ResolvedResponse, resolved_response
 from lg_avc.core.validation import ParameterError
 
-__all__ = ["channel_response", "road_frequency_response", "RoadResponse",
+__all__ = ["channel_response", "road_frequency_response", "road_channel",
+    "resolved_road_response", "RoadResponse",
     "channel_time_response", "road_step_response", "settling_time", "resonance_peaks",
     "decade_band", "resonance_band", "steady_state", "highest_peak", "CLAIM_GRID", "ROADS"]
 
 
 #: Road input signal of each model and whether it is a velocity or a displacement.
-_ROAD_INPUTS = {"zr_dot": "velocity", "w_dot": "velocity", "zt": "displacement"}
+_ROAD_INPUTS = {"zr_dot": "velocity", "w_dot": "velocity", "zt_dot": "velocity",
+                "zt": "displacement"}
 
 
 ROADS = ("velocity", "displacement")
@@ -96,6 +99,41 @@ def road_frequency_response(sys: ct.StateSpace, omega, output: str,
     if native == road:
         return H
     return H * (1j * omega) if native == "velocity" else H / (1j * omega)
+
+
+def road_channel(sys: ct.StateSpace, output: str, road: str = "velocity") -> ct.LTI:
+    """The SISO system ``output`` per unit road velocity or road displacement.
+
+    The channel itself where the model takes that input; for a model driven
+    by the road velocity and ``road="displacement"``, the channel times ``s``:
+    ``s c (sI - A)^-1 b = c A (sI - A)^-1 b + c b`` (the channel has ``d = 0``).
+
+    Raises
+    ------
+    ParameterError
+        For an unknown signal or road, a road velocity on the
+        displacement-driven model of [45] (a pole at the origin; not offered),
+        or a velocity channel with a direct term (``s d`` is improper).
+    """
+    _check_road(road)
+    name, native = _road_input(sys)
+    A, b, c, d = _channel(sys, output, name)
+    if native == road:
+        return ct.ss(A, b[:, None], c[None, :], [[d]], inputs=[name], outputs=[output])
+    if native == "displacement":
+        raise ParameterError("a road velocity on a road-displacement model integrates the "
+                             "input; use road='displacement'")
+    if d != 0.0:
+        raise ParameterError(f"{output!r} per road velocity has a direct term; its response "
+                             "per road displacement is improper")
+    return ct.ss(A, b[:, None], (c @ A)[None, :], [[c @ b]], inputs=["zr"], outputs=[output])
+
+
+def resolved_road_response(sys: ct.StateSpace, w_min: float, w_max: float, output: str,
+                           road: str = "velocity") -> ResolvedResponse:
+    """:func:`lg_avc.resolved_response` of :func:`road_channel`: ``output`` per unit road input
+    on a resolving grid from ``w_min`` to ``w_max`` (rad/s), with its exact peaks and dips."""
+    return resolved_response(road_channel(sys, output, road), w_min, w_max)
 
 
 @dataclasses.dataclass(frozen=True)

@@ -1,0 +1,391 @@
+"""Resonance-resolving frequency responses: grids that contain every resonance
+and anti-resonance of a system, and the exact peaks and dips on them.
+
+The in-phase mode of the AVC model has a damping ratio of about 1.4e-4, so its
+half-power bandwidth (``2 |Re lambda|``, about 8e-4 rad/s for 3BM) is far below
+the spacing of any logarithmic grid a figure can afford. On such a grid the
+drawn peak is an accident of where the points fall. :func:`resolving_grid`
+adds, around every oscillatory pole and zero ``r``, points at
+``Im r +- |Re r| * geomspace(finest, ...)`` out to a few base-grid steps, and
+the root frequencies ``Im r`` and ``|r|`` themselves; :func:`resolved_response`
+evaluates one channel on it, refines every local extremum of ``|H|`` to a
+relative ``1e-10`` in frequency (:func:`refine_extrema`) and puts the refined
+frequencies into the grid, so the drawn curve passes through the exact peaks.
+:func:`sampled_response` is the same channel on a given grid (MATLAB's
+``logspace`` where the thesis's data tips are reproduced) with the exact
+extrema beside it; :func:`refine_gains` does for a root locus what the grid
+does for a Bode plot (gains refined where the poles move fast).
+
+Frequencies in rad/s unless a :class:`ResolvedResponse` has been rescaled.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import control as ct
+import numpy as np
+
+from lg_avc.assumptions import RESOLVED_GRID
+from lg_avc.core.frequency import (
+    frequency_response,
+    lag_phase_deg,
+    log_grid,
+    magnitude_db,
+)
+from lg_avc.core.resonance import Extremum, siso_channel
+from lg_avc.core.validation import ParameterError
+
+__all__ = ["resolving_grid", "refine_extrema", "ResolvedResponse", "resolved_response",
+           "sampled_response", "resolved_matrix", "refine_gains"]
+
+#: Relative size of ``Re r`` below which a root counts as undamped (as :func:`peak_search`).
+_UNDAMPED = 1e-13
+
+
+def _check_range(w_min, w_max) -> tuple[float, float]:
+    try:
+        lo, hi = float(w_min), float(w_max)
+    except (TypeError, ValueError):
+        raise ParameterError(f"w_min, w_max must be real numbers (rad/s); got {w_min!r}, "
+                             f"{w_max!r}") from None
+    if not (math.isfinite(lo) and math.isfinite(hi) and 0 < lo < hi):
+        raise ParameterError(f"need finite 0 < w_min < w_max (rad/s); got {w_min!r}, {w_max!r}")
+    return lo, hi
+
+
+def _upper_roots(roots) -> np.ndarray:
+    roots = np.atleast_1d(np.asarray(roots, dtype=complex))
+    return roots[roots.imag > 0]
+
+
+def resolving_grid(roots, w_min: float, w_max: float,
+                   points_per_decade: int = RESOLVED_GRID["points_per_decade"],
+                   finest: float = RESOLVED_GRID["finest"],
+                   points_per_octave: int = RESOLVED_GRID["points_per_octave"],
+                   reach: float = RESOLVED_GRID["reach"]) -> np.ndarray:
+    """A logarithmic grid refined around every oscillatory root in ``[w_min, w_max]``.
+
+    For each root ``r`` with ``Im r > 0`` (poles and zeros alike) the grid gets
+    ``Im r +- sigma * geomspace(finest, D / sigma)`` with ``sigma = |Re r|``
+    (the half-power half-width of a lightly damped resonance, 1/s) and ``D``
+    ``reach`` base-grid steps at ``Im r``, ``points_per_octave`` points per
+    factor two of offset, plus ``Im r`` and ``|r|`` (the natural frequency
+    MATLAB's ``damp`` reports). An undamped root (``|Re r| <= 1e-13 |r|``)
+    has an unbounded peak or a zero dip at ``Im r``: the grid approaches it to
+    ``undamped_offset * |r|`` (:data:`lg_avc.assumptions.RESOLVED_GRID`) but
+    leaves the singular point itself out.
+
+    Parameters
+    ----------
+    roots : array_like of complex
+        Poles and zeros (any order; the lower half plane and real roots are
+        ignored).
+    w_min, w_max : float
+        Range, rad/s.
+    points_per_decade : int
+        Density of the base grid (:func:`lg_avc.log_grid`).
+    finest : float
+        Smallest offset from ``Im r``, in units of ``|Re r|``.
+    points_per_octave : int
+    reach : float
+        Outermost offset, in base-grid steps.
+
+    Returns
+    -------
+    ndarray
+        Sorted, unique frequencies in ``[w_min, w_max]``, rad/s.
+    """
+    lo, hi = _check_range(w_min, w_max)
+    base = log_grid(lo, hi, points_per_decade)
+    step = 10.0 ** (1.0 / points_per_decade) - 1.0
+    parts = [base]
+    singular = []
+    for r in _upper_roots(roots):
+        w0, wn = float(r.imag), float(abs(r))
+        if not (lo <= w0 <= hi or lo <= wn <= hi):
+            continue
+        undamped = abs(r.real) <= _UNDAMPED * wn
+        sigma = RESOLVED_GRID["undamped_offset"] * wn / finest if undamped else abs(r.real)
+        far = reach * step * w0
+        if sigma * finest < far:
+            n = int(math.ceil(math.log2(far / (sigma * finest)) * points_per_octave)) + 1
+            offsets = np.geomspace(sigma * finest, far, n)
+            parts += [w0 - offsets, w0 + offsets]
+        if undamped:
+            singular.append(w0)
+        else:
+            parts.append(np.array([w0, wn]))
+    grid = np.unique(np.concatenate(parts))
+    grid = grid[(grid >= lo) & (grid <= hi)]
+    for w0 in singular:
+        grid = grid[np.abs(grid - w0) > 0.5 * RESOLVED_GRID["undamped_offset"] * w0]
+    return grid
+
+
+def refine_extrema(magnitude, left, right, kind: str = "max", rtol: float = 1e-10,
+                   max_iter: int = 60, points: int = 41) -> tuple[np.ndarray, np.ndarray]:
+    """Refine many brackets ``[left_i, right_i]`` to the extremum of ``magnitude`` in each.
+
+    Each step evaluates ``points`` equally spaced frequencies in every bracket
+    in one call of ``magnitude`` and keeps the two intervals around the best
+    one, until every bracket is narrower than ``rtol`` times its frequency.
+    The function is assumed unimodal in each bracket (a bracket made of the two
+    grid neighbours of a local extremum of a resolving grid).
+
+    Parameters
+    ----------
+    magnitude : callable
+        ``magnitude(w)`` for an array ``w`` of any shape (rad/s) returns ``|H|``
+        of the same shape.
+    left, right : array_like, shape (m,)
+        Brackets, rad/s.
+    kind : {"max", "min"}
+
+    Returns
+    -------
+    frequency, value : ndarray, shape (m,)
+    """
+    if kind not in ("max", "min"):
+        raise ParameterError(f"kind must be 'max' or 'min'; got {kind!r}")
+    left = np.atleast_1d(np.asarray(left, dtype=float)).copy()
+    right = np.atleast_1d(np.asarray(right, dtype=float)).copy()
+    if left.shape != right.shape or np.any(~(right >= left)):
+        raise ParameterError("refine_extrema needs brackets with right >= left")
+    if left.size == 0:
+        return left, left.copy()
+    pick = np.argmax if kind == "max" else np.argmin
+    u = np.linspace(0.0, 1.0, points)
+    rows = np.arange(left.size)
+    for _ in range(max_iter):
+        W = left[:, None] + (right - left)[:, None] * u[None, :]
+        M = magnitude(W)
+        k = pick(M, axis=1)
+        best, value = W[rows, k], M[rows, k]
+        if np.all(right - left <= rtol * best):
+            break
+        left, right = W[rows, np.maximum(k - 1, 0)], W[rows, np.minimum(k + 1, points - 1)]
+    return best, value
+
+
+def _local_extrema(mag: np.ndarray, kind: str) -> np.ndarray:
+    """Interior indices ``k`` with ``mag[k]`` an extremum (a plateau counts once)."""
+    a, b, c = mag[:-2], mag[1:-1], mag[2:]
+    if kind == "max":
+        hit = (b >= a) & (b > c)
+    else:
+        hit = (b <= a) & (b < c)
+    return np.flatnonzero(hit) + 1
+
+
+@dataclasses.dataclass(frozen=True)
+class ResolvedResponse:
+    """One channel's frequency response with its exact peaks and dips.
+
+    Attributes
+    ----------
+    frequency : ndarray
+        The grid (rad/s unless rescaled, see ``frequency_unit``).
+    response : ndarray, complex
+        ``H(j omega)`` on the grid (times ``gain`` if rescaled).
+    peaks, dips : tuple of Extremum
+        Every local maximum and minimum of ``|H|`` strictly inside the range,
+        refined; ascending in frequency. An undamped pole gives a peak of
+        ``inf``, an undamped zero a dip of ``0``.
+    grid : str
+        ``"resolved"`` for a resolving grid, otherwise the name of the grid the
+        response was sampled on (e.g. ``"logspace(0, 2, 200)"``).
+    frequency_unit : str
+    """
+
+    frequency: np.ndarray
+    response: np.ndarray
+    peaks: tuple[Extremum, ...]
+    dips: tuple[Extremum, ...]
+    grid: str = "resolved"
+    frequency_unit: str = "rad/s"
+
+    @property
+    def resolved(self) -> bool:
+        """True if the grid resolves every extremum (a resolving grid)."""
+        return self.grid == "resolved"
+
+    @property
+    def magnitude_db(self) -> np.ndarray:
+        """``20 log10 |H|`` on the grid, dB."""
+        return magnitude_db(self.response)
+
+    def phase_deg(self, upper: float = 90.0) -> np.ndarray:
+        """Phase on the grid in the lag convention (:func:`lg_avc.lag_phase_deg`), deg."""
+        return lag_phase_deg(self.response, upper)
+
+    def index(self, frequency: float) -> int:
+        """Index of the grid point nearest ``frequency`` (in log frequency).
+
+        Every finite extremum is a grid point of a resolved response, so
+        ``r.phase_deg()[r.index(r.dips[0].frequency)]`` is the phase at the dip.
+        """
+        return int(np.argmin(np.abs(np.log(self.frequency / float(frequency)))))
+
+    def highest_peak(self) -> Extremum:
+        """The largest of :attr:`peaks`.
+
+        Raises
+        ------
+        ParameterError
+            If the response has no peak in its range.
+        """
+        if not self.peaks:
+            raise ParameterError("the response has no peak in its frequency range")
+        return max(self.peaks, key=lambda e: e.magnitude)
+
+    def scaled(self, frequency: float = 1.0, gain: float = 1.0,
+               frequency_unit: str | None = None) -> "ResolvedResponse":
+        """The same response on the frequency axis ``frequency * omega`` and times ``gain``.
+
+        For a Hz axis, ``scaled(1 / (2 pi), frequency_unit="Hz")``; for the
+        axis of Chapter III, ``scaled(1 / omega_op, k3, "1")``.
+        """
+        f, g = float(frequency), complex(gain)
+        if not (math.isfinite(f) and f > 0 and np.isfinite(g) and g != 0):
+            raise ParameterError(f"scaled needs finite frequency > 0 and gain != 0; got "
+                                 f"{frequency!r}, {gain!r}")
+        move = lambda e: Extremum(e.frequency * f, e.magnitude * abs(g))  # noqa: E731
+        return dataclasses.replace(
+            self, frequency=self.frequency * f, response=self.response * g,
+            peaks=tuple(map(move, self.peaks)), dips=tuple(map(move, self.dips)),
+            frequency_unit=self.frequency_unit if frequency_unit is None else frequency_unit)
+
+
+def _evaluator(siso: ct.LTI):
+    def magnitude(w):
+        w = np.asarray(w, dtype=float)
+        return np.abs(frequency_response(siso, w.ravel(), 0, 0)).reshape(w.shape)
+    return magnitude
+
+
+def _extrema(siso: ct.LTI, grid: np.ndarray, mag: np.ndarray, roots, kind: str):
+    """Exact extrema of ``|H|`` at the local extrema of ``mag`` on ``grid``."""
+    k = _local_extrema(mag, kind)
+    singular = np.array([r.imag for r in _upper_roots(roots) if abs(r.real) <= _UNDAMPED * abs(r)])
+    lo, hi = grid[k - 1], grid[k + 1]
+    at = [singular[(singular >= a) & (singular <= b)] for a, b in zip(lo, hi)]
+    out = [Extremum(float(s[0]), math.inf if kind == "max" else 0.0) for s in at if s.size]
+    smooth = np.array([s.size == 0 for s in at], dtype=bool)
+    w, value = refine_extrema(_evaluator(siso), lo[smooth], hi[smooth], kind)
+    out += [Extremum(float(a), float(b)) for a, b in zip(w, value)]
+    merged: list[Extremum] = []
+    for e in sorted(out, key=lambda e: e.frequency):
+        if merged and abs(e.frequency - merged[-1].frequency) <= 1e-9 * e.frequency:
+            continue
+        merged.append(e)
+    return tuple(merged)
+
+
+def _exact(siso: ct.LTI, lo: float, hi: float) -> tuple[np.ndarray, tuple, tuple]:
+    poles, zeros = siso.poles(), siso.zeros()
+    grid = resolving_grid(np.concatenate([poles, zeros]), lo, hi)
+    mag = _evaluator(siso)(grid)
+    peaks = _extrema(siso, grid, mag, poles, "max")
+    dips = _extrema(siso, grid, mag, zeros, "min")
+    finite = [e.frequency for e in peaks + dips if 0 < e.magnitude < math.inf]
+    return np.unique(np.concatenate([grid, finite])), peaks, dips
+
+
+def resolved_response(sys: ct.LTI, w_min: float, w_max: float, output=None,
+                      input=None) -> ResolvedResponse:
+    """One channel of ``sys`` on a resolving grid, with its exact peaks and dips.
+
+    Parameters
+    ----------
+    sys : control.StateSpace or control.TransferFunction
+    w_min, w_max : float
+        Range, rad/s.
+    output, input : str or int, optional
+        The channel (signal name or index; default the first).
+
+    Returns
+    -------
+    ResolvedResponse
+        On :func:`resolving_grid` of the channel's poles and zeros, with every
+        refined extremum frequency added to the grid.
+
+    Raises
+    ------
+    ParameterError
+        For a bad range or an unknown channel.
+    """
+    lo, hi = _check_range(w_min, w_max)
+    siso = siso_channel(sys, output, input)
+    grid, peaks, dips = _exact(siso, lo, hi)
+    return ResolvedResponse(grid, frequency_response(siso, grid, 0, 0), peaks, dips)
+
+
+def sampled_response(sys: ct.LTI, omega, grid: str, output=None, input=None) -> ResolvedResponse:
+    """One channel on a given grid (what a plot on that grid shows), with the exact extrema.
+
+    Parameters
+    ----------
+    omega : array_like
+        The grid, rad/s, ascending (for example MATLAB's ``logspace(0, 2, 200)``).
+    grid : str
+        Its name, as the figure labels it.
+
+    The exact extrema are those of :func:`resolved_response` over
+    ``[omega[0], omega[-1]]``, so a figure can mark them beside the sampled curve.
+    """
+    omega = np.asarray(omega, dtype=float)
+    if omega.ndim != 1 or omega.size < 2 or np.any(np.diff(omega) <= 0):
+        raise ParameterError("omega must be an ascending 1-D grid of at least 2 points (rad/s)")
+    if not isinstance(grid, str) or not grid or grid == "resolved":
+        raise ParameterError(f"grid must name the sampling grid (not 'resolved'); got {grid!r}")
+    siso = siso_channel(sys, output, input)
+    _, peaks, dips = _exact(siso, omega[0], omega[-1])
+    return ResolvedResponse(omega, frequency_response(siso, omega, 0, 0), peaks, dips, grid)
+
+
+def resolved_matrix(sys: ct.LTI, w_min: float,
+                    w_max: float) -> tuple[tuple[ResolvedResponse, ...], ...]:
+    """Every channel of ``sys`` resolved: ``out[i][j]`` is output ``i`` per input ``j``."""
+    return tuple(tuple(resolved_response(sys, w_min, w_max, i, j) for j in range(sys.ninputs))
+                 for i in range(sys.noutputs))
+
+
+def refine_gains(gains, roots_of, max_step: float, max_rounds: int = 24) -> np.ndarray:
+    """Gains of a root locus refined until no root moves more than ``max_step`` between neighbours.
+
+    Between two neighbouring gains whose root sets are further apart than
+    ``max_step`` (the largest distance from a root of one set to the nearest
+    root of the other), the midpoint is inserted (geometric if both gains are
+    positive); this repeats until every step is below ``max_step`` or
+    ``max_rounds`` is reached. Near a breakaway point the roots move like the
+    square root of the gain, so the refinement concentrates there.
+
+    Parameters
+    ----------
+    gains : array_like
+        Ascending gains (>= 0).
+    roots_of : callable
+        ``roots_of(gains)`` returns the roots for each gain, shape
+        ``(len(gains), n)``, complex (e.g. :func:`lg_avc.poles_over_damping`).
+    max_step : float
+        Largest allowed move of a root between neighbouring gains (units of
+        the complex plane, 1/s).
+    """
+    g = np.asarray(gains, dtype=float)
+    if g.ndim != 1 or g.size < 2 or np.any(np.diff(g) <= 0) or np.any(g < 0):
+        raise ParameterError("gains must be an ascending 1-D array of >= 2 values >= 0")
+    if not (math.isfinite(max_step) and max_step > 0):
+        raise ParameterError(f"max_step must be finite and > 0; got {max_step!r}")
+    for _ in range(max_rounds):
+        R = np.asarray(roots_of(g))
+        d = np.abs(R[:-1, :, None] - R[1:, None, :])
+        gap = np.maximum(d.min(axis=2).max(axis=1), d.min(axis=1).max(axis=1))
+        wide = np.flatnonzero(gap > max_step)
+        if wide.size == 0:
+            break
+        a, b = g[wide], g[wide + 1]
+        mid = np.where(a > 0, np.sqrt(a * np.maximum(b, a)), 0.5 * (a + b))
+        g = np.unique(np.concatenate([g, mid]))
+    return g

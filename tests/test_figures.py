@@ -1,0 +1,335 @@
+"""Figures a vibration engineer can trust: resolved responses, the root-locus gains, the
+phase convention, and the figure lint (every rule catches its defect; a clean figure passes).
+
+nbval draws every figure of every notebook with ``LG_AVC_FIGURE_LINT=1`` (tests/conftest.py),
+so the lint's resonance rule checks each drawn local maximum of every registered magnitude
+curve against its exact peak; the last test makes sure that every Bode figure of notebooks
+03-06 is drawn on declared magnitude axes, where an unregistered curve fails the lint.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import re
+from pathlib import Path
+
+import control as ct
+import matplotlib.pyplot as plt
+import numpy as np
+import pytest
+
+import lg_avc as la
+from lg_avc import presentation as lp
+from lg_avc.studies import methodology as lm
+from lg_avc.presentation.figure_lint import PEAK_TOLERANCE_DB, has_unit, lint_figure, register_curve
+from helpers import random_avc_parameters
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def one_dof(m=2.0, c=0.02, k=50.0):
+    return ct.tf([1.0], [m, c, k])
+
+
+# --- the resolving grid and the exact extrema --------------------------------------------
+
+@pytest.mark.parametrize("zeta", [1e-4, 0.02, 0.3])
+def test_resolved_peak_of_one_dof_is_the_closed_form(zeta):
+    m, k = 2.0, 50.0
+    wn = math.sqrt(k / m)
+    r = la.resolved_response(one_dof(m, 2 * zeta * math.sqrt(k * m), k), 1.0, 20.0)
+    (peak,) = r.peaks
+    # a maximum is flat to second order: its frequency is known to about sqrt(eps)
+    assert peak.frequency == pytest.approx(wn * math.sqrt(1 - 2 * zeta**2), rel=1e-7)
+    assert peak.magnitude == pytest.approx(1 / (2 * zeta * math.sqrt(1 - zeta**2) * k), rel=1e-10)
+    # the drawn curve passes through the exact peak: its maximum is the peak
+    assert np.max(np.abs(r.response)) == pytest.approx(peak.magnitude, rel=1e-12)
+    # and the half-power band (|Re p| either side of Im p) holds many points
+    (p,) = la.oscillatory_roots(one_dof(m, 2 * zeta * math.sqrt(k * m), k).poles())
+    inside = np.abs(r.frequency - p.imag) <= abs(p.real)
+    assert inside.sum() >= 20
+
+
+@pytest.mark.parametrize("case", la.CASES)
+def test_grid_contains_every_root_frequency_and_the_z22_peaks_are_exact(case):
+    sys = la.avc_transfer_matrix(case, "newton")
+    r = la.resolved_response(sys, 1.0, 100.0, "z2", "F2")
+    siso = sys[1, 1]
+    for root in la.oscillatory_roots(np.concatenate([siso.poles(), siso.zeros()])):
+        for w in (root.imag, abs(root)):
+            assert np.min(np.abs(r.frequency - w)) <= 1e-12 * w
+    assert [e.frequency for e in r.peaks] == sorted(e.frequency for e in r.peaks)
+    assert len(r.peaks) == 2 and len(r.dips) == 1
+    # each exact peak against an independent search (peak_search, its own refinement)
+    for e, band in zip(r.peaks, ((1.0, r.dips[0].frequency), (r.dips[0].frequency, 100.0))):
+        ref = la.peak_search(siso, band)
+        assert e.frequency == pytest.approx(ref.frequency, rel=1e-8)
+        assert e.magnitude_db == pytest.approx(ref.magnitude_db, abs=1e-8)
+    first = {"3BM": 23.185, "3BC": 23.185, "5BM": 15.369}[case]
+    assert r.peaks[0].magnitude_db == pytest.approx(first, abs=5e-4)
+
+
+def test_resolved_peaks_equal_a_brute_force_search():
+    for p in random_avc_parameters(4, seed=11):
+        sys = la.avc_state_space(p)
+        r = la.resolved_response(sys, 0.3, 300.0, "z2", "F2")
+        exact = np.array([[e.frequency, e.magnitude_db] for e in r.peaks])
+        for pole in la.oscillatory_roots(sys.poles()):
+            if not 0.5 < pole.imag < 200.0:
+                continue
+            half = min(10 * abs(pole.real), 0.5 * pole.imag)
+            w = pole.imag + half * np.linspace(-1, 1, 200001)
+            mag = la.magnitude_db(la.frequency_response(sys, w, "z2", "F2"))
+            k = np.flatnonzero((mag[1:-1] > mag[:-2]) & (mag[1:-1] >= mag[2:])) + 1
+            for wk, mk in zip(w[k], mag[k]):          # every brute-force peak is an exact one
+                j = np.argmin(np.abs(exact[:, 0] - wk))
+                assert exact[j, 0] == pytest.approx(wk, rel=1e-5)      # a flat top: ~sqrt(eps)
+                assert -1e-9 <= exact[j, 1] - mk < 1e-6
+
+
+def test_undamped_roots_give_unbounded_peaks_and_zero_dips():
+    r = la.resolved_response(one_dof(c=0.0), 1.0, 20.0)
+    (peak,) = r.peaks
+    assert math.isinf(peak.magnitude) and peak.frequency == pytest.approx(5.0)
+    assert np.all(np.isfinite(r.response)) and np.min(np.abs(r.frequency - 5.0)) > 0
+    zero = la.resolved_response(ct.tf([1.0, 0.0, 25.0], [1.0, 2.0, 1.0]), 1.0, 20.0)
+    (dip,) = zero.dips
+    assert dip.magnitude == 0.0 and dip.frequency == pytest.approx(5.0)
+
+
+def test_sampled_response_keeps_the_grid_and_the_exact_extrema():
+    sys = la.avc_state_space("3BM")
+    grid = np.logspace(0, 2, 200)
+    s = la.sampled_response(sys, grid, "logspace(0, 2, 200)", "z2", "F2")
+    r = la.resolved_response(sys, 1.0, 100.0, "z2", "F2")
+    assert not s.resolved and r.resolved
+    np.testing.assert_array_equal(s.frequency, grid)
+    assert [e.magnitude for e in s.peaks] == pytest.approx([e.magnitude for e in r.peaks], rel=1e-12)
+    assert np.max(s.magnitude_db) < r.peaks[0].magnitude_db - 30      # the grid misses the peak
+    with pytest.raises(la.ParameterError, match="grid"):
+        la.sampled_response(sys, grid, "resolved")
+
+
+def test_scaling_moves_frequencies_and_levels():
+    r = la.resolved_response(la.avc_state_space("5BM"), 1.0, 100.0, "z2", "F2")
+    hz = r.scaled(1 / (2 * math.pi), 10.0, "Hz")
+    assert hz.frequency_unit == "Hz"
+    np.testing.assert_allclose(hz.frequency, r.frequency / (2 * math.pi))
+    assert hz.peaks[0].magnitude_db == pytest.approx(r.peaks[0].magnitude_db + 20.0)
+    with pytest.raises(la.ParameterError):
+        r.scaled(0.0)
+
+
+def test_cycle_rate_response_resolved_is_k3_z22_on_the_scaled_axis():
+    r = lm.resolved_cycle_rate_response("3BM", 0.02, 5.0)
+    assert r.frequency_unit == "1"
+    # (the ratio times 2 pi/T rounds back to the grid frequency; near the sharp peak that shows)
+    np.testing.assert_allclose(r.response, lm.cycle_rate_response("3BM", r.frequency), rtol=1e-6)
+    w1 = la.resonance_frequencies(la.avc_state_space("3BM")[1, 1])[0]
+    assert r.peaks[0].frequency == pytest.approx(w1 / la.TABLE_4_1["3BM"].operating_frequency, rel=1e-3)
+
+
+def test_resolved_matrix_and_bad_ranges():
+    m = la.resolved_matrix(la.avc_transfer_matrix("3BM", "newton"), 1.0, 100.0)
+    assert len(m) == 2 and len(m[0]) == 2
+    # z12 and z21 are the same function (reciprocity, inputs in N)
+    assert m[0][1].peaks[0].magnitude == pytest.approx(m[1][0].peaks[0].magnitude, rel=1e-12)
+    for bad in ((0.0, 1.0), (2.0, 1.0), (1.0, math.inf)):
+        with pytest.raises(la.ParameterError, match="w_min"):
+            la.resolved_response(one_dof(), *bad)
+    with pytest.raises(la.ParameterError, match="kind"):
+        la.refine_extrema(np.abs, [1.0], [2.0], "peak")
+
+
+def test_refined_gains_follow_the_breakaway():
+    p = la.TABLE_4_1["3BM"]
+    coarse = np.concatenate([[0.0], np.logspace(-2, 4, 100)])
+    gains = la.refine_gains(coarse, lambda g: la.poles_over_damping(p, g), 0.05)
+    assert set(coarse) <= set(gains) and np.all(np.diff(gains) > 0)
+    poles = la.poles_over_damping(p, gains)
+    d = np.abs(poles[:-1, :, None] - poles[1:, None, :]).min(axis=2).max(axis=1)
+    assert d.max() <= 0.05 + 1e-12
+    # the steps crowd where the anti-phase pair meets the real axis
+    step = np.diff(np.log(gains[1:]))
+    assert step.min() < 1e-3 * step.max()
+    with pytest.raises(la.ParameterError, match="ascending"):
+        la.refine_gains([1.0, 0.5], lambda g: g[:, None], 0.1)
+
+
+def test_lag_phase_convention_is_continuous_and_starts_in_its_interval():
+    w = la.resolved_response(la.avc_state_space("3BM"), 1.0, 100.0, "z1", "F2").frequency
+    H = la.frequency_response(la.avc_state_space("3BM"), w)
+    phase = la.lag_phase_deg(H)
+    assert np.all((phase[..., 0] > -270) & (phase[..., 0] <= 90))
+    assert np.max(np.abs(np.diff(phase, axis=-1))) < 180.0          # no wrap anywhere
+    assert phase[1, 0, -1] < -360.0                                  # z21 goes on lagging
+    undamped = la.lag_phase_deg(la.frequency_response(la.before_avc_state_space("3BM"), w, 0, 0))
+    assert set(np.round(undamped)) == {0.0, -180.0}                  # the half turn taken as a lag
+
+
+# --- the figure lint ----------------------------------------------------------------------
+
+@pytest.fixture(autouse=True)
+def _style_and_cleanup():
+    lp.use_style()
+    yield
+    plt.close("all")
+
+
+def _resolved_bode():
+    fig, axes = lp.bode_axes("dB re 1 m/N", title="z22")
+    lp.plot_bode(axes, la.resolved_response(la.avc_transfer_matrix("3BM", "newton"), 1, 100, "z2", "F2"),
+                 **lp.case_style("3BM"))
+    axes[0].legend()
+    return fig, axes
+
+
+def test_a_resolved_bode_figure_passes():
+    fig, _ = _resolved_bode()
+    assert lint_figure(fig) == []
+
+
+def test_a_curve_on_a_coarse_grid_fails_the_peak_rule():
+    sys = la.avc_transfer_matrix("3BM", "newton")
+    exact = la.resolved_response(sys, 1, 100, "z2", "F2")
+    fig, ax = plt.subplots()
+    ax.set_xscale("log")
+    grid = np.logspace(0, 2, 200)
+    line, = ax.plot(grid, la.magnitude_db(la.frequency_response(sys, grid, "z2", "F2")), label="coarse")
+    register_curve(line, [e.frequency for e in exact.peaks], [e.magnitude_db for e in exact.peaks])
+    ax.set_xlabel("Frequency (rad/s)")
+    ax.set_ylabel("Magnitude (dB re 1 m/N)")
+    problems = lint_figure(fig)
+    assert any("where the exact peak is" in p for p in problems)
+    assert any("does not draw its exact peak" in p for p in problems)
+    assert PEAK_TOLERANCE_DB == 0.5
+
+
+def test_an_unregistered_curve_on_a_magnitude_axis_fails():
+    fig, axes = lp.bode_axes("dB re 1 m/N")
+    w = np.logspace(0, 2, 50)
+    lp.plot_bode(axes, w, la.frequency_response(la.avc_state_space("3BM"), w, "z2", "F2"), label="raw")
+    assert any("not a registered frequency response" in p for p in lint_figure(fig))
+
+
+def test_an_off_axis_peak_needs_its_mark():
+    fig, axes = _resolved_bode()
+    axes[0].set_ylim(-100, 0)                                     # cuts the 23.2 dB peak
+    assert any("above the axis without a mark" in p for p in lint_figure(fig))
+    lp.set_magnitude_limits(axes[0], -100, 0)
+    assert lint_figure(fig) == []
+    marks = [t.get_text() for t in axes[0].texts]
+    assert any("23.2 dB" in t for t in marks)
+
+
+def test_an_undamped_peak_is_marked_as_unbounded():
+    fig, axes = lp.bode_axes("dB re 1 m/N")
+    lp.plot_bode(axes, la.resolved_response(la.before_avc_transfer_function("3BM", "newton"), 1, 100))
+    lp.set_magnitude_limits(axes[0], -100, 0)
+    assert lint_figure(fig) == [] and any("∞" in t.get_text() for t in axes[0].texts)
+
+
+def test_a_sampled_curve_must_name_its_grid():
+    sys = la.avc_state_space("3BM")
+    s = la.sampled_response(sys, np.logspace(0, 2, 200), "logspace(0, 2, 200)", "z2", "F2")
+    fig, axes = lp.bode_axes()
+    lp.plot_bode(axes, s, label="3BM")
+    assert any("neither its label nor the title" in p for p in lint_figure(fig))
+    axes[0].set_title("on logspace(0, 2, 200)")
+    assert lint_figure(fig) == []
+
+
+def _labelled():
+    fig, ax = plt.subplots(figsize=(5, 3.5))
+    ax.plot([0, 1], [0, 1], label="a")
+    ax.set_xlabel("Time (s)")
+    ax.set_ylabel("y (m)")
+    return fig, ax
+
+
+def test_the_canvas_rules():
+    fig, ax = _labelled()
+    assert lint_figure(fig) == []
+    ax.legend(loc="center left", bbox_to_anchor=(1.0, 0.5)).set_in_layout(False)
+    assert any("legend is outside the canvas" in p for p in lint_figure(fig))
+    fig, ax = _labelled()
+    ax.text(1.6, 0.5, "far right", transform=ax.transAxes).set_in_layout(False)
+    assert any("'far right'" in p and "outside the canvas" in p for p in lint_figure(fig))
+
+
+def test_the_legend_rules():
+    fig, ax = _labelled()
+    ax.legend(loc="center")
+    fig.legend(handles=[plt.Line2D([], [], label="another legend")], loc="center",
+               bbox_to_anchor=(0.5, 0.5), bbox_transform=ax.transAxes)
+    assert any("two legends overlap" in p for p in lint_figure(fig))
+    fig, ax = _labelled()
+    ax.set_title("a title")
+    ax.legend(loc="lower center", bbox_to_anchor=(0.5, 0.98))
+    assert any("legend overlaps the title" in p for p in lint_figure(fig))
+
+
+def test_the_unit_rule():
+    fig, ax = _labelled()
+    ax.set_xlabel("time")
+    assert any("x axis" in p and "no label with a unit" in p for p in lint_figure(fig))
+
+
+def test_a_title_over_an_axis_label_fails():
+    fig, ax = plt.subplots()
+    ax.set_xlabel("Frequency (rad/s)")
+    ax.set_ylabel("y (1)")
+    ax.set_title("a title", y=-0.13)                              # drawn over the x label
+    assert any("overlaps the axis label" in p for p in lint_figure(fig))
+
+
+def test_units_and_categorical_axes():
+    for label in ("Frequency (rad/s)", "$|x_1/\\dot z_r|$ (dB re 1 m/(m/s))", "count (1)", "PRA cycle",
+                  "Stiffness [N/m]"):
+        assert has_unit(label), label
+    for label in ("", "Frequency", "printed frequencies of 8"):
+        assert not has_unit(label), label
+    fig, ax = plt.subplots()
+    ax.bar([0, 1], [1.0, 2.0])
+    ax.set_xticks([0, 1], ["3BM k1", "5BM c"])                     # named ticks need no unit
+    ax.set_ylabel("deviation (%)")
+    assert lint_figure(fig) == []
+
+
+def test_the_dotted_3bm_line_has_a_solid_underlay_and_peak_markers():
+    fig, axes = _resolved_bode()
+    lines = axes[0].get_lines()
+    styles = [ln.get_linestyle() for ln in lines]
+    assert ":" in styles and "-" in styles
+    markers = [ln for ln in lines if ln.get_marker() == "o"]
+    assert markers and np.allclose(sorted(markers[0].get_ydata()), [-49.48, 23.185], atol=5e-3)
+
+
+def test_plot_with_jumps_breaks_the_line_only_at_jumps():
+    fig, ax = plt.subplots()
+    (line,) = lp.plot_with_jumps(ax, [0, 1, 2, 3, 4], [1.0, 1.05, 3.0, 3.1, 3.2])
+    y = np.asarray(line.get_ydata(), dtype=float)
+    assert np.isnan(y).sum() == 1 and np.isnan(y[2])
+
+
+# --- every Bode figure of notebooks 03-06 is drawn on declared magnitude axes ------------
+
+DECLARING = ("lp.bode_axes(", "lp.transfer_matrix_axes(", "lp.declare_magnitude_axes(", "grid_and_resolved(")
+
+
+@pytest.mark.parametrize("stem", ["03_methodology", "04_modeling_and_simulation",
+                                  "05_quarter_car_validation", "06_case_study"])
+def test_every_bode_figure_declares_its_magnitude_axes(stem):
+    nb = json.loads((ROOT / "notebooks" / f"{stem}.ipynb").read_text(encoding="utf-8"))
+    cells = ["".join(c["source"]) for c in nb["cells"] if c["cell_type"] == "code"]
+    for src in cells:
+        if "save_figure(" not in src:
+            continue
+        db_axis = re.search(r"set_ylabel\([^)]*dB", src) or "bode_axes(" in src or "transfer_matrix_axes(" in src
+        log_x = any(s in src for s in ("semilogx(", 'set_xscale("log")', "plot_magnitude(", "plot_bode(",
+                                        "plot_transfer_matrix(", "grid_and_resolved("))
+        if db_axis and log_x:
+            assert any(d in src for d in DECLARING) or "def " in src and "declare_magnitude_axes" in src, src[:200]
+            assert "magnitude_db(" not in src.replace(".magnitude_db", ""), \
+                f"{stem}: a figure cell computes magnitudes itself instead of drawing a resolved response"
