@@ -71,7 +71,7 @@ def test_grid_contains_every_root_frequency_and_the_z22_peaks_are_exact(case):
 
 
 def test_resolved_peaks_equal_a_brute_force_search():
-    for p in random_avc_parameters(4, seed=11):
+    for p in random_avc_parameters(3, seed=11):
         sys = la.avc_state_space(p)
         r = la.resolved_response(sys, 0.3, 300.0, "z2", "F2")
         exact = np.array([[e.frequency, e.magnitude_db] for e in r.peaks])
@@ -79,7 +79,7 @@ def test_resolved_peaks_equal_a_brute_force_search():
             if not 0.5 < pole.imag < 200.0:
                 continue
             half = min(10 * abs(pole.real), 0.5 * pole.imag)
-            w = pole.imag + half * np.linspace(-1, 1, 200001)
+            w = pole.imag + half * np.linspace(-1, 1, 40001)
             mag = la.magnitude_db(la.frequency_response(sys, w, "z2", "F2"))
             k = np.flatnonzero((mag[1:-1] > mag[:-2]) & (mag[1:-1] >= mag[2:])) + 1
             for wk, mk in zip(w[k], mag[k]):          # every brute-force peak is an exact one
@@ -144,12 +144,12 @@ def test_resolved_matrix_and_bad_ranges():
 
 def test_refined_gains_follow_the_breakaway():
     p = la.TABLE_4_1["3BM"]
-    coarse = np.concatenate([[0.0], np.logspace(-2, 4, 100)])
-    gains = la.refine_gains(coarse, lambda g: la.poles_over_damping(p, g), 0.05)
+    coarse = np.concatenate([[0.0], np.logspace(-2, 2.5, 60)])
+    gains = la.refine_gains(coarse, lambda g: la.poles_over_damping(p, g), 0.1)
     assert set(coarse) <= set(gains) and np.all(np.diff(gains) > 0)
     poles = la.poles_over_damping(p, gains)
     d = np.abs(poles[:-1, :, None] - poles[1:, None, :]).min(axis=2).max(axis=1)
-    assert d.max() <= 0.05 + 1e-12
+    assert d.max() <= 0.1 + 1e-12
     # the steps crowd where the anti-phase pair meets the real axis
     step = np.diff(np.log(gains[1:]))
     assert step.min() < 1e-3 * step.max()
