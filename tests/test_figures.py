@@ -9,6 +9,7 @@ curve against its exact peak; the last test makes sure that every Bode figure of
 
 from __future__ import annotations
 
+import io
 import json
 import math
 import re
@@ -188,6 +189,35 @@ def _resolved_bode():
 def test_a_resolved_bode_figure_passes():
     fig, _ = _resolved_bode()
     assert lint_figure(fig) == []
+
+
+def test_the_lint_leaves_the_saved_file_unchanged():
+    # the layout engine starts from the current axes positions; the lint puts them back
+    def png(fig):
+        buf = io.BytesIO()
+        fig.savefig(buf, format="png", metadata={"Software": None})
+        return buf.getvalue()
+
+    def bars():
+        fig, ax = plt.subplots(figsize=(7.0, 3.8))
+        names = ["Abstract", "III", "IV", "V", "VI"]
+        left = np.zeros(5)
+        for values, label in (([0, 0, 8, 7, 0], "reproduced"), ([1, 0, 1, 1, 23], "explained"),
+                              ([0, 3, 3, 4, 1], "not reproducible")):
+            ax.barh(names, values, left=left, label=label)
+            left += values
+        ax.invert_yaxis()
+        ax.set_xlabel("Printed values (count)")
+        ax.set_ylabel("Chapter")
+        ax.set_title("Reproduction ledger by chapter")
+        ax.legend(loc="lower right")
+        return fig
+
+    for make in (lambda: _resolved_bode()[0], bars):
+        plain = png(make())
+        fig = make()
+        lint_figure(fig)
+        assert png(fig) == plain
 
 
 def test_a_curve_on_a_coarse_grid_fails_the_peak_rule():

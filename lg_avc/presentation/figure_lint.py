@@ -300,6 +300,9 @@ def lint_figure(fig) -> list[str]:
     saved_dpi = mpl.rcParams["savefig.dpi"]
     dpi = fig.dpi if saved_dpi == "figure" else float(saved_dpi)
     original = fig.dpi
+    # the layout engine starts from the axes' current positions: put them back afterwards,
+    # so that the file saved after the lint is byte-for-byte the one saved without it
+    positions = [(ax, ax.get_position(original=False).frozen()) for ax in _all_axes(fig)]
     fig.set_dpi(dpi)
     try:
         fig.draw_without_rendering()
@@ -308,4 +311,6 @@ def lint_figure(fig) -> list[str]:
                     + _resonance_rules(fig))
     finally:
         fig.set_dpi(original)
+        for ax, position in positions:
+            ax.set_position(position, which="active")
     return list(dict.fromkeys(problems))
