@@ -276,14 +276,29 @@ def test_printed_z22_has_rhp_zeros():
 
 def test_stability_ledger_rows_follow_the_printed_values():
     rows = {r.key: r for r in ledger([printed_value("abstract.all.rhp_real_poles"),
+                                      printed_value("section_4_2_3.all.rhp_poles"),
                                       printed_value("section_7_3.all.rhp_poles")])}
-    assert rows["abstract.all.rhp_real_poles"].status == "explained"
-    assert rows["abstract.all.rhp_real_poles"].reproduced == 0
+    abstract = rows["abstract.all.rhp_real_poles"]
+    assert abstract.status == "explained" and abstract.reproduced == 0
+    # two candidate sources predict the pole: the misprinted eq. 4.8 and eq. 4.40
+    assert abstract.hypothesis == "rhp_eq_4_8" and abstract.rivals == ("rhp_eq_4_40",)
+    assert dict(abstract.tried) == {"rhp_eq_4_8": 1.0, "rhp_eq_4_40": 1.0}
+    assert rows["section_4_2_3.all.rhp_poles"].status == "reproduced"
     assert rows["section_7_3.all.rhp_poles"].status == "reproduced"
     flipped = dataclasses.replace(printed_value("abstract.all.rhp_real_poles"), value=0.0)
     assert ledger([flipped])[0].status == "reproduced"
     wrong = dataclasses.replace(printed_value("section_7_3.all.rhp_poles"), value=2.0)
     assert ledger([wrong])[0].status == "not reproducible"
+
+
+def test_eq_4_40_has_one_real_rhp_pole_for_any_positive_m_and_k():
+    for m, k in ((1.0, 1.0), (25.0, 165.29), (10.0, 1e4)):
+        eig = E.eq_4_40_state_eigenvalues(m, k)
+        real = eig[np.abs(eig.imag) < 1e-9 * np.abs(eig).max()]
+        assert np.sum(real.real > 0) == 1
+        # det K = -5 k^2: the real pair is +-sqrt(lambda k/m) with lambda the negative
+        # eigenvalue of [[4, -3], [-3, 1]], (5 - sqrt(45))/2
+        assert real.real.max() == pytest.approx(np.sqrt((np.sqrt(45) - 5) / 2 * k / m), rel=1e-9)
 
 
 # ---------------------------------------------------------------- machinery

@@ -45,15 +45,22 @@ def test_a_changed_printed_value_is_detected():
 
 
 def test_ledger_statuses_of_table_4_1_and_section_3_3():
+    """Table 4.1 has no independent reproduction (the thesis gives no formula): its entries
+    are explained by the inferred rule, the 5BM k2 by the printed sum; the impact forces are
+    measured inputs."""
     rows = {r.key: r for r in ledger(printed_values("table_4_1.") + printed_values("section_3_3."))}
     assert rows["table_4_1.5bm.k2"].status == "explained"
-    assert {k for k, r in rows.items() if r.status == "not reproducible"} == {
-        "table_4_1.3bm.k2", "table_4_1.3bc.k2", "table_4_1.5bm.c",
-        "section_3_3.3bm.impact_force", "section_3_3.5bm.impact_force",
-        "section_3_3.3bc.impact_force"}
-    assert all(r.status == "reproduced" for k, r in rows.items()
-               if k.startswith("table_4_1.") and k not in BREAKS)
+    assert rows["table_4_1.5bm.k2"].hypothesis == "k2_printed_sum"
+    assert {k for k, r in rows.items() if r.status == "not reproducible"} == \
+        BREAKS - {"table_4_1.5bm.k2"}
+    assert all(r.status == "explained" and r.hypothesis == "table_4_1_rule"
+               for k, r in rows.items() if k.startswith("table_4_1.") and k not in BREAKS)
+    assert not any(r.status == "reproduced" for r in rows.values())
     assert "hypotheses tried" in rows["table_4_1.5bm.c"].reason
+    for case in ("3bm", "5bm", "3bc"):
+        r = rows[f"section_3_3.{case}.impact_force"]
+        assert r.status == "input" and "[3, 13]" in r.reason
+        assert r.reproduced == pytest.approx(lm.harmonic_impact_force(case.upper()))
 
 
 def test_rule_scales_with_the_cycle_time():

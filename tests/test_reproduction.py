@@ -1,4 +1,5 @@
-"""The ledger framework: computed statuses, reasons, registry and CSV."""
+"""The ledger framework: computed statuses, named hypotheses, one reading per
+statement, the registry, the CSVs and the counts by strength."""
 
 import csv
 import dataclasses
@@ -10,63 +11,190 @@ import pytest
 
 from lg_avc import audit as au
 from lg_avc.audit import PRINTED_VALUES, PrintedValue, registry
+from lg_avc.audit import evidence as ev
+from lg_avc.audit.hypothesis_register import HYPOTHESIS_IDS, HYPOTHESIS_REGISTER, hypothesis
 from lg_avc.presentation import ledger_view as lv
 
+KNOWN = ("h", "typo", "grid", "a", "b")
 
-def pv(value, key="x.case.q", unit="dB"):
-    return PrintedValue(key, "Table 9.9", "IX", "a quantity", "3BM", value, unit, "context")
 
+def pv(value, key="x.case.q", unit="dB", form="number", group="", source=""):
+    return PrintedValue(key, "Table 9.9", "IX", "a quantity", "3BM", value, unit, "context",
+                        form, group=group, source=source)
+
+
+def E(reason, value, hypothesis=None, **kw):
+    return au.Explanation(reason, value, hypothesis, **kw)
+
+
+# --- the status of one value ------------------------------------------------------------
 
 def test_status_follows_the_values_not_a_label():
-    rep_ = au.Reproduction(10.0, 0.5, (au.Explanation("grid", 12.0), au.Explanation("typo", 14.0)))
-    assert au.judge(pv(10.4), rep_)[0] == "reproduced"
-    assert au.judge(pv(11.6), rep_) == ("explained", "grid")
-    assert au.judge(pv(13.9), rep_) == ("explained", "typo")
-    status, reason = au.judge(pv(20.0), rep_)
-    assert status == "not reproducible"
-    assert "-10" in reason and "grid -> 12" in reason and "typo -> 14" in reason
+    rep_ = au.Reproduction(10.0, 0.5, (E("grid", 12.0, "grid"), E("typo", 14.0, "typo")))
+    assert au.judge(pv(10.4), rep_).status == "reproduced"
+    v = au.judge(pv(11.6), rep_)
+    assert (v.status, v.reason, v.hypothesis, v.explained) == ("explained", "grid", "grid", 12.0)
+    assert au.judge(pv(13.9), rep_).hypothesis == "typo"
+    v = au.judge(pv(20.0), rep_)
+    assert v.status == "not reproducible" and v.hypothesis == ""
+    assert "-10" in v.reason and "grid -> 12" in v.reason and "typo -> 14" in v.reason
+    assert v.tried == (("grid", 12.0), ("typo", 14.0))
 
 
-def test_first_matching_explanation_wins_and_boundaries_are_inclusive():
-    rep_ = au.Reproduction(0.0, 1.0, (au.Explanation("a", 5.0), au.Explanation("b", 5.5)))
-    assert au.judge(pv(1.0), rep_)[0] == "reproduced"           # |1 - 0| == tolerance
-    assert au.judge(pv(5.2), rep_) == ("explained", "a")
-    assert au.accepted_explanation(pv(5.2), rep_).reason == "a"
-    assert au.accepted_explanation(pv(0.5), rep_) is None       # reproduced: none needed
+def test_only_a_named_hypothesis_explains_and_rivals_are_named():
+    unnamed = au.Reproduction(0.0, 1.0, (E("a reading", 5.0),))
+    assert au.judge(pv(5.0), unnamed).status == "not reproducible"
+    both = au.Reproduction(0.0, 1.0, (E("a", 5.0, "a"), E("b", 5.5, "b")))
+    v = au.judge(pv(5.2), both)
+    assert v.hypothesis == "a" and v.rivals == ("b",) and "also explained by b" in v.reason
+    assert au.judge(pv(1.0), both).status == "reproduced"        # |1 - 0| == tolerance
+    assert au.judge(pv(5.2), both, allowed=("b",)).hypothesis == "b"
 
 
 def test_non_finite_values_never_count_as_agreement():
-    rep_ = au.Reproduction(math.inf, 1e9, (au.Explanation("nan", math.nan),))
-    status, reason = au.judge(pv(1.0), rep_)
-    assert status == "not reproducible" and "no finite value" in reason
+    v = au.judge(pv(1.0), au.Reproduction(math.inf, 1e9, (E("nan", math.nan, "h"),)))
+    assert v.status == "not reproducible" and "no finite value" in v.reason
 
+
+def test_a_value_resting_on_a_hypothesis_is_explained_never_reproduced():
+    rep_ = au.Reproduction(3.0, 0.01, hypothesis="h", note="rule")
+    assert au.judge(pv(3.0), rep_) == au.Verdict("explained", "rule", "h", 3.0, (), ("h",),
+                                                 (("h", 3.0),))
+    assert "under h" in au.judge(pv(4.0), rep_).reason
+
+
+def test_an_approximate_statement_is_consistent_when_every_value_falls_in_its_interval():
+    band = au.Reproduction(2.0, math.nan, (E("rad/s as Hz", 30.0, "h", values=(20.0, 30.0)),),
+                           admits=(1.0, 10.0), values=(1.5, 2.0))
+    assert au.judge(pv(1.0, form="approximate"), band).status == "consistent"
+    outside = dataclasses.replace(band, values=(1.5, 12.0))
+    assert au.judge(pv(1.0, form="approximate"), outside).status == "not reproducible"
+    # a hypothesis may change the interval the words admit
+    reading = au.Reproduction(65.0, math.nan, (E("10e2 as 10^2", 65.0, "h", admits=(31.6, 316.0)),),
+                              admits=(316.0, 3162.0))
+    assert au.judge(pv(1000.0, form="approximate"), reading).hypothesis == "h"
+    sign = au.Reproduction(math.inf, math.nan, admits=(0.0, math.inf))
+    assert au.judge(pv(0.0, form="approximate"), sign).status == "consistent"
+
+
+def test_the_form_of_the_value_and_of_its_reproduction_must_agree():
+    with pytest.raises(ValueError, match="interval"):
+        au.judge(pv(1.0, form="approximate"), au.Reproduction(1.0, 0.1))
+    with pytest.raises(ValueError, match="tolerance"):
+        au.judge(pv(1.0), au.Reproduction(1.0, 0.1, admits=(0.0, 2.0)))
+    with pytest.raises(ValueError, match="form"):
+        pv(1.0, form="roughly")
+    with pytest.raises(ValueError, match="source"):
+        pv(1.0, form="input")
+
+
+def test_an_input_is_not_checked_whatever_the_model_gives():
+    for model in (1.0, 99.0, math.nan):
+        v = au.judge(pv(1.0, form="input", source="a reference"), au.Reproduction(model, 0.1))
+        assert v.status == "input" and "a reference" in v.reason
+
+
+def test_last_printed_digit():
+    assert pv(6.08).last_digit == pytest.approx(0.01)
+    assert dataclasses.replace(pv(6.08), text="6.080").last_digit == pytest.approx(0.001)
+    assert pv(-1.0).last_digit == 1.0 and pv(0.5).last_digit == pytest.approx(0.1)
+    assert au.printed_value("section_5_2_2.[45].resonance_frequency").last_digit == 100.0
+
+
+# --- the ledger -------------------------------------------------------------------------
 
 @pytest.fixture(scope="module")
 def full_ledger():
     return au.ledger()
 
 
-def test_ledger_has_one_row_per_printed_value_and_reasons_where_needed(full_ledger):
-    rows = full_ledger
-    assert [r.key for r in rows] == [v.key for v in PRINTED_VALUES]
-    assert len({r.key for r in rows}) == len(rows)
-    for r in rows:
-        assert r.status in au.STATUSES
-        if r.status != "reproduced":
+@pytest.fixture(scope="module")
+def entries(full_ledger):
+    return ev.hypothesis_entries(full_ledger)
+
+
+def test_every_printed_value_has_one_ledger_row(full_ledger):
+    assert [r.key for r in full_ledger] == [v.key for v in PRINTED_VALUES]
+    assert len({r.key for r in full_ledger}) == len(full_ledger)
+
+
+def test_every_row_follows_the_vocabulary(full_ledger):
+    forms = {v.key: v.form for v in PRINTED_VALUES}
+    allowed = {"number": {"reproduced", "explained", "not reproducible"},
+               "approximate": {"consistent", "explained", "not reproducible"},
+               "input": {"input"}}
+    for r in full_ledger:
+        assert r.status in allowed[forms[r.key]], r.key
+        if r.status not in ("reproduced", "consistent"):
             assert r.reason.strip(), r.key
         if r.status == "explained":
-            assert math.isfinite(r.explained) and abs(r.explained - r.printed) <= r.tolerance
+            assert r.hypothesis in HYPOTHESIS_IDS, r.key
+            if r.form == "number":
+                assert abs(r.explained - r.printed) <= r.tolerance, r.key
         else:
-            assert math.isnan(r.explained)
+            assert r.hypothesis == "" and math.isnan(r.explained), r.key
+        if r.status == "reproduced":           # independent: no hypothesis behind the value
+            assert au.REPRODUCERS[r.key](au.printed_value(r.key)).hypothesis is None
+
+
+def test_no_unnamed_reading_is_left_hiding_an_explanation(full_ledger):
+    for r in full_ledger:
+        if r.status != "not reproducible" or r.form != "number":
+            continue
+        rep_ = au.REPRODUCERS[r.key](au.printed_value(r.key))
+        for e in rep_.explanations:
+            if e.hypothesis is None:
+                assert not abs(e.value - r.printed) <= r.tolerance, (r.key, e.reason)
+
+
+def test_the_printed_results_that_had_no_row_have_one(full_ledger):
+    keys = {r.key for r in full_ledger}
+    for key in ("section_4_2_5_1.all.lg_phase_shift", "section_4_2_5_2.all.z22_phase_shift",
+                "section_4_3_5.all.z22_phase_shift", "section_4_3_5.all.z22_phase_shift_back",
+                "section_6_2.all.z22_phase_shift", "section_4_2_5_2.all.z22_peak_count",
+                "section_4_3_5.all.z22_peak_count", "section_6_2.all.z22_peak_count",
+                "section_4_2_5_2.all.z22_peak_magnitude", "section_4_3_5.all.lg_peak_magnitude",
+                "section_5_2_2.[45].lqr_displacement_min", "section_4_2_3.all.rhp_poles"):
+        assert key in keys, key
+
+
+def test_a_group_is_read_one_way():
+    """Two edges of one band: a hypothesis that explains one edge but not the other
+    explains neither; one that explains both explains both."""
+    low = pv(10.0, key="b.x.low", form="approximate", group="b")
+    high = pv(100.0, key="b.x.high", form="approximate", group="b")
+
+    def band(values_h):
+        def reproduce(p):
+            side = min if p.key.endswith("low") else max
+            per_edge = values_h[1:] if p.key.endswith("high") else values_h[:1]
+            return au.Reproduction(side((1.2, 3.4)), math.nan,
+                                   (E("reading", side(per_edge), "h", values=per_edge),),
+                                   admits=(10.0, 100.0), values=(1.2, 3.4))
+        return {"b.x.low": reproduce, "b.x.high": reproduce}
+
+    rows = au.ledger([low, high], band((7.9, 21.6)), known=KNOWN)
+    assert [r.status for r in rows] == ["not reproducible", "not reproducible"]
+    assert "no single reading" in rows[1].reason
+    rows = au.ledger([low, high], band((12.0, 21.6)), known=KNOWN)
+    assert [(r.status, r.hypothesis) for r in rows] == [("explained", "h")] * 2
 
 
 def test_modified_printed_value_changes_the_status():
-    registry = {"x.case.q": lambda p: au.Reproduction(3.0, 0.01, (au.Explanation("h", 4.0),))}
-    statuses = [au.ledger([pv(v)], registry)[0].status for v in (3.0, 4.0, 5.0)]
+    reg = {"x.case.q": lambda p: au.Reproduction(3.0, 0.01, (E("h", 4.0, "h"),))}
+    statuses = [au.ledger([pv(v)], reg, known=KNOWN)[0].status for v in (3.0, 4.0, 5.0)]
     assert statuses == ["reproduced", "explained", "not reproducible"]
-    # a value without a reproducer is an error, not a row
     with pytest.raises(KeyError, match="no reproducer"):
-        au.ledger([pv(1.0, key="y.case.q")], registry)
+        au.ledger([pv(1.0, key="y.case.q")], reg, known=KNOWN)
+    with pytest.raises(KeyError, match="unregistered hypotheses h"):
+        au.ledger([pv(1.0)], reg)
+
+
+def test_printed_values_can_be_replaced_to_probe_a_row():
+    first = PRINTED_VALUES[0]
+    changed = dataclasses.replace(first, value=first.value + 1000.0)
+    (row,) = au.ledger([changed])
+    assert row.printed == changed.value and row.status == "not reproducible"
 
 
 def fake_module(name, keys):
@@ -97,20 +225,21 @@ def test_every_printed_value_has_exactly_one_registered_reproducer():
 
 
 def test_csv_is_parseable_deterministic_and_complete(tmp_path):
-    registry = {"x.case.q": lambda p: au.Reproduction(3.0, 0.01, (au.Explanation("h, with comma", 4.0),))}
-    rows = au.ledger([pv(3.0), pv(4.0), pv(9.0)], registry)
+    reg = {"x.case.q": lambda p: au.Reproduction(3.0, 0.01, (E("h, with comma", 4.0, "h"),))}
+    rows = au.ledger([pv(3.0), pv(4.0), pv(9.0)], reg, known=KNOWN)
     text = au.ledger_csv(rows)
     assert text == au.ledger_csv(rows)
     parsed = list(csv.DictReader(io.StringIO(text)))
     assert [p["status"] for p in parsed] == ["reproduced", "explained", "not reproducible"]
     assert parsed[1]["reason"] == "h, with comma" and parsed[1]["explained"] == "4"
-    assert parsed[0]["explained"] == "nan"
+    assert parsed[1]["hypothesis"] == "h" and parsed[0]["hypothesis"] == ""
+    assert parsed[0]["explained"] == "nan" and parsed[0]["admits"] == ""
     path = tmp_path / "ledger.csv"
     au.write_ledger_csv(path, rows)
     assert path.read_text(encoding="utf-8") == text
 
 
-def test_status_counts_and_tables_add_up(full_ledger):
+def test_status_counts_and_tables_add_up(full_ledger, entries):
     rows = full_ledger
     counts = au.status_counts(rows)
     assert sum(sum(c.values()) for c in counts.values()) == len(rows)
@@ -119,10 +248,99 @@ def test_status_counts_and_tables_add_up(full_ledger):
     assert len(lv.ledger_table(rows).cells) == len(rows)
     short = lv.ledger_table(rows, reason_width=20)
     assert all(len(row[-1]) <= 20 for row in short.cells)
+    strength = lv.strength_table(rows, entries)
+    assert strength.cells[-1][-1] == str(len(rows))
+    assert len(lv.hypotheses_table(entries).cells) == len(HYPOTHESIS_REGISTER)
 
 
-def test_printed_values_can_be_replaced_to_probe_a_row():
-    first = PRINTED_VALUES[0]
-    changed = dataclasses.replace(first, value=first.value + 1000.0)
-    (row,) = au.ledger([changed])
-    assert row.printed == changed.value and row.status == "not reproducible"
+# --- hypotheses and their strength ------------------------------------------------------
+
+def test_the_strength_rule():
+    c = ev.classify_strength
+    assert c("selected by fitting", 0, 0, 1, 0) == "explains nothing"
+    assert c("independent evidence", 1, 1, 0, 1) == "ambiguous"
+    assert c("independent evidence", 1, 1, 5, 0) == "independent"
+    assert c("selected by fitting", 8, 1, 3, 0) == "corroborated"
+    assert c("selected by fitting", 8, 0, 3, 0, chance=0.004) == "corroborated"
+    assert c("selected by fitting", 7, 0, 3, 0, chance=0.5) == "fitted"
+    assert c("selected by fitting", 6, 0, 3, 0) == "weak"
+
+
+def test_every_explained_row_names_a_hypothesis_whose_entry_lists_it(full_ledger, entries):
+    entries = {e.id: e for e in entries}
+    assert list(entries) == list(HYPOTHESIS_IDS)
+    for r in full_ledger:
+        if r.status == "explained":
+            assert r.key in entries[r.hypothesis].explains
+            for rival in r.rivals:
+                assert r.key in entries[rival].explains
+    for e in entries.values():
+        h = e.hypothesis
+        assert set(e.explains) <= {r.key for r in full_ledger}
+        assert set(e.predictions) == set(e.explains) - set(h.fitted_to)
+        assert e.strength in ev.STRENGTHS
+        assert all(d in entries for d in h.depends_on)
+        assert e.alternatives, h.id
+        if math.isfinite(e.largest_residual):
+            assert e.largest_residual <= 0.5 or h.id == "lqr_b_range"   # its tolerance is wider
+
+
+def test_the_strengths_say_what_is_fitted(entries):
+    entries = {e.id: e for e in entries}
+    assert entries["matlab_grid"].strength == "corroborated"        # predicts Table 6.1 dB
+    assert {"table_6_1.3bm.pole_magnitude"} <= set(entries["matlab_grid"].predictions)
+    assert entries["matlab_grid"].chance < 0.01
+    assert entries["table_6_2_model"].strength == "fitted"
+    assert len(entries["table_6_2_model"].explains) == 8
+    assert entries["rhp_eq_4_8"].strength == entries["rhp_eq_4_40"].strength == "ambiguous"
+    assert entries["ten_e2_power"].strength == "weak"
+    assert entries["lqr_b_range"].strength == "weak"
+
+
+def test_hypotheses_csv_has_one_row_per_hypothesis(entries, tmp_path):
+    text = ev.hypotheses_csv(entries)
+    parsed = list(csv.DictReader(io.StringIO(text)))
+    assert [p["id"] for p in parsed] == list(HYPOTHESIS_IDS)
+    for p in parsed:
+        h = hypothesis(p["id"])
+        assert p["how_found"] == h.how_found and p["statement"] == h.statement
+        assert int(p["explains"]) == len(p["explained_rows"].split())
+    path = tmp_path / "h.csv"
+    ev.write_hypotheses_csv(path, entries)
+    assert path.read_text(encoding="utf-8") == text
+    with pytest.raises(KeyError, match="known"):
+        hypothesis("no such")
+
+
+def test_the_summary_counts_independent_reproductions_only(full_ledger, entries):
+    s = ev.ledger_summary(full_ledger, entries)
+    assert s.rows == len(full_ledger) == sum(s.by_status.values())
+    assert s.by_status["explained"] == sum(s.explained_by_strength.values())
+    independent = [r for r in full_ledger if r.status == "reproduced"]
+    assert s.by_status["reproduced"] == len(independent)
+    assert all(not r.hypothesis for r in independent)
+    assert s.text.startswith(f"{len(full_ledger)} printed values: {len(independent)} reproduced")
+    counts = ev.category_counts(full_ledger, entries=entries)
+    assert sum(sum(c.values()) for c in counts.values()) == len(full_ledger)
+
+
+# --- the rows the vocabulary changed ----------------------------------------------------
+
+def test_chapter_5_rows_under_the_vocabulary(full_ledger):
+    rows = {r.key: r for r in full_ledger}
+    k = "section_5_1_5.[44]."
+    assert rows[k + "settling_time_ratio"].status == "input"
+    assert rows[k + "paper_resonance_band_low"].status == "consistent"
+    # one reading for both edges of the state-space band
+    low, high = rows[k + "state_space_resonance_band_low"], rows[k + "state_space_resonance_band_high"]
+    assert low.status == high.status == "not reproducible"
+    # "≈ 10e2": as written (1000 rad/s) the resonance is not there; read as 10^2 it is
+    r = rows["section_5_2_2.[45].resonance_frequency"]
+    assert r.printed == 1000.0 and not r.admits[0] <= r.reproduced <= r.admits[1]
+    assert r.status == "explained" and r.hypothesis == "ten_e2_power"
+    # the LQR side of "the same for both approaches" is computed (LQR C), and is not it
+    for edge in ("min", "max"):
+        lqr = rows[f"section_5_2_2.[45].lqr_displacement_{edge}"]
+        assert abs(lqr.reproduced - lqr.printed) > lqr.tolerance
+        assert lqr.hypothesis == "lqr_b_range"
+        assert rows[f"section_5_2_2.[45].displacement_{edge}"].status == "reproduced"

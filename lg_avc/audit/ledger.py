@@ -1,9 +1,13 @@
 """The reproduction ledger: every printed value against the model.
 
 One :class:`LedgerRow` per entry of :data:`lg_avc.audit.printed.PRINTED_VALUES`.
-The reproduced value comes from the value's reproducer in
+The model's value comes from the value's reproducer in
 :data:`lg_avc.audit.registry.REPRODUCERS`; the status is computed by
-:func:`lg_avc.audit.reproduction.judge`, never typed.
+:func:`lg_avc.audit.reproduction.judge`, never typed. Values printed as one
+statement (a band's two edges, a range's two ends: a shared ``group``) are
+read one way: a hypothesis explains them only if it explains all of them.
+Every hypothesis a row names is in
+:data:`lg_avc.audit.hypothesis_register.HYPOTHESIS_REGISTER`.
 """
 
 from __future__ import annotations
@@ -12,11 +16,12 @@ import csv
 import dataclasses
 import io
 import math
-from collections.abc import Callable, Iterable, Mapping
+from collections.abc import Callable, Collection, Iterable, Mapping
 
+from lg_avc.audit.hypothesis_register import HYPOTHESIS_IDS
 from lg_avc.audit.printed import PRINTED_VALUES, PrintedValue
 from lg_avc.audit.registry import REPRODUCERS
-from lg_avc.audit.reproduction import STATUSES, accepted_explanation, judge
+from lg_avc.audit.reproduction import STATUSES, Reproduction, Verdict, judge
 
 __all__ = ["LedgerRow", "ledger", "ledger_csv", "write_ledger_csv", "status_counts"]
 
@@ -25,8 +30,12 @@ __all__ = ["LedgerRow", "ledger", "ledger_csv", "write_ledger_csv", "status_coun
 class LedgerRow:
     """One ledger row (see the module docstring).
 
-    ``explained`` is the value computed under the accepted hypothesis of an
-    ``explained`` row (NaN otherwise).
+    ``reproduced`` is the model's value (under ``hypothesis`` when the value
+    itself rests on one), ``explained`` the value under the hypothesis that
+    explains the row (NaN unless ``explained``), ``admits`` the interval an
+    approximate statement admits, ``rivals`` other hypotheses that land as
+    well, ``tried`` every named hypothesis tried with its value, and
+    ``last_digit`` one unit of the printed value's last digit.
     """
 
     key: str
@@ -41,16 +50,60 @@ class LedgerRow:
     status: str
     reason: str
     explained: float = math.nan
+    hypothesis: str = ""
+    rivals: tuple[str, ...] = ()
+    admits: tuple[float, float] | None = None
+    form: str = "number"
+    last_digit: float = math.nan
+    tried: tuple[tuple[str, float], ...] = ()
 
     @property
     def difference(self) -> float:
         """``reproduced - printed`` in the printed unit."""
         return self.reproduced - self.printed
 
+    @property
+    def residual_digits(self) -> float:
+        """``|explained - printed|`` in units of the last printed digit (NaN unless
+        a number is explained)."""
+        if self.status != "explained" or self.form != "number":
+            return math.nan
+        return abs(self.explained - self.printed) / self.last_digit
+
+
+def _row(pv: PrintedValue, rep: Reproduction, v: Verdict) -> LedgerRow:
+    return LedgerRow(pv.key, pv.location, pv.chapter, pv.quantity, pv.case, pv.value,
+                     float(rep.value), pv.unit, float(rep.tolerance), v.status, v.reason,
+                     v.explained, v.hypothesis, v.rivals, rep.admits, pv.form, pv.last_digit,
+                     v.tried)
+
+
+def _one_reading(values, reps, verdicts) -> list[Verdict]:
+    """Re-judge each group of values printed as one statement under one reading."""
+    verdicts = list(verdicts)
+    groups: dict[str, list[int]] = {}
+    for i, pv in enumerate(values):
+        if pv.group:
+            groups.setdefault(pv.group, []).append(i)
+    for members in groups.values():
+        if len(members) < 2:
+            continue
+        common = set.intersection(*(set(verdicts[i].landing) for i in members))
+        if None in common:
+            continue
+        shared = [h for h in verdicts[members[0]].landing if h in common]
+        for i in members:
+            if shared:
+                verdicts[i] = judge(values[i], reps[i], allowed=shared[:1], independent=False)
+            else:
+                verdicts[i] = judge(values[i], reps[i], allowed=())
+    return verdicts
+
 
 def ledger(
     values: Iterable[PrintedValue] = PRINTED_VALUES,
     registry: Mapping[str, Callable] | None = None,
+    known: Collection[str] = HYPOTHESIS_IDS,
 ) -> list[LedgerRow]:
     """One :class:`LedgerRow` per printed value.
 
@@ -62,34 +115,43 @@ def ledger(
     registry : mapping, optional
         Key -> reproducer ``f(printed) -> Reproduction``; default
         :data:`lg_avc.audit.registry.REPRODUCERS`.
+    known : collection of str
+        The hypothesis ids a reproducer may name (default the register's).
 
     Raises
     ------
     KeyError
-        For a printed value with no reproducer in ``registry``.
+        For a printed value with no reproducer in ``registry``, or a
+        reproducer naming a hypothesis that is not in ``known``.
     """
+    values = list(values)
     registry = REPRODUCERS if registry is None else registry
-    rows = []
+    reps = []
     for pv in values:
         try:
             fn = registry[pv.key]
         except KeyError:
             raise KeyError(f"no reproducer is registered for the printed value {pv.key!r}") from None
         rep = fn(pv)
-        status, reason = judge(pv, rep)
-        accepted = accepted_explanation(pv, rep)
-        rows.append(LedgerRow(pv.key, pv.location, pv.chapter, pv.quantity, pv.case,
-                              pv.value, float(rep.value), pv.unit, float(rep.tolerance),
-                              status, reason,
-                              math.nan if accepted is None else float(accepted.value)))
-    return rows
+        named = [rep.hypothesis] + [e.hypothesis for e in rep.explanations]
+        unknown = sorted({h for h in named if h and h not in known})
+        if unknown:
+            raise KeyError(f"the reproducer of {pv.key!r} names unregistered hypotheses "
+                           f"{', '.join(unknown)}")
+        reps.append(rep)
+    verdicts = _one_reading(values, reps, [judge(pv, rep) for pv, rep in zip(values, reps)])
+    return [_row(pv, rep, v) for pv, rep, v in zip(values, reps, verdicts)]
 
 
 _COLUMNS = ("location", "quantity", "case", "printed", "reproduced", "explained", "unit",
-            "tolerance", "status", "reason", "key")
+            "tolerance", "admits", "status", "hypothesis", "reason", "key")
 
 
 def _fmt(x) -> str:
+    if isinstance(x, tuple):
+        return f"[{_fmt(float(x[0]))}, {_fmt(float(x[1]))}]"
+    if x is None:
+        return ""
     return f"{x:.6g}" if isinstance(x, float) else str(x)
 
 

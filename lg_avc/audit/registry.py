@@ -14,12 +14,18 @@ from collections.abc import Callable, Mapping
 from types import MappingProxyType
 
 from lg_avc.audit.printed import PRINTED_VALUES
-from lg_avc.audit.reproducers import case_study, methodology, quarter_car, stability
+from lg_avc.audit.reproducers import (
+    bode_statements,
+    case_study,
+    methodology,
+    quarter_car,
+    stability,
+)
 
 __all__ = ["REPRODUCERS", "REPRODUCER_SOURCES", "RegistryError", "merge"]
 
 #: The reproducer modules, in thesis order.
-REPRODUCER_SOURCES = (stability, methodology, quarter_car, case_study)
+REPRODUCER_SOURCES = (stability, methodology, bode_statements, quarter_car, case_study)
 
 
 class RegistryError(RuntimeError):

@@ -1,8 +1,8 @@
 """The derived text files of the workbook, rendered from the package.
 
 :data:`ARTIFACTS` lists every file the report command writes besides the
-notebooks and their figures: the ledger CSV and the results section of the
-README. Each entry is a path relative to the project root and a function from
+notebooks and their figures: the ledger CSV, the hypotheses CSV and the results
+section of the README. Each entry is a path relative to the project root and a function from
 the file's current text (``""`` if it does not exist) to its new text; the
 report builder writes them, and a test checks that the committed files equal
 what the functions give.
@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
+from lg_avc.audit.evidence import hypotheses_csv, hypothesis_entries
 from lg_avc.audit.ledger import ledger, ledger_csv
 from lg_avc.presentation.catalog import readme_with_results
 
@@ -22,6 +23,10 @@ def _ledger_csv(_current: str) -> str:
     return ledger_csv(ledger())
 
 
+def _hypotheses_csv(_current: str) -> str:
+    return hypotheses_csv(hypothesis_entries(ledger()))
+
+
 def _readme(current: str) -> str:
     return readme_with_results(current)
 
@@ -29,6 +34,7 @@ def _readme(current: str) -> str:
 #: Path relative to the project root -> function of the current text giving the new text.
 ARTIFACTS: dict[str, Callable[[str], str]] = {
     "figures/reproduction_ledger.csv": _ledger_csv,
+    "figures/hypotheses.csv": _hypotheses_csv,
     "README.md": _readme,
 }
 

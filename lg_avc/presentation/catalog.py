@@ -215,14 +215,21 @@ _NB8 = "08_reproduction_audit.ipynb"
 
 _AUDIT: tuple[CatalogEntry, ...] = (
     CatalogEntry("Workbook", "Roots of the derived and the printed eq. 4.8: the abstract's real "
-                 "RHP pole comes from the misprinted constant term", _NB8,
-                 ("ext8_01_characteristic_roots.png",), "abstract."),
+                 "RHP pole comes from the misprinted constant term or the indefinite eq. 4.40",
+                 _NB8, ("ext8_01_characteristic_roots.png",), "abstract."),
+    CatalogEntry("Sections 4.2.3-4.3.5", "Stability, phase levels, peak counts and peak signs "
+                 "of the Chapter IV Bode plots, recomputed", _NB8, ("reproduction_ledger.csv",),
+                 "section_4_"),
+    CatalogEntry("Sections 6.1-6.2", "Phase levels, peak counts and peak signs of Figures 6.1 "
+                 "and 6.2, recomputed", _NB8, ("reproduction_ledger.csv",), "section_6_"),
     CatalogEntry("Workbook", "z22 with the derived and the printed eq. 4.9d numerator, against "
                  "Table 6.2's LG zeros", _NB8, ("ext8_02_z22_numerator.png",)),
     CatalogEntry("Workbook", "z22 of the exact, the derived modal and the printed modal "
                  "(eq. 4.44, rigid-body mode) models", _NB8, ("ext8_03_modal_models.png",)),
-    CatalogEntry("Workbook", "Reproduction ledger: statuses by chapter", _NB8,
-                 ("ext8_04_ledger_status.png",)),
+    CatalogEntry("Workbook", "The hypotheses the ledger names: how each was found, its choices, "
+                 "what it explains and how strong that makes it", _NB8, ("hypotheses.csv",)),
+    CatalogEntry("Workbook", "Reproduction ledger by chapter: statuses, explained rows by the "
+                 "strength of their hypothesis", _NB8, ("ext8_04_ledger_status.png",)),
 )
 
 

@@ -72,9 +72,10 @@ ERRATA: tuple[Erratum, ...] = (
         consequence="The abstract's headline result does not hold for the thesis's own model; "
                     "section 7.3 ('no presence of RHP') and the text on the pole-zero maps "
                     "(Figures 4.3, 4.4: all poles on the left) agree with the derivation. The printed eq. 4.8 (entry "
-                    "eq4_8_constant_term) has exactly one real positive root for every case: "
-                    "coding that polynomial as printed is the one way found to obtain the "
-                    "abstract's claim.",
+                    "eq4_8_constant_term) has exactly one real positive root for every case, and "
+                    "so has the modal section's indefinite stiffness matrix eq. 4.40 (entry "
+                    "eq4_40_textbook_stiffness, det -5 k^2): two printed equations produce the "
+                    "abstract's claim, and nothing shows which one the author computed.",
         impact="conclusion",
     ),
     Erratum(

@@ -1,4 +1,12 @@
 """Ledger reproducers of Tables 6.1 and 6.2, one per printed cell.
+
+The model's value is the exact frequency (|pole| or |zero|) of a frequency
+cell and the true extremum of a magnitude cell; the named hypotheses are
+``matlab_grid`` (the plotted extremum on MATLAB's grid, model as printed) and,
+for the Table 6.2 magnitudes, ``table_6_2_model`` (the same grid with the
+model of the last of :data:`lg_avc.audit.case_study.hypotheses.HYPOTHESES`).
+The intermediate steps of that cumulative hypothesis are listed as readings
+tried, unnamed.
 """
 
 from __future__ import annotations
@@ -19,12 +27,7 @@ def _fmt_db(x: float) -> str:
 
 
 def reproduce_table_cell(pv: PrintedValue) -> Reproduction:
-    """Ledger reproducer for one cell of Table 6.1 or 6.2.
-
-    The reproduced value is (a) for frequencies and (c) for magnitudes; the
-    explanations, tried in order, are the readings and model hypotheses of
-    the module docstring, each with the value it predicts.
-    """
+    """Ledger reproducer for one cell of Table 6.1 or 6.2 (see the module docstring)."""
     c = compare_cell(pv)
     grid = matlab_grid()
     kind = "dip" if c.feature == "LG zero" else "peak"
@@ -32,7 +35,8 @@ def reproduce_table_cell(pv: PrintedValue) -> Reproduction:
     if c.quantity == "frequency":
         explanations = (
             Explanation(f"frequency of the true {kind} of |z22|", c.peak_frequency),
-            Explanation(f"plotted {kind} on MATLAB's grid {point} (data tip, 4 digits)", c.grid),
+            Explanation(f"plotted {kind} on MATLAB's grid {point} (data tip, 4 digits)", c.grid,
+                        "matlab_grid"),
         )
         note = f"exact |{'z' if kind == 'dip' else 'λ'}| of the model"
         return Reproduction(c.exact, c.tolerance, explanations, note=note)
@@ -40,11 +44,13 @@ def reproduce_table_cell(pv: PrintedValue) -> Reproduction:
     explanations = [
         Explanation(f"model read at the printed {w_printed:g} rad/s", c.at_printed),
         Explanation(f"plotted {kind} on MATLAB's grid {point} (data tip, 4 digits), "
-                    "model as printed", c.grid),
+                    "model as printed", c.grid, "matlab_grid"),
     ]
-    for h, (_, value) in zip(HYPOTHESES, c.hypotheses):
+    last = len(HYPOTHESES) - 1
+    for i, (h, (_, value)) in enumerate(zip(HYPOTHESES, c.hypotheses)):
         explanations.append(Explanation(f"plotted {kind} on {point} with {h.summary(c.case)}",
-                                        value))
+                                        value, "table_6_2_model" if i == last else None))
+    explanations.sort(key=lambda e: e.hypothesis is None)      # the named ones first
     note = f"true {kind} of the model: {_fmt_db(c.exact)} at {c.peak_frequency:.5f} rad/s"
     return Reproduction(c.exact, c.tolerance, tuple(explanations), note=note)
 
@@ -52,4 +58,3 @@ def reproduce_table_cell(pv: PrintedValue) -> Reproduction:
 #: Ledger reproducers: every cell of Tables 6.1 and 6.2.
 REPRODUCERS = {pv.key: reproduce_table_cell
                for prefix in TABLE_PREFIX.values() for pv in printed_values(prefix)}
-

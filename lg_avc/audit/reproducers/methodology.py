@@ -1,5 +1,11 @@
 """Ledger reproducers of Chapter III and Table 4.1: the parameter rule and the
 impact forces of section 3.3.
+
+Table 4.1 has no independent reproduction: the thesis gives no formula, so
+every entry is computed under the inferred rule (hypothesis
+``table_4_1_rule``); the 5BM k2 is the sum of the printed k1 and k3
+(``k2_printed_sum``). The impact forces of section 3.3 are inputs read off
+measured profiles; the eq. 3.6 estimate is shown for comparison only.
 """
 
 from __future__ import annotations
@@ -29,7 +35,7 @@ def _table_4_1_reproducer(pv: PrintedValue) -> Reproduction:
     if name == "k2":
         explanations.append(Explanation(
             "k2 = printed k1 + printed k3 (the sum taken after rounding k1 and k3 to the "
-            "printed digits)", p.k1 + p.k3))
+            "printed digits)", p.k1 + p.k3, "k2_printed_sum"))
     if name == "c":
         explanations += [
             Explanation("c = 2 zeta sqrt(k2 M2) with the printed k2", 2 * DAMPING_RATIO.value * math.sqrt(p.k2 * p.M2)),
@@ -38,7 +44,8 @@ def _table_4_1_reproducer(pv: PrintedValue) -> Reproduction:
             Explanation("zeta = 0.02032, the measured value quoted in section 2.8",
                         2 * 0.02032 * math.sqrt(v.k2 * p.M2)),
         ]
-    return Reproduction(getattr(v, name), tol, tuple(explanations), note)
+    return Reproduction(getattr(v, name), tol, tuple(explanations), note,
+                        hypothesis="table_4_1_rule")
 
 
 def _section_3_3_reproducer(pv: PrintedValue) -> Reproduction:
@@ -48,9 +55,8 @@ def _section_3_3_reproducer(pv: PrintedValue) -> Reproduction:
         peak, printed_resolution(pv.value),
         (Explanation("mean |m_PRA a| over a cycle of the harmonic motion (2/pi of the peak)",
                      2.0 / math.pi * peak),),
-        note=("printed value read off measured force profiles (Figures 3.3-3.5, from [3, 13]) "
-              "that the thesis does not tabulate; value shown: eq. 3.6 peak for a harmonic PRA "
-              "motion, m_PRA = 5 kg, 60 mm travel, at 2 pi/T"),
+        note=("value shown: eq. 3.6 peak for a harmonic PRA motion, m_PRA = 5 kg, 60 mm "
+              "travel, at 2 pi/T"),
     )
 
 
