@@ -7,21 +7,17 @@
 %   Toolbox) or GNU Octave (pkg load control).
 addpath(fileparts(mfilename('fullpath')));
 w = logspace(0, 2, 200);                     % rad/s
-names = {'3bm', '5bm', '3bc'};
-M1 = 10; M2 = 25;                            % kg, Table 4.1
-k1 = [101.17, 249.82, 101.17];               % N/m, Table 4.1 as printed
-k3 = [165.29, 408.16, 165.29];
-F = [75, 87.5, 212.5];                       % N
+p = table_4_1();                             % Table 4.1 as printed
+cells = {'lm_pole', 'lg_zero', 'lg_pole'};
 for i = 1:3
-  k2 = k1(i) + k3(i);                        % "k1 and k3 in parallel" (section 4.1.1)
-  x = 2*0.02*sqrt(k2*M2);                    % c = 2 zeta sqrt(k2 M2), zeta = 2 %
+  k2 = p.k1(i) + p.k3(i);                    % "k1 and k3 in parallel" (section 4.1.1)
+  x = 2*0.02*sqrt(k2*p.M2);                  % c = 2 zeta sqrt(k2 M2), zeta = 2 %
   d = 2 - floor(log10(x));
-  c = round(x*10^d)/10^d;                    % 3 significant digits
+  c = round(x*10^d)/10^d;                    % to 3 significant digits
   C = c*[1, -1; 0, 1];                       % the c z1'/M2 term left out of A
-  [wf, db] = sampled_features(avc_z22(M1, M2, k1(i), k2, k3(i), C, F(i)), w);
-  cells = {'lm_pole', 'lg_zero', 'lg_pole'};
+  [wf, db] = sampled_features(avc_z22(p.M1, p.M2, p.k1(i), k2, p.k3(i), C, p.F(i)), w);
   for j = 1:3
-    fprintf('table_6_2.%s.%s_frequency %.10g\n', names{i}, cells{j}, wf(j));
-    fprintf('table_6_2.%s.%s_magnitude %.10g\n', names{i}, cells{j}, db(j));
+    fprintf('table_6_2.%s.%s_frequency %.10g\n', p.names{i}, cells{j}, wf(j));
+    fprintf('table_6_2.%s.%s_magnitude %.10g\n', p.names{i}, cells{j}, db(j));
   end
 end

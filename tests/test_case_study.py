@@ -95,6 +95,11 @@ def test_statuses_of_tables_6_1_and_6_2(rows):
     for v in printed_values("table_6_2."):
         if v.unit == "dB" and rows[v.key].status == "explained":
             assert "k2 = k1 + k3" in rows[v.key].reason
+    # every explained cell names its hypothesis: the grid, or the grid and the Table 6.2 model
+    for key, r in rows.items():
+        if r.status == "explained":
+            model = key.startswith("table_6_2.") and r.unit == "dB"
+            assert r.hypothesis == ("table_6_2_model" if model else "matlab_grid"), key
 
 
 def test_undamped_peaks_are_unbounded_and_table_6_1_is_the_grid_value(rows):

@@ -1,7 +1,7 @@
 """The thesis's MATLAB computation, reconstructed in matlab/, run with GNU Octave.
 
 Every hypothesis of the register that names a script is run in one Octave
-process (about 0.3 s on top of Octave's start-up, under a second in all);
+process (about 0.3 s with Octave's start-up and the control package);
 each line it prints, ``<ledger key> <value>``, is compared with the value the
 ledger computes under the same hypothesis, and the cells the hypothesis
 explains must round to the printed values. Skips, saying why, where Octave or

@@ -14,14 +14,12 @@ ledger so that "reproduced" means independent reproductions only and each
 
 from __future__ import annotations
 
-import csv
 import dataclasses
-import io
 import math
 from collections.abc import Iterable, Sequence
 
 from lg_avc.audit.hypothesis_register import HYPOTHESIS_REGISTER, Alternative, Hypothesis
-from lg_avc.audit.ledger import LedgerRow, ledger
+from lg_avc.audit.ledger import LedgerRow, csv_text, ledger
 from lg_avc.audit.reproduction import STATUSES
 
 __all__ = ["STRENGTHS", "STRENGTH_MEANINGS", "classify_strength", "HypothesisEntry",
@@ -180,18 +178,13 @@ def _fmt(x) -> str:
 def hypotheses_csv(entries: Sequence[HypothesisEntry] | None = None) -> str:
     """The hypotheses as CSV text (one row each, ``\\n`` line ends, fixed precision)."""
     entries = hypothesis_entries() if entries is None else entries
-    buffer = io.StringIO()
-    writer = csv.writer(buffer, lineterminator="\n")
-    writer.writerow(_CSV_COLUMNS)
-    for e in entries:
-        h = e.hypothesis
-        writer.writerow([_fmt(x) for x in (
-            h.id, e.strength, h.how_found, h.discrete_choices, h.continuous_choices,
-            len(e.explains), len(e.tried_on), len(e.predictions), e.largest_residual, e.chance,
-            " ".join(e.rivals), " ".join(h.depends_on), h.statement, h.evidence,
-            " | ".join(f"{a.name}: {a.residual}" for a in e.alternatives), h.script,
-            " ".join(e.explains), e.words)])
-    return buffer.getvalue()
+    return csv_text(_CSV_COLUMNS, ([_fmt(x) for x in (
+        e.id, e.strength, e.hypothesis.how_found, e.hypothesis.discrete_choices,
+        e.hypothesis.continuous_choices, len(e.explains), len(e.tried_on), len(e.predictions),
+        e.largest_residual, e.chance, " ".join(e.rivals), " ".join(e.hypothesis.depends_on),
+        e.hypothesis.statement, e.hypothesis.evidence,
+        " | ".join(f"{a.name}: {a.residual}" for a in e.alternatives), e.hypothesis.script,
+        " ".join(e.explains), e.words)] for e in entries))
 
 
 def write_hypotheses_csv(path, entries: Sequence[HypothesisEntry] | None = None) -> None:

@@ -23,7 +23,7 @@ from lg_avc.audit.printed import PRINTED_VALUES, PrintedValue
 from lg_avc.audit.registry import REPRODUCERS
 from lg_avc.audit.reproduction import STATUSES, Reproduction, Verdict, judge
 
-__all__ = ["LedgerRow", "ledger", "ledger_csv", "write_ledger_csv", "status_counts"]
+__all__ = ["LedgerRow", "ledger", "csv_text", "ledger_csv", "write_ledger_csv", "status_counts"]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -155,15 +155,19 @@ def _fmt(x) -> str:
     return f"{x:.6g}" if isinstance(x, float) else str(x)
 
 
+def csv_text(header: Iterable[str], rows: Iterable[Iterable[str]]) -> str:
+    """CSV text of a header and rows of cells already formatted (``\\n`` line ends)."""
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n")
+    writer.writerow(list(header))
+    writer.writerows(list(r) for r in rows)
+    return buffer.getvalue()
+
+
 def ledger_csv(rows: Iterable[LedgerRow] | None = None) -> str:
     """The ledger as CSV text (numbers to 6 significant digits, ``\\n`` line ends)."""
     rows = ledger() if rows is None else rows
-    buffer = io.StringIO()
-    writer = csv.writer(buffer, lineterminator="\n")
-    writer.writerow(_COLUMNS)
-    for row in rows:
-        writer.writerow([_fmt(getattr(row, c)) for c in _COLUMNS])
-    return buffer.getvalue()
+    return csv_text(_COLUMNS, ([_fmt(getattr(row, c)) for c in _COLUMNS] for row in rows))
 
 
 def write_ledger_csv(path, rows: Iterable[LedgerRow] | None = None) -> None:
