@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import csv
 import dataclasses
+import functools
 import io
 import math
 from collections.abc import Callable, Collection, Iterable, Mapping
@@ -123,7 +124,23 @@ def ledger(
     KeyError
         For a printed value with no reproducer in ``registry``, or a
         reproducer naming a hypothesis that is not in ``known``.
+
+    Notes
+    -----
+    The ledger of the defaults (every printed value, the registry, the
+    register) is computed once per process: every input is immutable.
     """
+    if values is PRINTED_VALUES and registry is None and known is HYPOTHESIS_IDS:
+        return list(_default_ledger())
+    return _ledger(values, registry, known)
+
+
+@functools.lru_cache(maxsize=1)
+def _default_ledger() -> tuple[LedgerRow, ...]:
+    return tuple(_ledger(PRINTED_VALUES, None, HYPOTHESIS_IDS))
+
+
+def _ledger(values, registry, known) -> list[LedgerRow]:
     values = list(values)
     registry = REPRODUCERS if registry is None else registry
     reps = []
