@@ -293,8 +293,17 @@ def test_the_strengths_say_what_is_fitted(entries):
     assert entries["table_6_2_model"].strength == "fitted"
     assert len(entries["table_6_2_model"].explains) == 8
     assert entries["rhp_eq_4_8"].strength == entries["rhp_eq_4_40"].strength == "ambiguous"
+    assert entries["table_4_1_rule"].strength == "corroborated"      # by its search, not
+    assert not entries["table_4_1_rule"].predictions                 # by predictions
     assert entries["ten_e2_power"].strength == "weak"
     assert entries["lqr_b_range"].strength == "weak"
+
+
+def test_only_the_thesis_variant_of_the_table_4_1_rule_fits():
+    from lg_avc.audit.hypothesis_register import RULE_SEARCH, rule_search
+
+    n, fits, chance = rule_search()
+    assert n == math.prod(len(v) for v in RULE_SEARCH.values()) and fits == 1 and chance < 1e-6
 
 
 def test_hypotheses_csv_has_one_row_per_hypothesis(entries, tmp_path):

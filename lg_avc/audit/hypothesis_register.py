@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import dataclasses
 import functools
+import itertools
 import math
 from collections.abc import Callable
 
@@ -39,8 +40,8 @@ from lg_avc.studies.methodology.rule import ParameterRule, table_4_1_rule
 from lg_avc.studies.quarter_car.claim_quantities import resonance_45, step_range_45
 from lg_avc.studies.quarter_car.parameters import LQR_WEIGHTS
 
-__all__ = ["HOW_FOUND", "Alternative", "Hypothesis", "HYPOTHESIS_REGISTER", "HYPOTHESIS_IDS",
-           "hypothesis"]
+__all__ = ["HOW_FOUND", "Alternative", "Hypothesis", "RULE_SEARCH", "rule_search",
+           "HYPOTHESIS_REGISTER", "HYPOTHESIS_IDS", "hypothesis"]
 
 
 #: How a hypothesis was found.
@@ -181,23 +182,71 @@ def _table_6_2_alternatives() -> tuple[Alternative, ...]:
 
 # --- Table 4.1 ------------------------------------------------------------------------
 
+#: The variants of the Table 4.1 rule searched by :func:`rule_search` (every combination):
+#: ``k = factor r / T**power`` with the mass ratios read either way up, and
+#: ``c = 2 zeta sqrt(k2 m)`` with ``m`` one of the masses.
+RULE_SEARCH = {"factor": (1.0, 2.0, 4.0), "power of T": (1, 2),
+               "ratios": ("block over moving part", "moving part over block"),
+               "mass in c": ("M1", "M2", "M1 + M2")}
+
+_RULE_TARGETS = ("table_4_1.3bm.k1", "table_4_1.3bm.k3", "table_4_1.5bm.k1", "table_4_1.5bm.k3",
+                 "table_4_1.3bm.c")
+
+
+def _rule_variant(factor: float, power: int, ratios: str, mass: str) -> dict[str, float]:
+    rule = ParameterRule(factor=factor)
+    if ratios != RULE_SEARCH["ratios"][0]:
+        rule = rule.replace(lg_block_over_pra=1.0 / rule.lg_block_over_pra,
+                            lm_block_over_forcer=1.0 / rule.lm_block_over_forcer)
+    out = {}
+    for case in ("3BM", "5BM"):
+        p = TABLE_4_1[case]
+        v = table_4_1_rule(p.cycle_time, p.M2, rule)
+        k1, k3 = (k * p.cycle_time ** (2 - power) for k in (v.k1, v.k3))
+        m = {"M1": p.M1, "M2": p.M2, "M1 + M2": p.M1 + p.M2}[mass]
+        out.update({f"table_4_1.{case.lower()}.k1": k1, f"table_4_1.{case.lower()}.k3": k3,
+                    f"table_4_1.{case.lower()}.c": 2.0 * rule.zeta * math.sqrt((k1 + k3) * m)})
+    return out
+
+
+@functools.lru_cache(maxsize=None)
+def rule_search() -> tuple[int, int, float]:
+    """Every variant of :data:`RULE_SEARCH` against the distinct printed values of Table 4.1.
+
+    The values are k1 and k3 of 3BM and 5BM and c of 3BM (3BC repeats 3BM; the
+    printed k2 and the 5BM c break the rule). Returns the number of variants,
+    how many match all of them to their printed digits, and the expected number
+    that would by chance if a wrong variant put each value anywhere within the
+    decade around it (the product of the rounding windows, in decades).
+    """
+    targets = [printed_value(k) for k in _RULE_TARGETS]
+    variants = list(itertools.product(*RULE_SEARCH.values()))
+    fits = 0
+    for variant in variants:
+        predicted = _rule_variant(*variant)
+        fits += all(abs(predicted[t.key] - t.value) <= t.last_digit / 2 for t in targets)
+    windows = [t.last_digit / (t.value * math.log(10.0)) for t in targets]
+    return len(variants), fits, len(variants) * math.prod(windows)
+
+
 @functools.lru_cache(maxsize=None)
 def _rule_alternatives() -> tuple[Alternative, ...]:
-    p3, p5 = TABLE_4_1["3BM"], TABLE_4_1["5BM"]
+    n, fits, chance = rule_search()
     k1 = printed_value("table_4_1.3bm.k1")
     c3 = printed_value("table_4_1.3bm.c")
-    half = table_4_1_rule(p3.cycle_time, p3.M2, ParameterRule(factor=1.0))
-    over_t = p3.k1 * p3.cycle_time / p5.cycle_time
-    rule = table_4_1_rule(p3.cycle_time, p3.M2)
-    c_lm = 2 * ParameterRule().zeta * math.sqrt(rule.k2 * p3.M1)
-    return (
-        Alternative("factor 1: k = r/T^2", f"k1 (3BM) {half.k1:.5g} N/m, "
-                    f"{_units(abs(half.k1 - k1.value), k1.last_digit)}"),
-        Alternative("k proportional to 1/T (5BM k1 from 3BM)", f"{over_t:.5g} N/m against the "
-                    f"printed {printed_value('table_4_1.5bm.k1').value:g}"),
-        Alternative("c = 2 zeta sqrt(k2 M1) (the LM mass)", f"c (3BM) {c_lm:.4g} N s/m, "
-                    f"{_units(abs(c_lm - c3.value), c3.last_digit)}"),
-    )
+    out = [Alternative(f"{n} variants searched (" + "; ".join(
+        f"{name}: {', '.join(str(o) for o in options)}" for name, options in RULE_SEARCH.items())
+        + ")", f"{fits} match k1, k3 of 3BM and 5BM and c of 3BM to the printed digits; "
+               f"{chance:.2g} would by chance")]
+    for variant, words in (((1.0, 2, RULE_SEARCH["ratios"][0], "M2"), "factor 1: k = r/T^2"),
+                           ((2.0, 1, RULE_SEARCH["ratios"][0], "M2"), "k = 2 r/T"),
+                           ((2.0, 2, RULE_SEARCH["ratios"][0], "M1"),
+                            "c = 2 zeta sqrt(k2 M1) (the LM mass)")):
+        v = _rule_variant(*variant)
+        key = k1 if words != "c = 2 zeta sqrt(k2 M1) (the LM mass)" else c3
+        out.append(Alternative(words, f"{key.key.split('.')[-1]} (3BM) {v[key.key]:.5g}, "
+                                      f"{_units(abs(v[key.key] - key.value), key.last_digit)}"))
+    return tuple(out)
 
 
 @functools.lru_cache(maxsize=None)
@@ -290,10 +339,11 @@ HYPOTHESIS_REGISTER: tuple[Hypothesis, ...] = (
         "and c = 2 zeta sqrt(k2 M2), zeta = 0.02, T = 0.22 s (3BM, 3BC) or 0.14 s (5BM).",
         "selected by fitting",
         "section 4.1.4 names the inputs (mass ratios, damping ratio, cycle time) but no "
-        "formula; the factor 2 and the power of T were chosen to match the printed k1 and k3; "
-        "k2 = k1 + k3 is section 4.1.1's 'in parallel' and c the definition of zeta",
-        3, 0, fitted_to=_keys("table_4_1.", lambda v: v.key.endswith((".k1", ".k3"))),
-        alternatives=_rule_alternatives),
+        "formula; the factor 2, the power of T, the way the ratios are read and the mass in c "
+        "were chosen to match the printed entries; k2 = k1 + k3 is section 4.1.1's 'in "
+        "parallel'",
+        4, 0, fitted_to=_keys("table_4_1."), alternatives=_rule_alternatives,
+        chance=lambda: rule_search()[2]),
     Hypothesis(
         "k2_printed_sum",
         "The printed k2 is the sum of k1 and k3 after rounding them to the printed digits "
