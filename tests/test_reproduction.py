@@ -12,7 +12,13 @@ import pytest
 from lg_avc import audit as au
 from lg_avc.audit import PRINTED_VALUES, PrintedValue, registry
 from lg_avc.audit import evidence as ev
-from lg_avc.audit.hypothesis_register import HYPOTHESIS_IDS, HYPOTHESIS_REGISTER, hypothesis
+from lg_avc.audit.hypothesis_register import (
+    HYPOTHESIS_IDS,
+    HYPOTHESIS_REGISTER,
+    RULE_SEARCH,
+    hypothesis,
+    rule_search,
+)
 from lg_avc.presentation import ledger_view as lv
 
 KNOWN = ("h", "typo", "grid", "a", "b")
@@ -300,8 +306,6 @@ def test_the_strengths_say_what_is_fitted(entries):
 
 
 def test_only_the_thesis_variant_of_the_table_4_1_rule_fits():
-    from lg_avc.audit.hypothesis_register import RULE_SEARCH, rule_search
-
     n, fits, chance = rule_search()
     assert n == math.prod(len(v) for v in RULE_SEARCH.values()) and fits == 1 and chance < 1e-6
 

@@ -241,7 +241,7 @@ class LedgerSummary:
 
     @property
     def text(self) -> str:
-        """One sentence: "52 printed values: 9 reproduced, ... (4 by a corroborated hypothesis, ...)"."""
+        """One sentence: "N printed values: n reproduced, ..., n explained (n by a ... hypothesis, ...), ..."."""
         parts = []
         for status in STATUSES:
             n = self.by_status[status]
