@@ -8,6 +8,7 @@ import pytest
 
 import lg_avc as la
 from lg_avc import ParameterError
+from lg_avc import audit as au
 from lg_avc.audit import Reproduction, ledger, printed_values
 from lg_avc.audit import errata as E
 from lg_avc.audit.claims import chapter_5 as claims5
@@ -376,13 +377,13 @@ def test_chapter_5_ledger_rows_are_computed():
     assert isinstance(rp_quarter_car.REPRODUCERS[pv.key](pv), Reproduction)
     rows = {r.key: r for r in ledger(printed_values("section_5"))}
     for r in rows.values():
-        assert math.isfinite(r.reproduced) and r.tolerance > 0
-        assert r.status in ("reproduced", "explained", "not reproducible")
+        assert math.isfinite(r.reproduced)
+        assert r.tolerance > 0 or r.form != "number"
+        assert r.status in au.STATUSES
     # the paper's [44] band holds the plant's two resonances, computed independently
     nf = qc.body_wheel_modes(P44)
-    band = (rows["section_5_1_5.[44].paper_resonance_band_low"].reproduced,
-            rows["section_5_1_5.[44].paper_resonance_band_high"].reproduced)
-    assert band[0] <= nf.body_hz and nf.wheel_hz <= band[1]
+    low = rows["section_5_1_5.[44].paper_resonance_band_low"]
+    assert low.status == "consistent" and low.admits[0] <= nf.body_hz and nf.wheel_hz <= low.admits[1]
 
 
 def test_claim_checks_evaluate_their_criterion():
