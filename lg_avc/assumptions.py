@@ -165,8 +165,9 @@ CHAPTER_4_AXIS = _a(
     "1–100 rad/s, the axis of Chapter VI (the same state-space plots: \"Figures 4.12 and 4.13 "
     "show Bode plots for all functions\", section 6)",
     "the axis of the thesis's figures, so that ours compare with them; it holds both "
-    "resonances and the anti-resonance of every case",
-    {"w_min": 1.0, "w_max": 100.0}, "rad/s", (_NB04,))
+    "resonances and the anti-resonance of every case (the figures are drawn on resolving grids; "
+    "the ledger's peak count starts from 500 points per decade on this axis)",
+    {"w_min": 1.0, "w_max": 100.0, "points_per_decade": 500}, "rad/s", (_NB04,))
 
 #: The input of the transfer-function approach.
 TF_INPUT_SCALING = _a(
