@@ -263,11 +263,12 @@ def test_an_undamped_peak_is_marked_as_unbounded():
 def test_a_sampled_curve_must_name_its_grid():
     sys = la.avc_state_space("3BM")
     s = la.sampled_response(sys, np.logspace(0, 2, 200), "logspace(0, 2, 200)", "z2", "F2")
-    fig, axes = lp.bode_axes()
-    lp.plot_bode(axes, s, label="3BM")
-    assert any("neither its label nor the title" in p for p in lint_figure(fig))
-    axes[0].set_title("on logspace(0, 2, 200)")
-    assert lint_figure(fig) == []
+    for title, passes in ((None, False), ("on logspace(0, 2, 200)", True)):
+        fig, axes = lp.bode_axes(title=title)
+        lp.plot_bode(axes, s, label="3BM")
+        problems = lint_figure(fig)
+        assert (problems == []) == passes, problems
+        assert passes or any("neither its label nor the title" in p for p in problems)
 
 
 def _labelled():
