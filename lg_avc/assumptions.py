@@ -64,7 +64,7 @@ def _a(key, topic, thesis, choice, reason="", value=None, unit="", notebooks=())
 
 _NB03, _NB04, _NB05 = "03_methodology", "04_modeling_and_simulation", "05_quarter_car_validation"
 _NB06, _NB07, _NB08 = "06_case_study", "07_conclusion_and_future_work", "08_reproduction_audit"
-_NB09 = "09_explore"
+_NB09, _NB10 = "09_explore", "10_design_study"
 
 # --- Chapter III and the parameters --------------------------------------------------
 
@@ -293,7 +293,7 @@ IMPACT_PROFILE = _a(
     "two half-sine impacts per cycle, one at each stroke end, of opposite sign, peak = the "
     "Table 4.1 force, each lasting 1/8 of the cycle; harmonics up to 15",
     "the gas springs reverse the PRA near each dead centre, so its acceleration comes in two "
-    "short impacts", {"impact_width": 0.125, "max_order": 15}, "cycle, 1", (_NB07,))
+    "short impacts", {"impact_width": 0.125, "max_order": 15}, "cycle, 1", (_NB07, _NB10))
 
 #: The force read as a sinusoid.
 SINUSOIDAL_READING = _a(
@@ -307,20 +307,20 @@ THESIS_COUNTER_FORCE = _a(
     "thesis_counter_force", "the thesis's counter-force",
     "\"$F_1$ is counter force from LM which is anti-phase to the impact force $F_2$\", $F_1 = F_2$",
     "$F_1(t) = F_2(t)$ fed to the $F_1$ input, which pushes the LM with $-F_2(t)$ (eq. 4.1)",
-    "", None, "", (_NB07,))
+    "", None, "", (_NB07, _NB10))
 
 #: The collocated counter-force.
 COLLOCATED_FORCE = _a(
     "collocated_force", "collocated counter-force", "not considered",
     "a force $F_c$ on the engine block $M_2$ (an inertial actuator), same masses, springs and "
     "damper", "the thesis's \"anti-phase momentum\" put where the impact force acts", None, "",
-    (_NB07,))
+    (_NB07, _NB10))
 
 #: The force on the base.
 TRANSMITTED_FORCE = _a(
     "transmitted_force", "force transmitted to the base", "not considered",
     "$F_T = k_1z_1 + k_3z_2$; the LM's own reaction is excluded (printed separately)",
-    "only $k_1$ and $k_3$ touch the base; $k_2$ and $c$ are internal", None, "", (_NB07,))
+    "only $k_1$ and $k_3$ touch the base; $k_2$ and $c$ are internal", None, "", (_NB07, _NB10))
 
 #: The frequency axes of Chapter VII.
 CHAPTER_7_AXES = _a(
@@ -344,14 +344,14 @@ FXLMS_SETTINGS = _a(
     "without the velocity loop and the high-pass the canceller diverges (notebook 07, "
     "section 7.5)",
     {"samples_per_cycle": 64, "cycles": 60, "step": 0.2, "damping_gain": 80.0,
-     "highpass_order": 4, "highpass_fraction": 0.7}, "", (_NB07,))
+     "highpass_order": 4, "highpass_fraction": 0.7}, "", (_NB07, _NB10))
 
 #: The LQR weights.
 LQR_WEIGHTS_AVC = _a(
     "lqr_weights_avc", "LQR", "\"optimal control law\" (section 7.4)",
     "Bryson scales 0.1 mm on $z_2$, 1 N on $F_1$; with an internal model of $\\omega_0$ "
     "(scale $10^{-6}$ m s)", "",
-    {"z2_scale": 1e-4, "force_scale": 1.0, "internal_model_scale": 1e-6}, "m, N, m s", (_NB07,))
+    {"z2_scale": 1e-4, "force_scale": 1.0, "internal_model_scale": 1e-6}, "m, N, m s", (_NB07, _NB10))
 
 #: The H-infinity weights.
 HINF_WEIGHTS = _a(
@@ -361,7 +361,104 @@ HINF_WEIGHTS = _a(
     "1.1 times the optimal $\\gamma$",
     "SLICOT's near-optimal controller comes from nearly singular Riccati equations",
     {"floor": 0.03, "peak": 30.0, "bandwidth": 0.05, "effort": 0.5, "noise": 0.01,
-     "gamma_factor": 1.1}, "", (_NB07,))
+     "gamma_factor": 1.1}, "", (_NB07, _NB10))
+
+#: The actuator a counter-force needs, and the limits it is judged against.
+ACTUATOR_LIMITS = _a(
+    "actuator_limits", "actuator of a counter-force",
+    "\"LM is assumed to be efficiently providing counter forces\" (section 1.2); "
+    "\"'forcer'/LM block = 2.9/7.1\" (section 4.1.4); generator output 5 kW (Table A.1)",
+    "an inertial actuator: a 2.9 kg forcer ($M_1$ = 10 kg split 2.9/7.1) driven against the "
+    "body it pushes, its stroke $F/(m_f\\omega^2)$ relative to that body; feasible if its "
+    "travel stays within ±30 mm (half the 60 mm PRA travel) and its peak power within 5 kW",
+    "the LM is a linear machine like the generator: its stator cannot be longer than the "
+    "engine's, nor its rating higher",
+    {"stroke_limit": 0.5 * PRA_TRAVEL.value, "power_limit": 5000.0}, "m, W", (_NB07, _NB10))
+
+# --- the design study --------------------------------------------------------------------
+
+#: The mount of the design study.
+MOUNT_DAMPING = _a(
+    "mount_damping", "mount damping", "none: the LG rests on $k_3$ alone (eq. 4.2, A.1)",
+    "off ($c_3 = 0$) wherever the thesis's model is reproduced; in the design study an "
+    "elastomer-like damping ratio $\\zeta_3 = c_3/(2\\sqrt{k_3M_2})$ of 5 %, with 0 and 20 % "
+    "beside it",
+    "real mounts dissipate; 5 % is a common order for rubber, and the sweep shows what it changes",
+    {"design": 0.05, "sweep": (0.0, 0.05, 0.2)}, "1", (_NB10,))
+
+#: The sweep of the mount frequency.
+MOUNT_SWEEP = _a(
+    "mount_sweep", "mount frequencies studied", "$k_3$ of Table 4.1 only (0.41 Hz for 3BM)",
+    "$\\sqrt{k_3/M_2}/2\\pi$ from 0.1 to 30 Hz, 40 points per decade, the LM branch "
+    "($k_1$, $k_2$, $c$) kept; the summary table also at a 3 Hz mount (28 mm of sag)",
+    "from the thesis's soft mount past the cycle rate to a stiff bolted-down engine; 3 Hz is "
+    "a mount soft enough to be usual, too stiff to isolate a 4.5 Hz engine alone",
+    {"f_min": 0.1, "f_max": 30.0, "points_per_decade": 40, "summary_frequency": 3.0}, "Hz",
+    (_NB10,))
+
+#: The tuned vibration absorber.
+ABSORBER_DESIGN = _a(
+    "absorber_design", "tuned vibration absorber",
+    "not considered; the LM branch is $k_1$, $k_2$, $c$ of Table 4.1",
+    "the LM mass on $k_2 = M_1\\omega_0^2$ with $k_1 = 0$ and Table 4.1's $c$; Den Hartog's "
+    "damping $\\zeta = \\sqrt{3\\mu/8(1+\\mu)^3}$; the band-optimal design by brute force over "
+    "tunings 0.85–1.15 $\\omega_0$ and damping ratios $10^{-3}$–0.5",
+    "the passive device a designer tries first, with the mass the thesis already has",
+    {"tuning_min": 0.85, "tuning_max": 1.15, "tunings": 61, "zeta_min": 1e-3, "zeta_max": 0.5,
+     "zetas": 40}, "1", (_NB10,))
+
+#: The consistent excitation.
+CONSISTENT_EXCITATION = _a(
+    "consistent_excitation", "force consistent with the PRA's travel",
+    "\"120mm of stroke\" (section 1.2, Chapter VI); forces of 75, 87.5, 212.5 N (section 3.3)",
+    "peak force scaled so that the 5 kg PRA, accelerated by the impact profile, travels the 60 mm "
+    "of notebook 03's reading (120 mm, the reading of the stroke as the PRA's travel, shown "
+    "beside); impact widths from 1/32 to 1/2 of the cycle",
+    "the printed forces move the PRA 13, 6 and 37 mm, far short of either reading",
+    {"alternative_travel": 0.120, "width_min": 1.0 / 32.0, "width_max": 0.5, "widths": 41},
+    "m, cycle", (_NB10,))
+
+#: Run-up, shut-down and misfire.
+TRANSIENT_SCENARIOS = _a(
+    "transient_scenarios", "run-up, shut-down, misfire",
+    "not considered: every result is a steady state or a free response",
+    "cycle rate ramped linearly from rest to $\\omega_0$ (and back to rest) in 10 s, the force "
+    "growing as $\\omega^2$ (fixed travel); one impact missing at the 20th cycle; 40 s "
+    "simulated, 128 samples per cycle",
+    "a run-up of a few tens of cycles, as a motored start; the ringing it leaves is then "
+    "compared over ramp times of 1–30 s",
+    {"ramp_time": 10.0, "ramp_times": (1.0, 3.0, 10.0, 30.0), "misfire_cycle": 20,
+     "duration": 40.0, "samples_per_cycle": 128}, "s, cycle", (_NB10,))
+
+#: Cycle-rate drift and noise.
+DRIFT_SCENARIO = _a(
+    "drift_scenario", "cycle-rate drift and noise", "not considered (one cycle time per case)",
+    "the cycle rate drifting sinusoidally by ±5 % with a 20 s period, plus 0.5 % RMS "
+    "cycle-to-cycle jitter, 40 s; sensor noise 1 % of the uncontrolled $z_2$ (RMS) on the "
+    "canceller's error; seed 7",
+    "a slow change of operating point with combustion variability on top",
+    {"amplitude": 0.05, "period": 20.0, "jitter": 0.005, "duration": 40.0, "noise": 0.01,
+     "seed": 7}, "1, s", (_NB10,))
+
+#: The designer's target and chart.
+DESIGN_TARGET = _a(
+    "design_target", "the designer's target",
+    "\"reduce LG vibration level\" (section 7.2), no number",
+    "base force at the cycle rate at least 20 dB below the impact force's fundamental "
+    "($|F_T/F_2| \\le -20$ dB, what a rigid base would see) for every cycle rate within "
+    "±5 %; cycle times 0.10–0.30 s, mount frequencies 0.1–30 Hz",
+    "a round isolation target under a realistic spread of operating point",
+    {"reduction_db": 20.0, "drift": 0.05, "drift_points": 11, "T_min": 0.10, "T_max": 0.30,
+     "cycle_times": 31, "f_min": 0.1, "f_max": 30.0, "mount_frequencies": 41}, "dB, 1, s, Hz",
+    (_NB10,))
+
+#: The frequency axis of the design study.
+DESIGN_AXIS = _a(
+    "design_axis", "frequency axis", "—",
+    "0.3–300 rad/s, 200 points per decade, with every pole, zero and harmonic of "
+    "$\\omega_0$ added to the grid",
+    "both modes, the cycle rate and its first harmonics, every peak and notch resolved",
+    {"w_min": 0.3, "w_max": 300.0, "points_per_decade": 200}, "rad/s", (_NB10,))
 
 # --- the audit and the explorer --------------------------------------------------------------
 

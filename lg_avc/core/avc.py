@@ -6,7 +6,7 @@ measured from the common base ``x0``::
     M q'' + C q' + K q = f,   q = (z1, z2),   f = (-F1 u1, F2 u2)
 
     M = [[M1, 0], [0, M2]]                        (eq. 4.5)
-    C = [[c, -c], [-c, c]]
+    C = [[c, -c], [-c, c]]   (+ [[0, 0], [0, c3]] with the optional mount damper)
     K = [[k1 + k2, -k2], [-k2, k2 + k3]]
 
 Everything else (state space, transfer matrix, characteristic polynomial, the
@@ -57,9 +57,16 @@ def mass_matrix(p: AVCParameters) -> np.ndarray:
 
 
 def damping_matrix(p: AVCParameters) -> np.ndarray:
-    """Damping matrix ``C`` of eq. 4.5, N s/m."""
+    """Damping matrix ``C`` of eq. 4.5, N s/m.
+
+    With the optional mount damper (``p.c3 > 0``, not in the thesis) ``c3`` is
+    added to ``C[1, 1]``; with ``c3 = 0`` (the default) this is eq. 4.5 exactly.
+    """
     p = get_case(p)
-    return p.c * np.array([[1.0, -1.0], [-1.0, 1.0]])
+    C = p.c * np.array([[1.0, -1.0], [-1.0, 1.0]])
+    if p.c3:
+        C[1, 1] += p.c3
+    return C
 
 
 def stiffness_matrix(p: AVCParameters) -> np.ndarray:
@@ -253,21 +260,22 @@ def before_avc_state_space(p: AVCParameters | str, input_scaling: str = "thesis"
 
     ``M2 z2'' + k3 z2 = F2``; states ``(z2, z2')``, input ``F2``, output
     ``z2``. With ``input_scaling="thesis"`` ``B = [0, F2/M2]`` (eq. A.6).
+    The optional mount damper adds ``c3 z2'`` (``p.c3``, default 0).
     """
     p = get_case(p)
     _check_scaling(input_scaling)
     gain = p.F2 if input_scaling == "thesis" else 1.0
     return mechanical_state_space(
-        [[p.M2]], [[0.0]], [[p.k3]], [[gain]],
+        [[p.M2]], [[p.c3]], [[p.k3]], [[gain]],
         inputs=["F2"], outputs=["z2"], states=["z2", "z2_dot"], name="before_avc",
     )
 
 
 def before_avc_transfer_function(p: AVCParameters | str, input_scaling: str = "thesis") -> ct.TransferFunction:
-    """``z2/F2`` before AVC, eq. A.3: ``gain / (M2 s^2 + k3)``."""
+    """``z2/F2`` before AVC, eq. A.3: ``gain / (M2 s^2 + c3 s + k3)`` (``c3 = 0`` in the thesis)."""
     p = get_case(p)
     _check_scaling(input_scaling)
     gain = p.F2 if input_scaling == "thesis" else 1.0
-    return ct.tf([gain], [p.M2, 0.0, p.k3], inputs=["F2"], outputs=["z2"],
+    return ct.tf([gain], [p.M2, p.c3, p.k3], inputs=["F2"], outputs=["z2"],
                  name="before_avc_tf")
 

@@ -50,12 +50,17 @@ class AVCParameters(ParameterSet):
         Amplitude of the PRA impact force on the LG block, N (eq. 4.2).
     cycle_time : float or None
         Duration of one PRA cycle, s (Figures 3.3-3.5). Optional; > 0.
+    c3 : float
+        Damping rate of the engine mount, between the LG and the base, in
+        parallel with ``k3``, N s/m (>= 0). Not in the thesis: the default 0
+        is the thesis's model (eq. 4.5, A.1) exactly; a positive value adds
+        ``c3`` to ``C[1, 1]`` and ``c3 z2'`` to the force on the base.
 
     Raises
     ------
     ParameterError
         If a field is not a finite real number, a mass or stiffness is not
-        > 0, ``c`` is negative, or ``cycle_time`` is given and not > 0.
+        > 0, ``c`` or ``c3`` is negative, or ``cycle_time`` is given and not > 0.
     """
 
     M1: float = param(POSITIVE)
@@ -67,6 +72,7 @@ class AVCParameters(ParameterSet):
     F1: float = param(FINITE)
     F2: float = param(FINITE)
     cycle_time: float | None = param(optional(POSITIVE), None)
+    c3: float = param(NONNEGATIVE, 0.0)
 
     @property
     def operating_frequency(self) -> float:

@@ -62,6 +62,8 @@ NOTEBOOKS: tuple[tuple[str, str, str], ...] = (
     ("08_reproduction_audit.ipynb", "Reproduction audit",
      "every printed equation checked symbolically; the ledger summarised"),
     ("09_explore.ipynb", "Explorer", "sliders for every model parameter"),
+    ("10_design_study.ipynb", "Design study",
+     "base force, tuned and adaptive absorbers, actuator sizing, transients, mounts, the designer's chart"),
 )
 
 
@@ -210,6 +212,28 @@ _CHAPTER_7: tuple[CatalogEntry, ...] = (
 )
 
 
+_NB10 = "10_design_study.ipynb"
+
+
+_DESIGN: tuple[CatalogEntry, ...] = (
+    CatalogEntry("Workbook", "Force transmissibility and LG response before AVC, after AVC and "
+                 "under each strategy, with the exact peaks", _NB10,
+                 ("ext10_01_transmissibility.png",)),
+    CatalogEntry("Workbook", "The LM retuned as a tuned vibration absorber: undamped, Den Hartog, "
+                 "band-optimal, adaptive, against cycle-rate drift", _NB10,
+                 ("ext10_02_tuned_absorber.png",)),
+    CatalogEntry("Workbook", "Run-up and misfire ringing on the base; FXLMS and internal-model "
+                 "LQR under drift and jitter", _NB10, ("ext10_03_transients_and_drift.png",)),
+    CatalogEntry("Workbook", "The workbook's conclusions over decades of mount frequency, with "
+                 "mount damping", _NB10, ("ext10_04_mount_sweep.png",)),
+    CatalogEntry("Workbook", "Impact forces consistent with the PRA's travel, over the impact "
+                 "width", _NB10, ("ext10_05_consistent_excitation.png",)),
+    CatalogEntry("Workbook", "The designer's chart: the cheapest strategy that meets a base-force "
+                 "target under drift, over cycle times and mounts", _NB10,
+                 ("ext10_06_designers_chart.png",)),
+)
+
+
 _NB8 = "08_reproduction_audit.ipynb"
 
 
@@ -227,7 +251,7 @@ _AUDIT: tuple[CatalogEntry, ...] = (
 
 
 CATALOG: tuple[CatalogEntry, ...] = (
-    _CHAPTER_3 + _CHAPTER_4 + _CHAPTER_5 + _CHAPTER_6 + _CHAPTER_7 + _AUDIT
+    _CHAPTER_3 + _CHAPTER_4 + _CHAPTER_5 + _CHAPTER_6 + _CHAPTER_7 + _AUDIT + _DESIGN
 )
 
 

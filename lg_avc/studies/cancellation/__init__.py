@@ -8,7 +8,8 @@ and the counter-force is simply set equal to the impact force (Table 4.1,
 operating point: the impact force (:mod:`.impact`), the plants with the
 transmitted force (:mod:`.plants`), steady-state responses (:mod:`.harmonic`),
 feedforward strategies (:mod:`.feedforward`), the periodic simulation
-(:mod:`.periodic`), sensitivity (:mod:`.sensitivity`), the filtered-x LMS
+(:mod:`.periodic`), sensitivity (:mod:`.sensitivity`), the actuator that
+makes a counter-force (:mod:`.actuator`), the filtered-x LMS
 canceller (:mod:`.fxlms`, :mod:`.fxlms_analysis`), LQR (:mod:`.lqr`),
 H-infinity (:mod:`.hinf`), margins and robustness (:mod:`.robustness`) and
 the comparison of every strategy (:mod:`.comparison`).
@@ -20,6 +21,7 @@ collocated counter-force ``Fc`` acts as ``+Fc`` on the engine block, like
 
 from __future__ import annotations
 
+from lg_avc.studies.cancellation import actuator as _actuator
 from lg_avc.studies.cancellation import comparison as _comparison
 from lg_avc.studies.cancellation import feedforward as _feedforward
 from lg_avc.studies.cancellation import fxlms as _fxlms
@@ -32,6 +34,7 @@ from lg_avc.studies.cancellation import periodic as _periodic
 from lg_avc.studies.cancellation import plants as _plants
 from lg_avc.studies.cancellation import robustness as _robustness
 from lg_avc.studies.cancellation import sensitivity as _sensitivity
+from lg_avc.studies.cancellation.actuator import *  # noqa: E402,F401,F403
 from lg_avc.studies.cancellation.comparison import *  # noqa: E402,F401,F403
 from lg_avc.studies.cancellation.feedforward import *  # noqa: E402,F401,F403
 from lg_avc.studies.cancellation.fxlms import *  # noqa: E402,F401,F403
@@ -46,6 +49,7 @@ from lg_avc.studies.cancellation.robustness import *  # noqa: E402,F401,F403
 from lg_avc.studies.cancellation.sensitivity import *  # noqa: E402,F401,F403
 
 __all__ = [
+    *_actuator.__all__,
     *_comparison.__all__,
     *_feedforward.__all__,
     *_fxlms.__all__,

@@ -12,6 +12,11 @@ import numpy as np
 from lg_avc.assumptions import MODEL_ERROR
 from lg_avc.core.frequency import db_ratio, frequency_response
 from lg_avc.core.parameters import AVCParameters, get_case
+from lg_avc.studies.cancellation.actuator import (
+    ActuatorSizing,
+    InertialActuator,
+    strategy_sizing,
+)
 from lg_avc.studies.cancellation.feedforward import STRATEGY_LABELS, operating_point
 from lg_avc.studies.cancellation.harmonic import (
     HarmonicResponse,
@@ -53,8 +58,10 @@ class StrategySummary:
         Attenuation of the RMS of the transmitted force, dB (negative: larger).
     peak_force : float
         Peak counter-force over the cycle, N (LM ``F1`` or collocated ``Fc``).
-    peak_lm_stroke : float
-        Peak LM displacement ``|z1|``, m.
+    actuator : ActuatorSizing
+        What the inertial actuator making the counter-force must deliver: its
+        forcer's stroke, velocity and power, and whether they fit its limits
+        (:func:`lg_avc.studies.cancellation.strategy_sizing`).
     worst_model_error_db : float or None
         Smallest ``z2`` attenuation at the cycle rate over the +/-20 % errors in
         ``k1``, ``k2``, ``k3``, ``c`` (``None`` where it does not apply).
@@ -67,13 +74,14 @@ class StrategySummary:
     z2_total_db: float
     ft_total_db: float
     peak_force: float
-    peak_lm_stroke: float
+    actuator: ActuatorSizing
     worst_model_error_db: float | None
     note: str = ""
 
 
 def _summary(key: str, name: str, base: HarmonicResponse, r: HarmonicResponse, worst, note="",
-             force: str | None = None) -> StrategySummary:
+             force: str | None = None,
+             actuator: InertialActuator = InertialActuator()) -> StrategySummary:
     if force is None:
         force = "Fc" if np.any(r.signals["Fc"] != 0) else "F1"
     return StrategySummary(
@@ -81,13 +89,13 @@ def _summary(key: str, name: str, base: HarmonicResponse, r: HarmonicResponse, w
         db_ratio(base.signals["z2"][0], r.signals["z2"][0]),
         db_ratio(base.rms("z2"), r.rms("z2")),
         db_ratio(base.rms("FT"), r.rms("FT")),
-        r.peak(force), r.peak("z1"), worst, note)
+        r.peak(force), strategy_sizing(r, actuator), worst, note)
 
 
 def compare_strategies(p: AVCParameters | str, profile: ImpactProfile, *, fxlms=None,
                        lqr: CancellationLQRDesign | None = None, lqr_im: CancellationLQRDesign | None = None,
-                       hinf: HinfDesign | None = None, fraction: float = MODEL_ERROR.value
-                       ) -> list[StrategySummary]:
+                       hinf: HinfDesign | None = None, fraction: float = MODEL_ERROR.value,
+                       actuator: InertialActuator = InertialActuator()) -> list[StrategySummary]:
     """The comparison table: every strategy at the operating point.
 
     Parameters
@@ -101,6 +109,8 @@ def compare_strategies(p: AVCParameters | str, profile: ImpactProfile, *, fxlms=
         Feedback designs to include.
     fraction : float
         Parameter error for the model-error column (0.2 = +/-20 %).
+    actuator : InertialActuator
+        The actuator every counter-force is sized for.
 
     Returns
     -------
@@ -127,13 +137,15 @@ def compare_strategies(p: AVCParameters | str, profile: ImpactProfile, *, fxlms=
         return float(min(db_ratio(g2 * A1, g1 * F1 + g2 * A1 + gc * Fc)
                          for g1, g2, gc in responses))
 
-    rows = [_summary("none", STRATEGY_LABELS["none"], base, base, None)]
+    rows = [_summary("none", STRATEGY_LABELS["none"], base, base, None, actuator=actuator)]
     for key in ("thesis", "cancel_z2", "cancel_z2_all", "cancel_ft", "collocated",
                 "collocated_all"):
-        rows.append(_summary(key, STRATEGY_LABELS[key], base, op[key], worst_feedforward(key)))
+        rows.append(_summary(key, STRATEGY_LABELS[key], base, op[key], worst_feedforward(key),
+                             actuator=actuator))
     if fxlms is not None:
         rows.append(_summary("fxlms", fxlms.label, base, fxlms.steady_state,
-                             fxlms.worst_model_error_db, fxlms.note, force="F1"))
+                             fxlms.worst_model_error_db, fxlms.note, force="F1",
+                             actuator=actuator))
     for key, design in (("lqr", lqr), ("lqr_internal_model", lqr_im), ("hinf", hinf)):
         if design is None:
             continue
@@ -142,6 +154,7 @@ def compare_strategies(p: AVCParameters | str, profile: ImpactProfile, *, fxlms=
         worst = min(r.attenuation_db for r in robust[1:]) if not unstable else -math.inf
         note = f"unstable for {', '.join(unstable)}" if unstable else "stable for every error"
         steady = closed_loop_harmonic_response(design.closed_loop(), profile)
-        rows.append(_summary(key, FEEDBACK_LABELS[key], base, steady, worst, note))
+        rows.append(_summary(key, FEEDBACK_LABELS[key], base, steady, worst, note,
+                             actuator=actuator))
     return rows
 

@@ -66,7 +66,7 @@ from lg_avc.studies.cancellation.harmonic import HarmonicResponse, harmonic_resp
 from lg_avc.studies.cancellation.impact import ImpactProfile, harmonic_content
 from lg_avc.studies.cancellation.plants import LOOP_OUTPUTS, avc_plant
 
-__all__ = ["ERROR_SIGNALS", "FXLMSSettings", "damped_plant", "error_filter", "secondary_path", "FXLMSResult", "simulate_fxlms_batch", "simulate_fxlms",
+__all__ = ["ERROR_SIGNALS", "FXLMSSettings", "damped_plant", "error_filter", "error_path", "secondary_path", "FXLMSResult", "simulate_fxlms_batch", "simulate_fxlms",
     "discrete_paths", "model_response"]
 
 
@@ -239,9 +239,13 @@ class FXLMSResult:
         return db_ratio(self.baseline.signals[name][i], self.cycle_phasors[name][:, i])
 
 
-def _error_path(S: ct.StateSpace, Fe: ct.StateSpace, error: str) -> ct.StateSpace:
+def error_path(S: ct.StateSpace, Fe: ct.StateSpace, error: str) -> ct.StateSpace:
     """Secondary path plus error filter: inputs ``u``, ``pe`` (primary error);
-    outputs ``ef`` and the plant outputs (``control.interconnect``)."""
+    outputs ``ef`` and the plant outputs (``control.interconnect``).
+
+    ``S`` is the discrete secondary path (:func:`secondary_path`), ``Fe`` the
+    error filter (:func:`error_filter`), ``error`` one of :data:`ERROR_SIGNALS`.
+    """
     plant = ct.ss(S.A, S.B, S.C, S.D, S.dt, inputs=["u"],
                   outputs=[f"{n}_s" for n in S.output_labels], name="secondary")
     junction = ct.summing_junction(inputs=[f"{error}_s", "pe"], output="e", dt=S.dt,
@@ -289,7 +293,7 @@ def simulate_fxlms_batch(runs, profile: ImpactProfile,
     def paths(q: AVCParameters):
         if q not in built:
             plant, S, Fe = discrete_paths(q, settings)
-            built[q] = (plant, S, Fe, _error_path(S, Fe, settings.error))
+            built[q] = (plant, S, Fe, error_path(S, Fe, settings.error))
         return built[q]
 
     prepared = []

@@ -17,6 +17,7 @@ from lg_avc.core.avc import (
 )
 from lg_avc.core.mechanics import mechanical_state_space
 from lg_avc.core.parameters import AVCParameters, get_case
+from lg_avc.core.validation import ParameterError
 
 __all__ = ["PLANT_OUTPUTS", "LOOP_OUTPUTS", "avc_plant", "collocated_plant", "transmitted_force"]
 
@@ -29,8 +30,9 @@ LOOP_OUTPUTS = ("z1", "z2", "FT", "F1")
 
 
 def _mount_block(p: AVCParameters, name: str = "mount") -> ct.StateSpace:
-    """``FT = k1 z1 + k3 z2``: the springs to the base (see :func:`transmitted_force`)."""
-    return ct.ss([], [], [], [[p.k1, p.k3]], inputs=["z1", "z2"], outputs=["FT"], name=name)
+    """``FT = k1 z1 + k3 z2 + c3 z2'``: what touches the base (see :func:`transmitted_force`)."""
+    return ct.ss([], [], [], [[p.k1, p.k3, p.c3]], inputs=["z1", "z2", "z2_dot"], outputs=["FT"],
+                 name=name)
 
 
 def avc_plant(p: AVCParameters | str) -> ct.StateSpace:
@@ -38,7 +40,7 @@ def avc_plant(p: AVCParameters | str) -> ct.StateSpace:
 
     :func:`lg_avc.avc_state_space` with ``input_scaling="newton"`` (``F1`` acts
     as ``-F1`` on the LM), given two extra velocity outputs and interconnected
-    with the mount block ``FT = k1 z1 + k3 z2``.
+    with the mount block ``FT = k1 z1 + k3 z2 + c3 z2'`` (``c3 = 0`` in the thesis).
 
     Returns
     -------
@@ -71,27 +73,42 @@ def collocated_plant(p: AVCParameters | str) -> ct.StateSpace:
         Inputs ``Fc``, ``F2`` (N); outputs ``z1``, ``z2`` (m), ``FT`` (N).
     """
     p = get_case(p)
-    sys = mechanical_state_space(
+    disp = mechanical_state_space(
         mass_matrix(p), damping_matrix(p), stiffness_matrix(p), np.array([[0.0, 0.0], [1.0, 1.0]]),
         inputs=["Fc", "F2"], outputs=["z1", "z2"],
         states=list(AVC_STATES), name="collocated")
+    sys = ct.ss(disp.A, disp.B, np.vstack([disp.C, np.eye(4)[[3]]]), np.zeros((3, 2)),
+                inputs=["Fc", "F2"], outputs=["z1", "z2", "z2_dot"], states=list(AVC_STATES),
+                name="collocated")
     return ct.interconnect([sys, _mount_block(p)], inplist=["Fc", "F2"],
                            outlist=["z1", "z2", "FT"], inputs=["Fc", "F2"],
                            outputs=["z1", "z2", "FT"], name="collocated_plant")
 
 
-def transmitted_force(p: AVCParameters | str, z1, z2, actuator_reaction=None):
+def transmitted_force(p: AVCParameters | str, z1, z2, actuator_reaction=None, z2_dot=None):
     """Force the AVC model exerts on its base, N.
 
     In Figure 4.1 only the springs ``k1`` (LM to base) and ``k3`` (LG to base)
     touch the base; ``k2`` and ``c`` join the two masses, so their forces are
     internal and cancel in the sum. The force on the base (positive along
     ``x``) is therefore ``FT = k1 z1 + k3 z2`` (works for time series and for
-    phasors). The thesis's LM force is an external force on ``M1`` (eq. 4.1); if
-    the LM's stator were fixed to the base its reaction ``+F1`` would reach the
-    base as well: pass it as ``actuator_reaction`` to include it.
+    phasors), plus ``c3 z2'`` with the optional mount damper (pass the LG
+    velocity ``z2_dot``, m/s; required when ``p.c3 > 0``). The thesis's LM force
+    is an external force on ``M1`` (eq. 4.1); if the LM's stator were fixed to the
+    base its reaction ``+F1`` would reach the base as well: pass it as
+    ``actuator_reaction`` to include it.
+
+    Raises
+    ------
+    ParameterError
+        If ``p.c3 > 0`` and ``z2_dot`` is not given.
     """
     p = get_case(p)
     ft = p.k1 * np.asarray(z1) + p.k3 * np.asarray(z2)
+    if p.c3:
+        if z2_dot is None:
+            raise ParameterError("transmitted_force needs z2_dot (m/s) when the mount has "
+                                 f"damping c3 = {p.c3:g} N s/m > 0")
+        ft = ft + p.c3 * np.asarray(z2_dot)
     return ft if actuator_reaction is None else ft + np.asarray(actuator_reaction)
 

@@ -1,0 +1,103 @@
+"""The objective measured: the LG motion ``z2`` and the force transmitted to the
+base ``FT``, per newton of impact force, over frequency and at the harmonics
+of the cycle rate, for the engine before AVC, after AVC and under every
+strategy of notebook 07.
+
+Before AVC (Appendix A, eq. A.1) the LG sits on its mount alone and the force
+transmissibility is ``FT/F2 = (k3 + j w c3) / (k3 + j w c3 - M2 w^2)``; far
+above the mount frequency it falls as ``(omega_m / omega)^2``. After AVC the
+base also carries ``k1 z1`` (:func:`lg_avc.studies.cancellation.transmitted_force`).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from lg_avc.core.frequency import frequency_response, log_grid
+from lg_avc.core.parameters import AVCParameters, get_case
+from lg_avc.core.resonance import natural_frequencies
+from lg_avc.core.validation import ParameterError
+from lg_avc.studies.cancellation.harmonic import HarmonicResponse
+from lg_avc.studies.cancellation.plants import avc_plant
+from lg_avc.studies.design.absorber import absorber_response, mount_alone_response, tuned_absorber
+
+__all__ = ["resolved_grid", "open_loop_transfer", "closed_loop_transfer", "harmonic_ratio",
+           "improves"]
+
+
+def resolved_grid(w_min: float, w_max: float, points_per_decade: int, systems=(), extra=(),
+                  refine: int = 8, width: float = 1e-3) -> np.ndarray:
+    """A log grid with every resonance and anti-resonance of ``systems`` on it.
+
+    The natural frequencies of the oscillatory poles and of the oscillatory
+    transmission zeros of each SISO channel (and the frequencies ``extra``,
+    rad/s, for example the harmonics of the cycle rate) are added, each with
+    ``refine`` points on either side within a relative ``width``, so that a
+    peak or notch of a lightly damped mode is drawn at its true height.
+    """
+    w = [log_grid(w_min, w_max, points_per_decade)]
+    critical = [np.asarray(extra, dtype=float).ravel()]
+    for sys in systems:
+        critical.append(natural_frequencies(np.linalg.eigvals(sys.A)))
+        for i in range(sys.noutputs):
+            for j in range(sys.ninputs):
+                zeros = sys[i, j].zeros() if sys.nstates else []
+                zeros = np.asarray(zeros, dtype=complex)
+                critical.append(natural_frequencies(zeros[np.isfinite(zeros)]))
+    c = np.concatenate(critical) if critical else np.array([])
+    c = c[(c >= w_min) & (c <= w_max)]
+    offsets = np.concatenate([[0.0], np.geomspace(1e-7, width, refine)])
+    near = c[:, None] * (1.0 + np.concatenate([offsets, -offsets[1:]]))[None, :]
+    w.append(near.ravel())
+    return np.unique(np.concatenate(w))
+
+
+def open_loop_transfer(p: AVCParameters | str, omega) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    """``(z2/F2, FT/F2)`` over ``omega`` (m/N, 1) for the passive and fixed configurations.
+
+    Keys: ``"mount_alone"`` (before AVC, Appendix A), ``"none"`` (Table 4.1's LM
+    branch, no counter-force: "after AVC" in the thesis's sense), ``"thesis"``
+    (the impact force fed to the LM input, ``F1 = F2``) and ``"absorber"`` (the
+    LM branch retuned as an absorber at the cycle rate, ``k1 = 0``,
+    :func:`lg_avc.studies.design.tuned_absorber`).
+    """
+    p = get_case(p)
+    w = np.asarray(omega, dtype=float)
+    plant = avc_plant(p)
+    H = frequency_response(plant, w)
+    i2, iF = plant.output_index["z2"], plant.output_index["FT"]
+    j1, j2 = plant.input_index["F1"], plant.input_index["F2"]
+    out = {"mount_alone": mount_alone_response(p, w),
+           "none": (H[i2, j2], H[iF, j2]),
+           "thesis": (H[i2, j2] + H[i2, j1], H[iF, j2] + H[iF, j1])}
+    r = absorber_response(p, tuned_absorber(p), w)
+    out["absorber"] = (r.z2, r.FT)
+    return out
+
+
+def closed_loop_transfer(design, omega) -> tuple[np.ndarray, np.ndarray]:
+    """``(z2/F2, FT/F2)`` of a feedback design's closed loop (``design.closed_loop()``)."""
+    cl = design.closed_loop()
+    H = frequency_response(cl, omega)
+    j = cl.input_index["F2"]
+    return H[cl.output_index["z2"], j], H[cl.output_index["FT"], j]
+
+
+def harmonic_ratio(response: HarmonicResponse, name: str, orders=(1, 3, 5)) -> np.ndarray:
+    """``X_h / F2_h`` at the given harmonic orders of a steady state (``name``: ``z2`` or ``FT``)."""
+    if not isinstance(response, HarmonicResponse):
+        raise ParameterError(f"response must be a HarmonicResponse; got {type(response).__name__}")
+    idx = [int(np.flatnonzero(response.orders == h)[0]) for h in orders]
+    return np.asarray(response.signals[name])[idx] / np.asarray(response.signals["F2"])[idx]
+
+
+def improves(z2_reduction_db: float, ft_reduction_db: float, tolerance_db: float = 1.0) -> str:
+    """Which target a strategy improves by more than ``tolerance_db``: ``"z2 and FT"``,
+    ``"z2 only"``, ``"FT only"`` or ``"neither"`` (a reduction below ``-tolerance_db``
+    makes a target worse, said as ``"... (FT worse)"``)."""
+    z, f = z2_reduction_db > tolerance_db, ft_reduction_db > tolerance_db
+    words = {(True, True): "z2 and FT", (True, False): "z2 only", (False, True): "FT only",
+             (False, False): "neither"}[(z, f)]
+    worse = [name for name, v in (("z2", z2_reduction_db), ("FT", ft_reduction_db))
+             if v < -tolerance_db]
+    return words + (f" ({' and '.join(worse)} worse)" if worse else "")
