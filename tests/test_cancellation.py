@@ -248,7 +248,7 @@ def test_hinf_closed_loop_is_stable_and_meets_its_norm_bound(designs):
     assert all(row.stable for row in cn.closed_loop_robustness(h))
 
 
-def test_comparison_table_numbers_are_consistent(pulses, designs):
+def test_comparison_table_numbers_are_consistent(pulses, sinusoid, designs):
     rows = cn.compare_strategies(P, pulses, lqr=designs[0], lqr_im=designs[1], hinf=designs[2])
     by = {r.key: r for r in rows}
     assert by["none"].z2_fundamental_db == 0.0
@@ -257,6 +257,27 @@ def test_comparison_table_numbers_are_consistent(pulses, designs):
     assert by["cancel_z2"].peak_force == pytest.approx(ideal, rel=1e-3)
     assert by["collocated_all"].peak_force == pytest.approx(P.F2, rel=1e-2)
     assert rows[-1].strategy.startswith("H-infinity") and len(rows) == 10
+    # every counter-force is sized by its inertial actuator: the forcer travels F/(m_f w^2)
+    # relative to inertial space, less the body's motion
+    assert by["collocated"].actuator == cn.strategy_sizing(cn.operating_point(P, pulses)["collocated"])
+    sized = cn.strategy_sizing(cn.operating_point(P, sinusoid)["collocated"])   # the block is still
+    m_f = cn.InertialActuator().forcer_mass
+    assert sized.stroke == pytest.approx(P.F2 / (m_f * sinusoid.omega ** 2), rel=1e-6)
+    assert by["none"].actuator.stroke == 0.0 and by["none"].actuator.feasible
+    assert not by["cancel_z2"].actuator.feasible and "stroke" in by["cancel_z2"].actuator.exceeded
+
+
+def test_the_mount_damper_enters_both_plants_and_the_base_force():
+    q = P.replace(c3=12.0)
+    w = np.array([2.0, P.operating_frequency])
+    H = la.frequency_response(cn.avc_plant(q), w)
+    np.testing.assert_allclose(H[2], H[0] * q.k1 + H[1] * (q.k3 + 1j * w * q.c3), rtol=1e-10)
+    Hc = la.frequency_response(cn.collocated_plant(q), w)
+    np.testing.assert_allclose(Hc[2], Hc[0] * q.k1 + Hc[1] * (q.k3 + 1j * w * q.c3), rtol=1e-10)
+    # without it, the plants are those of the thesis: the velocity channel carries no force
+    for plant in (cn.avc_plant(P), cn.collocated_plant(P)):
+        H0 = la.frequency_response(plant, w)
+        np.testing.assert_allclose(H0[2], H0[0] * P.k1 + H0[1] * P.k3, rtol=1e-12)
 
 
 # --- bad input ---------------------------------------------------------------
@@ -278,6 +299,9 @@ def test_comparison_table_numbers_are_consistent(pulses, designs):
     (lambda: cn.perturbed_parameters(P, fraction=1.5), "fraction"),
     (lambda: cn.perturbed_frequency_response(cn.avc_plant, P, "M1", [1.0], [1.0]), "field"),
     (lambda: cn.tracking_tolerance(-3.0), "attenuation_db"),
+    (lambda: cn.InertialActuator(forcer_mass=0.0), "forcer_mass"),
+    (lambda: cn.InertialActuator(stroke_limit=-0.1), "stroke_limit"),
+    (lambda: cn.forcer_mass(M1=-1.0), "M1"),
 ])
 def test_bad_input_raises_parameter_error_naming_the_field(make, field):
     with pytest.raises(ParameterError, match=field):
