@@ -137,12 +137,18 @@ def absorber_response(p: AVCParameters | str, absorber: Absorber, omega, f2=1.0)
 def mount_alone_response(p: AVCParameters | str, omega, f2=1.0) -> tuple[np.ndarray, np.ndarray]:
     """``(z2, FT)`` of the LG on its mount alone (Appendix A, eq. A.1, with ``c3``).
 
-    ``z2 = f2 / (k3 - M2 w^2 + j w c3)``, ``FT = (k3 + j w c3) z2``.
+    ``z2 = f2 / (k3 - M2 w^2 + j w c3)``, ``FT = (k3 + j w c3) z2``; at the undamped
+    resonance itself (``c3 = 0``, ``w`` exactly ``sqrt(k3/M2)``) both are returned as
+    ``inf``: the response is unbounded.
     """
     p = get_case(p)
     w = np.asarray(omega, dtype=float)
-    z2 = f2 / (p.k3 - p.M2 * w ** 2 + 1j * w * p.c3)
-    return z2, (p.k3 + 1j * w * p.c3) * z2
+    den = p.k3 - p.M2 * w ** 2 + 1j * w * p.c3
+    mount = p.k3 + 1j * w * p.c3
+    resonant = den == 0
+    safe = np.where(resonant, 1.0, den)
+    z2 = np.where(resonant, np.inf, f2 / safe)
+    return z2, np.where(resonant, np.inf, mount * f2 / safe)
 
 
 def reduction_db(reference, value) -> np.ndarray:
