@@ -49,7 +49,9 @@ class SummaryRow:
     meets : bool
         ``worst_ft_db <= -target.reduction_db``.
     peak_force, stroke, peak_power : float
-        Largest over the band: N, m (forcer travel; for an absorber its stroke), W.
+        Largest over the band: N (the actuator's force; for the adaptive absorber the
+        LM force emulating its change of stiffness), m (forcer travel; for an absorber its
+        stroke), W.
     feasible : bool
         Stroke and power within the actuator's limits.
     """
@@ -105,12 +107,13 @@ def strategy_summary(p: AVCParameters | str, fundamental_per_omega2: float, *,
     at0 = (two_mass_response(**kw, omega=w0, f2=1.0), two_mass_response(**kw, omega=w0, f1=-1.0, f2=0.0))
     rows = []
 
-    def add(key, label, z1, z2, FT, force=None, body=None, stroke=None, power=None):
+    def add(key, label, z1, z2, FT, force=None, body=None, stroke=None, power=None,
+            internal_force=None):
         if force is not None:
             s = harmonic_sizing(force, body, w, actuator.forcer_mass)
             peak_force, stroke, power = np.max(s.peak_force), np.max(s.stroke), np.max(s.peak_power)
         else:
-            peak_force = 0.0
+            peak_force = 0.0 if internal_force is None else np.max(np.abs(internal_force))
             stroke = 0.0 if stroke is None else np.max(stroke)
             power = 0.0 if power is None else np.max(power)
         worst = float(np.max(-db_ratio(F, FT)))             # -inf: cancelled to rounding
@@ -153,5 +156,5 @@ def strategy_summary(p: AVCParameters | str, fundamental_per_omega2: float, *,
         r = adaptive_absorber_response(p, adaptive, w, F)
         add("adaptive", "adaptive absorber (LM emulating the stiffness)", r.response.z1,
             r.response.z2, r.response.FT, stroke=np.abs(r.response.stroke),
-            power=r.emulation_peak_power)
+            power=r.emulation_peak_power, internal_force=r.emulation_force)
     return rows
