@@ -22,7 +22,8 @@ from lg_avc.studies.design.absorber import reduction_db, tuned_absorber
 from lg_avc.studies.design.dynamics import model_arrays, two_mass_poles, two_mass_response
 
 __all__ = ["STANDARD_GRAVITY", "mount_frequency", "mount_damping_ratio", "with_mount",
-           "static_deflection", "MountSweep", "mount_sweep", "Verdict", "verdicts", "holding_ranges"]
+           "static_deflection", "MountSweep", "mount_sweep", "MountVerdict", "verdicts",
+           "holding_ranges"]
 
 #: Standard gravity, m/s^2 (for the static deflection).
 STANDARD_GRAVITY = 9.80665
@@ -142,7 +143,7 @@ def mount_sweep(p: AVCParameters | str, frequencies, damping_ratios) -> MountSwe
 
 
 @dataclasses.dataclass(frozen=True)
-class Verdict:
+class MountVerdict:
     """One conclusion of the workbook over the mounts of a :class:`MountSweep`.
 
     Attributes
@@ -164,21 +165,21 @@ class Verdict:
         return (float(f.min()), float(f.max())) if f.size else (math.nan, math.nan)
 
 
-def verdicts(s: MountSweep, target_db: float = 20.0) -> list[Verdict]:
+def verdicts(s: MountSweep, target_db: float = 20.0) -> list[MountVerdict]:
     """The conclusions of notebooks 07 and 10 tested on every mount of ``s``."""
     return [
-        Verdict("the mount alone keeps |FT/F2| 20 dB or more below the impact force",
+        MountVerdict("the mount alone keeps |FT/F2| 20 dB or more below the impact force",
                 s.mount_alone <= -target_db),
-        Verdict("the engine runs above both natural frequencies", s.top_mode_ratio > 1.0),
-        Verdict("F1 = F2 leaves z2 practically unchanged (within 1 dB)",
+        MountVerdict("the engine runs above both natural frequencies", s.top_mode_ratio > 1.0),
+        MountVerdict("F1 = F2 leaves z2 practically unchanged (within 1 dB)",
                 np.abs(s.thesis_z2_db) < 1.0),
-        Verdict("cancelling z2 through the LM raises the force on the base",
+        MountVerdict("cancelling z2 through the LM raises the force on the base",
                 s.cancel_z2_ft_db < 0.0),
-        Verdict("the LM counter-force that cancels z2 exceeds the impact force tenfold",
+        MountVerdict("the LM counter-force that cancels z2 exceeds the impact force tenfold",
                 s.counter_force > 10.0),
-        Verdict("the retuned absorber cuts FT by 20 dB or more against the mount alone",
+        MountVerdict("the retuned absorber cuts FT by 20 dB or more against the mount alone",
                 s.absorber_ft_db >= target_db),
-        Verdict("a transient decays within a minute", s.decay_time <= 60.0),
+        MountVerdict("a transient decays within a minute", s.decay_time <= 60.0),
     ]
 
 
