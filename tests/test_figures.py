@@ -361,6 +361,6 @@ def test_every_bode_figure_declares_its_magnitude_axes(stem):
         log_x = any(s in src for s in ("semilogx(", 'set_xscale("log")', "plot_magnitude(", "plot_bode(",
                                         "plot_transfer_matrix(", "grid_and_resolved("))
         if db_axis and log_x:
-            assert any(d in src for d in DECLARING) or "def " in src and "declare_magnitude_axes" in src, src[:200]
+            assert any(d in src for d in DECLARING), f"{stem}: undeclared magnitude axes in\n{src[:200]}"
             assert "magnitude_db(" not in src.replace(".magnitude_db", ""), \
                 f"{stem}: a figure cell computes magnitudes itself instead of drawing a resolved response"
