@@ -30,9 +30,14 @@ test: $(STAMP)
 	$(BIN)/python -m compileall -q lg_avc
 	$(BIN)/python -m pytest
 
-## Explore the workbook interactively.
+## Explore the workbook interactively: JupyterLab with the workbook's server configuration
+## (jupyter/: saving normalises notebooks as the report builder does), no news or update
+## check, CurveZMQ between server and kernels.
+LAB_FLAGS := --LabApp.news_url= --LabApp.check_for_updates_class=jupyterlab.NeverCheckForUpdate \
+	--KernelManager.transport_encryption=auto
 lab: $(STAMP)
-	$(BIN)/jupyter lab notebooks/00_index.ipynb
+	JUPYTER_CONFIG_PATH="$(CURDIR)/jupyter$${JUPYTER_CONFIG_PATH:+:$$JUPYTER_CONFIG_PATH}" \
+	  $(BIN)/jupyter lab $(LAB_FLAGS) $$([ "$$(id -u)" = 0 ] && echo --allow-root) notebooks/00_index.ipynb
 
 clean:
 	rm -rf reports .pytest_cache

@@ -371,14 +371,28 @@ AUDIT_AXIS = _a(
     "0.1–50 rad/s, 400 points per decade", "", {"w_min": 0.1, "w_max": 50.0,
                                                 "points_per_decade": 400}, "rad/s", (_NB08,))
 
-#: Slider ranges of the explorer.
+#: Slider ranges and starting points of the explorers.
 EXPLORER_RANGES = _a(
-    "explorer_ranges", "slider ranges", "—",
-    "from 0 to about 4 times the largest Table 4.1 value; the lower ends are invalid values "
-    "(a zero mass or stiffness) on purpose, to show the validation message", "",
-    {"M1": (0.0, 50.0, 0.5), "M2": (0.0, 100.0, 0.5), "k1": (0.0, 1000.0, 1.0),
-     "k2": (0.0, 2000.0, 1.0), "k3": (0.0, 1500.0, 1.0), "c": (0.0, 50.0, 0.01),
-     "F1": (0.0, 400.0, 0.5), "F2": (0.0, 400.0, 0.5)}, "", (_NB09,))
+    "explorer_ranges", "slider ranges and starting points of the explorers", "—",
+    "AVC model: from 0 to about 4 times the largest Table 4.1 value. Cancellation: cycle time "
+    "0–0.5 s with the masses, stiffnesses and damping of the case kept (the mounts do not change "
+    "with the engine's rate), counter-force errors ±100 % and ±180°, starting from 10 % and 10°. "
+    "Quarter cars: masses 0–600 kg and 0–400 kg, the LQR and H2 weights on logarithmic sliders "
+    "over the printed values. The lower ends of the mass, stiffness and cycle-time ranges are "
+    "invalid values (zero) on purpose",
+    "a zero mass, stiffness or cycle time shows the validation message instead of a figure; "
+    "a perfect counter-force would start the cancellation explorer at an empty residual",
+    {"avc": {"M1": (0.0, 50.0, 0.1), "M2": (0.0, 100.0, 0.1), "k1": (0.0, 1000.0, 0.01),
+             "k2": (0.0, 2000.0, 0.01), "k3": (0.0, 1500.0, 0.01), "c": (0.0, 50.0, 0.001),
+             "F1": (0.0, 400.0, 0.5), "F2": (0.0, 400.0, 0.5)},
+     "cancellation": {"cycle_time": (0.0, 0.5, 0.005), "amplitude_error": (-1.0, 1.0, 0.01),
+                      "phase_error": (-180.0, 180.0, 1.0)},
+     "quarter_car": {"ms": (0.0, 600.0, 1.0), "mu": (0.0, 400.0, 1.0), "v1": (0.0, 4000.0, 10.0),
+                     "v2": (0.0, 32000.0, 100.0), "q1": (0.0, 10.0, 0.1), "q2": (0.0, 10.0, 0.1),
+                     "q3": (0.0, 10.0, 0.1), "q4": (0.0, 10.0, 0.1), "r": (-3.0, 2.0, 0.1),
+                     "rho_travel": (0.0, 8.0, 0.1), "rho_tyre": (0.0, 8.0, 0.1),
+                     "ct": (0.0, 2000.0, 10.0)}},
+    "", (_NB09,))
 
 #: Every assumption, in notebook order.
 REGISTER: tuple[Assumption, ...] = tuple(

@@ -22,6 +22,7 @@ Usage::
 from __future__ import annotations
 
 import argparse
+import copy
 import os
 import sys
 import time
@@ -41,9 +42,21 @@ NOTEBOOKS = ROOT / "notebooks"
 REPORTS = ROOT / "reports"
 FIGURES = ROOT / "figures"
 
+#: The notebook metadata JupyterLab writes for the project's kernel (ipykernel's
+#: kernel_info: the kernelspec and the language_info of the Python that runs the kernel,
+#: the one running this script). Committed notebooks carry exactly this, so opening one in
+#: Lab changes nothing.
 METADATA = {
     "kernelspec": {"display_name": "Python 3 (ipykernel)", "language": "python", "name": "python3"},
-    "language_info": {"name": "python", "pygments_lexer": "ipython3"},
+    "language_info": {
+        "codemirror_mode": {"name": "ipython", "version": sys.version_info[0]},
+        "file_extension": ".py",
+        "mimetype": "text/x-python",
+        "name": "python",
+        "nbconvert_exporter": "python",
+        "pygments_lexer": f"ipython{sys.version_info[0]}",
+        "version": sys.version.split()[0],
+    },
 }
 RANDOM_MIME = ("application/vnd.jupyter.widget-view+json",)
 
@@ -53,8 +66,14 @@ class NotebookFailed(RuntimeError):
 
 
 def normalise(nb) -> None:
-    """Strip what changes from run to run; give every cell a stable id."""
-    nb.metadata = nbformat.from_dict(METADATA)
+    """Strip what changes from run to run; give every cell a stable id.
+
+    The metadata becomes :data:`METADATA`; execution timings, widget views
+    (random model ids) and widget state go. Also the server's pre-save hook
+    (``jupyter/jupyter_server_config.py``), so that saving a notebook in
+    JupyterLab after running it writes what the report builder writes.
+    """
+    nb.metadata = nbformat.from_dict(copy.deepcopy(METADATA))
     for index, cell in enumerate(nb.cells):
         cell.setdefault("id", f"cell-{index:03d}")
         cell.metadata.pop("execution", None)

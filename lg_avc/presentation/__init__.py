@@ -1,7 +1,7 @@
 """Presentation: the figure style and generic plot helpers (:mod:`.style`), figure
 saving (:mod:`.figures`) and tables (:mod:`.tables`), re-exported here; the
 catalogue (:mod:`.catalog`), the ledger tables (:mod:`.ledger_view`), formula
-displays (:mod:`.formulas`) and the explorer (:mod:`.explore`) load when
+displays (:mod:`.formulas`) and the explorers (:mod:`.explorers`) load when
 imported, since they read the audit or need ipywidgets.
 """
 

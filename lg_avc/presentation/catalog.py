@@ -61,7 +61,8 @@ NOTEBOOKS: tuple[tuple[str, str, str], ...] = (
      "cancellation at the operating frequency, FXLMS, LQR and H-infinity"),
     ("08_reproduction_audit.ipynb", "Reproduction audit",
      "every printed equation checked symbolically; the ledger summarised"),
-    ("09_explore.ipynb", "Explorer", "sliders for every model parameter"),
+    ("09_explore.ipynb", "Explorers",
+     "sliders for the AVC model, the cancellation at the cycle rate and the quarter cars"),
 )
 
 
@@ -226,8 +227,24 @@ _AUDIT: tuple[CatalogEntry, ...] = (
 )
 
 
+_NB9 = "09_explore.ipynb"
+
+
+_EXPLORERS: tuple[CatalogEntry, ...] = (
+    CatalogEntry("Workbook", "Explorer of the AVC model, default state (Table 4.1, 3BM): "
+                 "pole-zero map, Bode plot of z22, response to the forces switched on", _NB9,
+                 ("ext9_01_avc_model_explorer.png",)),
+    CatalogEntry("Workbook", "Explorer of the cancellation at the cycle rate, default state: "
+                 "z2 and FT over two cycles, harmonic levels, with a 10 % and 10 degree error",
+                 _NB9, ("ext9_02_cancellation_explorer.png",)),
+    CatalogEntry("Workbook", "Explorer of the Chapter V quarter cars, default state ([45], LQR C): "
+                 "travel per road displacement, step response, poles", _NB9,
+                 ("ext9_03_quarter_car_explorer.png",)),
+)
+
+
 CATALOG: tuple[CatalogEntry, ...] = (
-    _CHAPTER_3 + _CHAPTER_4 + _CHAPTER_5 + _CHAPTER_6 + _CHAPTER_7 + _AUDIT
+    _CHAPTER_3 + _CHAPTER_4 + _CHAPTER_5 + _CHAPTER_6 + _CHAPTER_7 + _AUDIT + _EXPLORERS
 )
 
 

@@ -1,0 +1,437 @@
+"""The one explorer mechanism: controls, states, drawing in place and rendering.
+
+An explorer is an :class:`ExplorerSpec`: its controls (:class:`Slider`,
+:class:`Choice`), a ``panels`` function that lays out fixed axes once, a
+``compute`` function from control values to figure data (or an
+:class:`Invalid` state carrying the validation message) and a ``draw``
+function that puts the data on the axes through a :class:`Canvas`.
+
+The canvas is immediate in its interface and retained underneath: the first
+call of ``canvas.line("z2", "time", t, z2)`` creates a line, later calls move
+its data (``set_data``), an artist that one update does not draw is hidden, and
+nothing is laid out again. :class:`Renderer` draws the static part of the
+figure (axes, ticks, labels, legends) once, keeps it as a background, and on
+each update restores it and draws only the moving artists on top (blitting)
+before encoding the picture as PNG. :class:`Explorer` holds the control values
+and the last state, so that the widgets of :mod:`.view` and the tests drive the
+same object.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import dataclasses
+import io
+import math
+import textwrap
+import time
+from collections.abc import Callable, Mapping
+
+import matplotlib as mpl
+import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+from PIL import Image
+
+from lg_avc.core.validation import ParameterError
+from lg_avc.presentation.style import STYLE
+
+__all__ = ["Slider", "Choice", "Invalid", "ExplorerSpec", "Canvas", "Renderer", "Explorer",
+    "check_values", "evaluate", "finite_or_nan"]
+
+
+@dataclasses.dataclass(frozen=True)
+class Slider:
+    """A numeric control.
+
+    Attributes
+    ----------
+    name : str
+        Key of the value in the mapping given to ``compute``.
+    label : str
+        Short label shown beside the slider (with the unit).
+    lo, hi, step : float
+        Range and step; for ``log=True`` the range and step of ``log10`` of the value.
+    log : bool
+        Logarithmic slider (values ``10**lo`` .. ``10**hi``).
+    fmt : str
+        Format of the readout.
+    when : tuple of (str, tuple of str), optional
+        ``(choice name, options)``: the slider applies only while that choice
+        has one of these options (it is disabled otherwise).
+    """
+
+    name: str
+    label: str
+    lo: float
+    hi: float
+    step: float
+    log: bool = False
+    fmt: str = ".4g"
+    when: tuple[str, tuple[str, ...]] | None = None
+
+    def contains(self, value: float) -> bool:
+        """Whether ``value`` lies on the slider's range."""
+        lo, hi = (10.0 ** self.lo, 10.0 ** self.hi) if self.log else (self.lo, self.hi)
+        return lo - 1e-12 * abs(lo) <= value <= hi + 1e-12 * abs(hi)
+
+
+@dataclasses.dataclass(frozen=True)
+class Choice:
+    """A selector among named options.
+
+    Attributes
+    ----------
+    name, label : str
+    options : tuple of (str, str)
+        ``(value, label)`` pairs.
+    presets : mapping, optional
+        Option value -> values of other controls that selecting it loads (the
+        case selector loads a row of Table 4.1).
+    when : tuple of (str, tuple of str), optional
+        As for :class:`Slider`.
+    """
+
+    name: str
+    label: str
+    options: tuple[tuple[str, str], ...]
+    presets: Mapping[str, Mapping[str, float]] | None = None
+    when: tuple[str, tuple[str, ...]] | None = None
+
+    @property
+    def values(self) -> tuple[str, ...]:
+        return tuple(v for v, _ in self.options)
+
+
+@dataclasses.dataclass(frozen=True)
+class Invalid:
+    """A state with no figure: the controls do not make a valid model.
+
+    Attributes
+    ----------
+    message : str
+        The validation message (it names the parameter and its valid range).
+    """
+
+    message: str
+
+
+@dataclasses.dataclass(frozen=True)
+class ExplorerSpec:
+    """One explorer: controls, fixed panels, data and drawing.
+
+    Attributes
+    ----------
+    key : str
+        Short name (``"avc"``).
+    title : str
+    controls : tuple of Slider or Choice
+    defaults : mapping
+        Starting value of every control.
+    panels : callable
+        ``panels(figure) -> {name: Axes}``; labels, limits, titles and any
+        static line are set here, once.
+    compute : callable
+        ``compute(values) -> data`` or :class:`Invalid`. A
+        :class:`~lg_avc.core.validation.ParameterError` it raises becomes an
+        :class:`Invalid` state too. ``data.notes`` (a tuple of str), if
+        present, is shown under the figure (for example why a response is zero).
+    draw : callable
+        ``draw(canvas, data)``.
+    figsize : (float, float)
+        Inches at 100 dpi.
+    """
+
+    key: str
+    title: str
+    controls: tuple[Slider | Choice, ...]
+    defaults: Mapping[str, object]
+    panels: Callable[[Figure], Mapping[str, object]]
+    compute: Callable[[Mapping[str, object]], object]
+    draw: Callable[["Canvas", object], None]
+    figsize: tuple[float, float] = (8.0, 5.0)
+
+    def __post_init__(self):
+        names = [c.name for c in self.controls]
+        if len(set(names)) != len(names) or set(names) != set(self.defaults):
+            raise ParameterError(f"ExplorerSpec {self.key!r}: every control needs exactly one "
+                                 f"default; controls {names}, defaults {sorted(self.defaults)}")
+
+    def control(self, name: str) -> Slider | Choice:
+        for c in self.controls:
+            if c.name == name:
+                return c
+        raise ParameterError(f"explorer {self.key!r} has no control {name!r}; controls: "
+                             f"{', '.join(c.name for c in self.controls)}")
+
+    def evaluate(self, **changes):
+        """``compute`` at the defaults with ``changes``: data or :class:`Invalid` (never raises
+        for a value of a known control)."""
+        return evaluate(self, check_values(self, dict(self.defaults, **changes)))
+
+
+def check_values(spec: ExplorerSpec, values: Mapping[str, object]) -> dict:
+    """Values of ``spec``'s controls; an unknown name or option raises ParameterError."""
+    out = {}
+    for name, value in values.items():
+        control = spec.control(name)
+        if isinstance(control, Choice) and value not in control.values:
+            raise ParameterError(f"{spec.key}.{name} must be one of {control.values}; got {value!r}")
+        out[name] = value
+    return out
+
+
+def evaluate(spec: ExplorerSpec, values: Mapping[str, object]):
+    try:
+        return spec.compute(values)
+    except (ParameterError, np.linalg.LinAlgError, ZeroDivisionError) as exc:
+        return Invalid(str(exc))
+
+
+class Canvas:
+    """Draw on fixed panels, creating each named artist once and updating it after.
+
+    Every artist made here is animated (drawn over the cached background);
+    :meth:`begin` and :meth:`end` bracket one update, and an artist not drawn
+    in between is hidden.
+    """
+
+    def __init__(self, figure: Figure, panels: Mapping[str, object]):
+        self.figure = figure
+        self.panels = dict(panels)
+        self.artists: dict[str, object] = {}
+        self.legends: set[str] = set()
+        self.static_changed = True
+        self._touched: set[str] = set()
+
+    def _panel(self, panel: str):
+        try:
+            return self.panels[panel]
+        except KeyError:
+            raise ParameterError(f"no panel {panel!r}; panels: {', '.join(self.panels)}") from None
+
+    def begin(self) -> None:
+        self._touched = set()
+
+    def end(self) -> None:
+        for key, artist in self.artists.items():
+            if key not in self._touched:
+                artist.set_visible(False)
+
+    def _claim(self, key: str, kind: type):
+        artist = self.artists.get(key)
+        if artist is not None and not isinstance(artist, kind):
+            raise ParameterError(f"artist {key!r} is a {type(artist).__name__}, not a {kind.__name__}")
+        self._touched.add(key)
+        return artist
+
+    def line(self, key: str, panel: str, x, y, **style):
+        """A line (or markers, with ``linestyle="none"``) of data ``x``, ``y``."""
+        artist = self._claim(key, mpl.lines.Line2D)
+        if artist is None:
+            (artist,) = self._panel(panel).plot(x, y, animated=True, **style)
+            self.artists[key] = artist
+        else:
+            artist.set_data(x, y)
+            artist.set_visible(True)
+        return artist
+
+    def text(self, key: str, panel: str, x: float, y: float, text: str, **style):
+        """Text at axes coordinates ``(x, y)`` of ``panel``."""
+        artist = self._claim(key, mpl.text.Text)
+        if artist is None:
+            ax = self._panel(panel)
+            style.setdefault("transform", ax.transAxes)
+            artist = ax.text(x, y, text, animated=True, **style)
+            self.artists[key] = artist
+        else:
+            artist.set_text(text)
+            artist.set_visible(True)
+        return artist
+
+    def legend(self, panel: str, keys, **style) -> None:
+        """A legend of the named artists (static: made once, at the first update)."""
+        if panel in self.legends:
+            return
+        handles = [self.artists[k] for k in keys]
+        legend = self._panel(panel).legend(handles, [h.get_label() for h in handles], **style)
+        for part in legend.findobj():      # the legend's copies of the handles are static
+            part.set_animated(False)
+            part.set_visible(True)
+        self.legends.add(panel)
+        self.static_changed = True
+
+    def limits(self, panel: str, xlim=None, ylim=None) -> None:
+        """Change a panel's limits (static: the background is drawn again)."""
+        ax = self._panel(panel)
+        for lim, get, set_ in ((xlim, ax.get_xlim, ax.set_xlim), (ylim, ax.get_ylim, ax.set_ylim)):
+            if lim is not None and tuple(get()) != tuple(lim):
+                set_(lim)
+                self.static_changed = True
+
+
+def _png(rgba: np.ndarray) -> bytes:
+    out = io.BytesIO()
+    Image.fromarray(np.ascontiguousarray(rgba[..., :3])).save(out, format="PNG", compress_level=1)
+    return out.getvalue()
+
+
+class Renderer:
+    """A fixed figure for one explorer, redrawn by blitting; PNG out."""
+
+    def __init__(self, spec: ExplorerSpec):
+        self.spec = spec
+        with mpl.rc_context(STYLE):
+            self.figure = Figure(figsize=spec.figsize, dpi=100, layout="constrained")
+            FigureCanvasAgg(self.figure)
+            self.canvas = Canvas(self.figure, spec.panels(self.figure))
+        self._background = None
+
+    @property
+    def size(self) -> tuple[int, int]:
+        """Picture width and height, pixels."""
+        w, h = self.figure.canvas.get_width_height()
+        return w, h
+
+    def draw(self, data) -> None:
+        """Update the artists for ``data`` and paint them (no encoding)."""
+        agg = self.figure.canvas
+        with mpl.rc_context(STYLE):
+            self.canvas.begin()
+            self.spec.draw(self.canvas, data)
+            self.canvas.end()
+            if self._background is None or self.canvas.static_changed:
+                agg.draw()                          # lays out once, then the layout is frozen
+                self.figure.set_layout_engine("none")
+                self._background = agg.copy_from_bbox(self.figure.bbox)
+                self.canvas.static_changed = False
+            else:
+                agg.restore_region(self._background)
+            for artist in self.canvas.artists.values():
+                if artist.get_visible():
+                    self.figure.draw_artist(artist)
+
+    @contextlib.contextmanager
+    def whole(self):
+        """The figure with every artist static (drawn by a plain ``savefig``), inside the block."""
+        artists = list(self.canvas.artists.values())
+        for artist in artists:
+            artist.set_animated(False)
+        try:
+            yield self.figure
+        finally:
+            for artist in artists:
+                artist.set_animated(True)
+
+    def pixels(self) -> np.ndarray:
+        """The current picture, RGBA, shape (height, width, 4)."""
+        return np.asarray(self.figure.canvas.buffer_rgba())
+
+    def png(self) -> bytes:
+        return _png(self.pixels())
+
+    def panel_boxes(self) -> dict[str, tuple[float, float, float, float]]:
+        """Each panel's box as fractions of the picture ``(left, top, right, bottom)``."""
+        out = {}
+        for name, ax in self.canvas.panels.items():
+            (x0, y0), (x1, y1) = ax.get_position().get_points()
+            out[name] = (x0, 1.0 - y1, x1, 1.0 - y0)
+        return out
+
+    def message_png(self, message: str) -> bytes:
+        """A picture of the figure's size showing only ``message``."""
+        with mpl.rc_context(STYLE):
+            fig = Figure(figsize=self.spec.figsize, dpi=100)
+            agg = FigureCanvasAgg(fig)
+            wrapped = "\n".join(textwrap.wrap(message, 70))
+            fig.text(0.5, 0.5, wrapped, ha="center", va="center", color="#b00000", fontsize=12,
+                     wrap=False)
+            agg.draw()
+            return _png(np.asarray(agg.buffer_rgba()))
+
+
+class Explorer:
+    """The state of one explorer: control values, the last data or message, the picture.
+
+    Parameters
+    ----------
+    spec : ExplorerSpec
+    **values
+        Starting values that differ from ``spec.defaults``.
+    """
+
+    def __init__(self, spec: ExplorerSpec, **values):
+        self.spec = spec
+        self.values = check_values(spec, dict(spec.defaults, **values))
+        self.renderer = Renderer(spec)
+        self.state = None
+        self.picture = b""
+        self.timing: dict[str, float] = {}
+        self._messages: dict[str, bytes] = {}
+        self.update()
+
+    @property
+    def notes(self) -> tuple[str, ...]:
+        """What the status line under the figure says."""
+        if isinstance(self.state, Invalid):
+            return (self.state.message,)
+        return tuple(getattr(self.state, "notes", ()))
+
+    def update(self, **changes):
+        """Set control values, recompute and redraw; return the data or :class:`Invalid`.
+
+        ``timing`` then holds the seconds spent computing, drawing and encoding.
+        """
+        self.values.update(check_values(self.spec, changes))
+        t0 = time.perf_counter()
+        self.state = evaluate(self.spec, self.values)
+        t1 = time.perf_counter()
+        if isinstance(self.state, Invalid):
+            message = self.state.message
+            if message not in self._messages:
+                self._messages[message] = self.renderer.message_png(message)
+            t2 = time.perf_counter()
+            self.picture = self._messages[message]
+        else:
+            self.renderer.draw(self.state)
+            t2 = time.perf_counter()
+            self.picture = self.renderer.png()
+        t3 = time.perf_counter()
+        self.timing = {"compute": t1 - t0, "draw": t2 - t1, "encode": t3 - t2, "total": t3 - t0}
+        return self.state
+
+    def select(self, name: str, option: str):
+        """Set a :class:`Choice` and load its preset values; return the new state."""
+        control = self.spec.control(name)
+        if not isinstance(control, Choice):
+            raise ParameterError(f"{self.spec.key}.{name} is not a choice")
+        changes = {name: option}
+        check_values(self.spec, changes)
+        if control.presets and option in control.presets:
+            changes.update(control.presets[option])
+        return self.update(**changes)
+
+    def default_figure(self) -> Figure:
+        """The figure of the default state, drawn whole (every artist static), for
+        :func:`~lg_avc.presentation.save_figure`; a figure of its own, so the live one is
+        left as it is."""
+        renderer = Renderer(self.spec)
+        data = self.spec.evaluate()
+        if isinstance(data, Invalid):
+            raise ParameterError(f"explorer {self.spec.key!r}: the default state is invalid: "
+                                 f"{data.message}")
+        renderer.draw(data)
+        for artist in renderer.canvas.artists.values():
+            artist.set_animated(False)
+        return renderer.figure
+
+    def active(self, name: str) -> bool:
+        """Whether control ``name`` applies to the current choices (see ``Slider.when``)."""
+        when = self.spec.control(name).when
+        return when is None or self.values[when[0]] in when[1]
+
+
+def finite_or_nan(x) -> np.ndarray:
+    """``x`` as float with non-finite entries replaced by NaN (not drawn)."""
+    a = np.asarray(x, dtype=float)
+    return np.where(np.isfinite(a), a, math.nan)
