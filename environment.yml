@@ -28,5 +28,7 @@ dependencies:
   - websocket-client=1.9.2
   - pyzmq=27.3.0
   - jupyter_client=8.10.0
+  - playwright=1.65.2
+  - jupyter-server-mathjax=0.2.6
   - pip:
     - -e .

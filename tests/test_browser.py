@@ -142,7 +142,7 @@ def test_explorers_in_jupyterlab(session):
     assert page.locator(".jp-FileBrowser").first.is_visible(), "the file browser is not open"
     bench.run_all_cells(page, explorers=len(ex.EXPLORERS))
     latencies = []
-    for key, (spec, _) in ex.EXPLORERS.items():
+    for key, spec in ex.EXPLORERS.items():
         root = bench.explorer_root(page, key)
         root.scroll_into_view_if_needed()
         boxes = ex.Renderer(spec).panel_boxes()

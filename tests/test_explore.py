@@ -1,60 +1,206 @@
-"""The explorer's update logic (a pure function from parameters to figure data)."""
+"""The explorers: their data are the models, the mechanism draws in place, the view wires it.
 
-import matplotlib.pyplot as plt
+Physics: the AVC explorer's poles, zeros, Bode data and step responses are the
+model's (cross-checked against python-control); the cancellation explorer's
+residual at the fundamental is the closed form ``|1 - (1 + e) e^{j phi}|`` of a
+counter-force off in amplitude and phase; the quarter-car explorer's smart
+suspension with no extra element is the passive car and its LQR presets are
+the printed designs. Mechanism: artists are made once and moved after, the
+layout and limits never change, a blitted picture equals a full redraw, and
+invalid values give the validation message, never a traceback.
+"""
+
+import json
+from pathlib import Path
+
+import control as ct
 import numpy as np
 import pytest
 
 import lg_avc as la
-from lg_avc.presentation import explore as ex
+from lg_avc.presentation import explorers as ex
+from lg_avc.presentation.catalog import CATALOG
+from lg_avc.studies import cancellation as cx
+from lg_avc.studies import quarter_car as qc
+
+ROOT = Path(__file__).resolve().parents[1]
+
+#: explorer key -> the saved default figure the notebook shows without a kernel
+FIGURES = dict(zip(ex.EXPLORERS, sorted(f[:-4] for e in CATALOG if e.notebook == "09_explore.ipynb"
+                                        for f in e.files)))
 
 
 @pytest.mark.parametrize("case", la.CASES)
-def test_explorer_data_is_the_model(case):
+def test_avc_state_is_the_model(case):
     p = la.TABLE_4_1[case]
-    data = ex.explorer_data(p)
-    np.testing.assert_allclose(np.sort_complex(data.poles), np.sort_complex(la.avc_state_space(p).poles()))
-    np.testing.assert_allclose(np.sort_complex(data.zeros),
-                               np.sort_complex(np.roots([p.M1, p.c, p.k1 + p.k2])), rtol=1e-9)
-    H = la.frequency_response(la.avc_state_space(p), data.omega, "z2", "F2")
-    np.testing.assert_allclose(data.magnitude_db, la.magnitude_db(H))
-    # the step response starts at rest and oscillates about the static deflection
-    z_static = la.static_displacement(p)[:, 1]
-    assert data.z1[0] == 0 and data.z2[0] == 0
-    assert abs(np.mean(data.z2) - z_static[1]) < 0.1 * abs(z_static[1])
+    d = ex.avc_state(p)
+    ss = la.avc_state_space(p)
+    np.testing.assert_allclose(np.sort_complex(d.poles), np.sort_complex(ss.poles()))
+    np.testing.assert_allclose(np.sort_complex(d.zeros),
+                               np.sort_complex(la.avc_transfer_matrix(p)[1, 1].zeros()), rtol=1e-9)
+    H = la.frequency_response(ss, d.omega, "z2", "F2")
+    np.testing.assert_allclose(d.magnitude_db, la.magnitude_db(H))
+    # the exact step responses agree with a numerical integration of both unit inputs
+    step = ct.forced_response(ss, T=d.t, U=np.ones((2, d.t.size)))
+    y = np.asarray(step.outputs)
+    scale = np.max(np.abs(y))
+    np.testing.assert_allclose(d.z1, y[0], atol=1e-6 * scale)
+    np.testing.assert_allclose(d.z2, y[1], atol=1e-6 * scale)
+    # they start at rest and oscillate about the static deflection
+    z_static = la.static_displacement(p).sum(axis=1)
+    assert d.z1[0] == pytest.approx(0, abs=1e-12) and d.z2[0] == pytest.approx(0, abs=1e-12)
+    assert abs(np.mean(d.z2[d.t > 20]) - z_static[1]) < 0.15 * abs(z_static[1])
 
 
-def test_update_returns_the_validation_message_not_a_traceback():
-    values = dict(la.TABLE_4_1["3BM"].__dict__)
-    assert isinstance(ex.explorer_update(values), ex.ExplorerData)
+def test_zero_forces_say_which_response_is_zero():
+    no_f2 = ex.AVC_MODEL.evaluate(F2=0.0)
+    assert no_f2.omega.size == 0 and "F2 = 0" in no_f2.notes[0] and "zero" in no_f2.notes[0]
+    no_f1 = ex.AVC_MODEL.evaluate(F1=0.0)
+    np.testing.assert_allclose(no_f1.z2, no_f1.z2_without_f1)
+    assert "no counter-force" in no_f1.notes[0]
+    neither = ex.AVC_MODEL.evaluate(F1=0.0, F2=0.0)
+    assert np.all(neither.z2 == 0) and "every response is zero" in neither.notes[0]
+    assert ex.AVC_MODEL.evaluate().notes == ()
+
+
+def test_invalid_values_give_the_validation_message_not_a_traceback():
     for field in ("M1", "M2", "k1", "k2", "k3"):
-        message = ex.explorer_update(dict(values, **{field: 0.0}))
-        assert isinstance(message, str) and f"AVCParameters.{field}" in message and "> 0" in message
-    assert "AVCParameters.c" in ex.explorer_update(dict(values, c=-1.0))
-    assert "M1" in ex.explorer_update({k: v for k, v in values.items() if k != "M1"})
+        state = ex.AVC_MODEL.evaluate(**{field: 0.0})
+        assert isinstance(state, ex.Invalid)
+        assert f"AVCParameters.{field}" in state.message and "> 0" in state.message
+    assert "AVCParameters.c" in ex.AVC_MODEL.evaluate(c=-1.0).message
+    assert "cycle_time" in ex.CANCELLATION.evaluate(cycle_time=0.0).message
+    assert "ms" in ex.QUARTER_CAR.evaluate(ms=0.0).message
+    with pytest.raises(la.ParameterError, match="no control"):
+        ex.AVC_MODEL.evaluate(M3=1.0)
+    with pytest.raises(la.ParameterError, match="must be one of"):
+        ex.AVC_MODEL.evaluate(case="7BM")
 
 
-def test_figure_axes_are_fixed_whatever_the_parameters():
-    limits = ex.ExplorerLimits()
-    for p in (la.TABLE_4_1["3BM"], la.TABLE_4_1["5BM"].replace(c=20.0, F2=10.0)):
-        fig = ex.explorer_figure(ex.explorer_data(p, limits), limits)
-        ax_pz, ax_mag, ax_t = fig.axes[:3]
-        assert ax_pz.get_xlim() == limits.real and ax_pz.get_ylim() == limits.imag
-        assert ax_mag.get_ylim() == limits.magnitude and ax_t.get_ylim() == limits.displacement
-        plt.close(fig)
+@pytest.mark.parametrize("strategy", ["cancel_z2", "collocated"])
+@pytest.mark.parametrize("error", [(0.1, 10.0), (-0.3, 0.0), (0.0, -45.0)])
+def test_cancellation_residual_is_the_tracking_formula(strategy, error):
+    e, phi = error
+    d = ex.cancellation_state("3BM", 0.22, strategy, e, phi)
+    residual = d.z2_db[0] - d.z2_open_db[0]              # fundamental, dB re uncontrolled
+    assert residual == pytest.approx(float(cx.tracking_residual_db(e, phi)), abs=1e-6)
 
 
-def test_sliders_cover_every_parameter_and_start_from_table_4_1():
-    ui = ex.build_explorer(case="5BM")
-    controls = ui.children[0].children
-    assert controls[0].value == "5BM"
-    sliders = {w.description: w for w in controls[1:1 + len(ex.FIELDS)]}
-    assert tuple(sliders) == ex.FIELDS
-    for name in ex.FIELDS:
-        assert sliders[name].value == getattr(la.TABLE_4_1["5BM"], name)
-    sliders["M1"].value = 0.0                      # an invalid value shows a message
-    assert "AVCParameters.M1" in controls[-1].value
-    sliders["M1"].value = 10.0
-    assert controls[-1].value == ""
-    controls[0].value = "3BC"                      # the case selector loads a row
-    assert sliders["F2"].value == 212.5
-    plt.close("all")
+def test_cancellation_limits():
+    none = ex.cancellation_state("5BM", 0.14, "none", 0.3, 30.0)
+    np.testing.assert_allclose(none.z2, none.z2_open)
+    assert none.z2_change_db == pytest.approx(0.0, abs=1e-12)
+    assert np.max(np.abs(none.z2_open)) == pytest.approx(1.0)
+    perfect = ex.cancellation_state("3BC", 0.22, "collocated_all", 0.0, 0.0)
+    assert np.max(np.abs(perfect.z2)) < 1e-9 and perfect.z2_change_db < -150
+    off = ex.CANCELLATION.evaluate(amplitude_error=-1.0)
+    np.testing.assert_allclose(off.z2, off.z2_open, atol=1e-12)
+    assert "counter-force is zero" in off.notes[0]
+    # the cycle time moves the operating point: omega_0 = 2 pi / T
+    assert ex.CANCELLATION.evaluate(cycle_time=0.3).omega == pytest.approx(2 * np.pi / 0.3)
+
+
+def test_quarter_car_states_are_the_chapter_v_models():
+    passive = ex.QUARTER_CAR.evaluate(model="44", ms=240.0, mu=360.0, v1=0.0, v2=0.0)
+    np.testing.assert_allclose(passive.active_db, passive.passive_db, atol=1e-9)
+    assert "passive car" in passive.notes[0]
+    lqr = ex.QUARTER_CAR.evaluate()                      # [45], LQR C of section 5.2.2
+    np.testing.assert_allclose(np.sort_complex(lqr.active_poles),
+                               np.sort_complex(qc.closed_loop_45("C").poles()))
+    h2 = ex.QUARTER_CAR.evaluate(model="46", ms=240.0, mu=36.0)
+    omega = 2 * np.pi * h2.hz
+    H = qc.road_frequency_response(qc.closed_loop_46(), omega, "travel", "displacement")
+    np.testing.assert_allclose(h2.active_db, la.magnitude_db(H))
+
+
+def test_the_canvas_updates_artists_in_place_and_never_lays_out_again():
+    explorer = ex.Explorer(ex.AVC_MODEL)
+    renderer = explorer.renderer
+    artists = dict(renderer.canvas.artists)
+    positions = {k: ax.get_position().bounds for k, ax in renderer.canvas.panels.items()}
+    limits = {k: (ax.get_xlim(), ax.get_ylim()) for k, ax in renderer.canvas.panels.items()}
+    explorer.update(k2=500.0, c=10.0)
+    explorer.update(F2=0.0)                              # the Bode curve is not drawn
+    assert all(renderer.canvas.artists[k] is a for k, a in artists.items())
+    assert not renderer.canvas.artists["magnitude"].get_visible()
+    assert renderer.canvas.artists["zero_bode"].get_visible()
+    explorer.update(F2=75.0)
+    assert renderer.canvas.artists["magnitude"].get_visible()
+    assert not renderer.canvas.artists["zero_bode"].get_visible()
+    assert {k: ax.get_position().bounds for k, ax in renderer.canvas.panels.items()} == positions
+    assert {k: (ax.get_xlim(), ax.get_ylim()) for k, ax in renderer.canvas.panels.items()} == limits
+
+
+@pytest.mark.parametrize("key", list(ex.EXPLORERS))
+def test_a_blitted_picture_is_the_full_figure(key):
+    spec = ex.EXPLORERS[key]
+    explorer = ex.Explorer(spec)
+    first = spec.controls[1]
+    value = explorer.values[first.name]
+    explorer.update(**{first.name: value * 1.2 if not first.log else value * 10})
+    blitted = explorer.renderer.pixels().copy()
+    with explorer.renderer.whole() as fig:
+        fig.canvas.draw()
+        full = np.asarray(fig.canvas.buffer_rgba()).copy()
+    differs = np.mean(np.any(blitted != full, axis=-1))
+    assert blitted.shape == full.shape and differs < 0.01, differs  # lines over legends only
+    assert explorer.picture[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_an_invalid_state_replaces_the_picture_by_the_message():
+    explorer = ex.Explorer(ex.AVC_MODEL)
+    figure = explorer.picture
+    state = explorer.update(M1=0.0)
+    assert isinstance(state, ex.Invalid) and explorer.notes == (state.message,)
+    assert explorer.picture != figure
+    explorer.update(M1=10.0)
+    assert explorer.picture == figure and explorer.notes == ()
+
+
+def test_the_view_has_a_control_per_parameter_and_loads_presets():
+    view = ex.ExplorerView(ex.AVC_MODEL, FIGURES["avc"], case="5BM",
+                           **{f: getattr(la.TABLE_4_1["5BM"], f) for f in ex.AVC_FIELDS})
+    assert list(view.controls) == ["case", *ex.AVC_FIELDS]
+    assert all(view.controls[f].value == getattr(la.TABLE_4_1["5BM"], f) for f in ex.AVC_FIELDS)
+    assert all(view.controls[f].continuous_update for f in ex.AVC_FIELDS)
+    view.set("M1", 0.0)
+    assert "AVCParameters.M1" in view.status.value and view.image.value == view.explorer.picture
+    view.set("M1", 10.0)
+    assert "&nbsp;" in view.status.value
+    view.set("case", "3BC")                              # the case selector loads a row
+    assert view.controls["F2"].value == 212.5 and view.explorer.values["F2"] == 212.5
+    quarter = ex.ExplorerView(ex.QUARTER_CAR, FIGURES["quarter_car"])
+    assert quarter.controls["v1"].disabled and not quarter.controls["q1"].disabled
+    quarter.set("model", "44")
+    assert not quarter.controls["v1"].disabled and quarter.controls["q1"].disabled
+    assert quarter.controls["ms"].value == qc.TABLE_5_1.ms
+    quarter.set("lqr", "E")                              # a preset of section 5.2.2
+    assert quarter.explorer.values["q4"] == qc.LQR_WEIGHTS["E"].q4
+
+
+def test_without_a_kernel_the_output_shows_the_saved_figure_and_says_why():
+    assert len(FIGURES) == len(ex.EXPLORERS) == 3
+    for key, spec in ex.EXPLORERS.items():
+        figure = FIGURES[key]
+        bundle = ex.ExplorerView(spec, figure)._repr_mimebundle_()
+        assert "application/vnd.jupyter.widget-view+json" in bundle
+        assert f"../figures/{figure}.png" in bundle["text/html"]
+        assert "need a running kernel" in bundle["text/html"]
+        assert "need a running kernel" in bundle["text/plain"]
+        assert (ROOT / "figures" / f"{figure}.png").exists()
+
+
+def test_a_spec_needs_one_default_per_control():
+    with pytest.raises(la.ParameterError, match="exactly one default"):
+        ex.ExplorerSpec("x", "x", (ex.Slider("a", "a", 0, 1, 0.1),), {}, ex.AVC_MODEL.panels,
+                        ex.AVC_MODEL.compute, ex.AVC_MODEL.draw)
+
+
+def test_the_notebook_says_the_ranges_reach_invalid_values_on_purpose():
+    cells = json.loads((ROOT / "notebooks" / "09_explore.ipynb").read_text())["cells"]
+    prose = " ".join("".join(c["source"]) for c in cells if c["cell_type"] == "markdown")
+    assert "invalid values on purpose" in prose and "need a running kernel" in prose
+    source = " ".join("".join(c["source"]) for c in cells if c["cell_type"] == "code")
+    for key, spec in ex.EXPLORERS.items():
+        name = {"avc": "AVC_MODEL", "cancellation": "CANCELLATION", "quarter_car": "QUARTER_CAR"}
+        assert f'ExplorerView(ex.{name[key]}, "{FIGURES[key]}")' in source, key

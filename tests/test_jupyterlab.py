@@ -1,22 +1,21 @@
-"""A real JupyterLab check: the server of this environment serves the workbook.
+"""A real JupyterLab check: the server of this environment serves the workbook, with
+the workbook's configuration.
 
-Starts ``jupyter lab`` headless on 127.0.0.1, a free port and a random token,
-checks over HTTP that the Lab page loads and that ``/api/contents/notebooks``
-lists every notebook, starts a kernel through the REST API, confirms it is
-alive by running code in it over the kernel's websocket channel, and shuts
-everything down. The server is stopped in a
-``finally`` block (process group killed if it does not exit), so a failing
-check leaves nothing running.
+Starts ``jupyter lab`` headless on 127.0.0.1, a free port and a random token
+(:class:`LabServer` of ``tools/bench_explorer.py``, the one the browser tests
+use), checks over HTTP that the Lab page loads and that
+``/api/contents/notebooks`` lists every notebook, starts a kernel through the
+REST API, confirms it is alive by running code in it over the kernel's
+websocket channel, and shuts everything down. Without a server: ``make lab``
+passes the same flags, the server's pre-save hook normalises notebooks as the
+report builder does, the settings turn the news and update check off, and every
+committed notebook carries the metadata JupyterLab writes for the project's
+kernel.
 """
 
 from __future__ import annotations
 
 import json
-import os
-import secrets
-import signal
-import socket
-import subprocess
 import sys
 import time
 import urllib.error
@@ -24,17 +23,16 @@ import urllib.request
 import uuid
 from pathlib import Path
 
+import nbformat
 import pytest
 import websocket  # websocket-client, pinned in requirements.txt
 
 ROOT = Path(__file__).resolve().parents[1]
-STARTUP_TIMEOUT = 60.0  # s; a cold start on a loaded 2-core machine
+sys.path.insert(0, str(ROOT / "tools"))
+import bench_explorer as bench  # noqa: E402  (tools/ is not a package)
+import build_reports  # noqa: E402
 
-
-def _free_port() -> int:
-    with socket.socket() as sock:
-        sock.bind(("127.0.0.1", 0))
-        return sock.getsockname()[1]
+STARTUP_TIMEOUT = bench.STARTUP_TIMEOUT
 
 
 def _request(url: str, token: str, method: str = "GET", body: dict | None = None):
@@ -54,54 +52,8 @@ def _json(url: str, token: str, method: str = "GET", body: dict | None = None):
 
 @pytest.fixture
 def lab_server(tmp_path):
-    port, token = _free_port(), secrets.token_hex(16)
-    env = dict(os.environ,
-               JUPYTER_RUNTIME_DIR=str(tmp_path / "runtime"),
-               JUPYTER_CONFIG_DIR=str(tmp_path / "config"),
-               JUPYTERLAB_SETTINGS_DIR=str(tmp_path / "settings"),
-               JUPYTERLAB_WORKSPACES_DIR=str(tmp_path / "workspaces"))
-    cmd = [sys.executable, "-m", "jupyterlab", "--no-browser",
-           "--ServerApp.ip=127.0.0.1", f"--ServerApp.port={port}", "--ServerApp.port_retries=0",
-           f"--IdentityProvider.token={token}", f"--ServerApp.root_dir={ROOT}",
-           "--LabApp.news_url=", "--LabApp.check_for_updates_class=jupyterlab.NeverCheckForUpdate",
-           "--LabApp.extension_manager=readonly"]
-    if hasattr(os, "geteuid") and os.geteuid() == 0:
-        cmd.append("--allow-root")  # CI containers run as root
-    log = open(tmp_path / "lab.log", "wb")
-    proc = subprocess.Popen(cmd, cwd=ROOT, env=env, stdout=log, stderr=subprocess.STDOUT,
-                            start_new_session=True)
-    base = f"http://127.0.0.1:{port}"
-    try:
-        deadline = time.monotonic() + STARTUP_TIMEOUT
-        while True:
-            if proc.poll() is not None:
-                pytest.fail(f"jupyter lab exited with {proc.returncode}:\n"
-                            f"{(tmp_path / 'lab.log').read_text(errors='replace')}")
-            try:
-                if _request(f"{base}/api/status", token)[0] == 200:
-                    break
-            except (urllib.error.URLError, ConnectionError, TimeoutError):
-                pass
-            if time.monotonic() > deadline:
-                pytest.fail("jupyter lab did not answer within "
-                            f"{STARTUP_TIMEOUT:.0f} s:\n{(tmp_path / 'lab.log').read_text(errors='replace')}")
-            time.sleep(0.2)
-        yield base, token
-    finally:
-        try:
-            _request(f"{base}/api/shutdown", token, method="POST", body={})
-        except Exception:  # noqa: BLE001 - the server may already be gone
-            pass
-        try:
-            proc.wait(timeout=10)
-        except subprocess.TimeoutExpired:
-            os.killpg(proc.pid, signal.SIGTERM)
-            try:
-                proc.wait(timeout=5)
-            except subprocess.TimeoutExpired:
-                os.killpg(proc.pid, signal.SIGKILL)
-                proc.wait()
-        log.close()
+    with bench.LabServer(ROOT, tmp_path) as lab:
+        yield lab.url, lab.token
 
 
 def test_jupyterlab_serves_the_workbook(lab_server):
@@ -157,3 +109,63 @@ def _run_in_kernel(base: str, token: str, kernel_id: str, code: str) -> str:
         return printed
     finally:
         ws.close()
+
+
+def test_make_lab_passes_the_server_flags_and_the_configuration():
+    text = (ROOT / "Makefile").read_text(encoding="utf-8")
+    target = text[text.index("\nlab:"):text.index("\nclean:")]
+    flags = text[text.index("LAB_FLAGS :="):text.index("\nlab:")]
+    for flag in bench.LAB_FLAGS:
+        assert flag in flags, flag
+    assert "$(LAB_FLAGS)" in target and 'JUPYTER_CONFIG_PATH="$(CURDIR)/jupyter' in target
+    assert "--allow-root" in target
+
+
+def _server_config():
+    path = ROOT / "jupyter" / "jupyter_server_config.py"
+    namespace = {"get_config": lambda: _Config(), "__file__": str(path)}
+    exec(compile(path.read_text(), str(path), "exec"), namespace)
+    return namespace
+
+
+class _Config(dict):
+    def __getattr__(self, name):
+        return self.setdefault(name, _Config())
+
+    def __setattr__(self, name, value):
+        self[name] = value
+
+
+def test_saving_in_lab_normalises_as_the_report_builder_does():
+    ns = _server_config()
+    hook = ns["c"].ContentsManager.pre_save_hook
+    nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell("1", outputs=[
+        nbformat.v4.new_output("display_data", data={
+            "text/plain": "widget", "application/vnd.jupyter.widget-view+json": {"model_id": "x"}},
+            metadata={"widgets": {}})])])
+    nb.cells[0].metadata["execution"] = {"iopub.status.busy": "2026-01-01T00:00:00"}
+    nb.metadata = {"kernelspec": {"name": "other"}, "widgets": {"state": {}}}
+    model = {"type": "notebook", "content": json.loads(json.dumps(nb))}
+    hook(model=model, path="x.ipynb", contents_manager=None)
+    out = model["content"]
+    assert out.metadata == build_reports.METADATA
+    assert "execution" not in out.cells[0].metadata
+    assert out.cells[0].outputs[0]["data"] == {"text/plain": "widget"}
+    assert "widgets" not in out.cells[0].outputs[0]["metadata"]
+    hook(model={"type": "file", "content": "x"}, path="x.txt", contents_manager=None)
+
+
+def test_the_settings_turn_off_news_and_the_update_check():
+    overrides = json.loads((ROOT / "jupyter" / "labconfig" /
+                            "default_setting_overrides.json").read_text())
+    notification = overrides["@jupyterlab/apputils-extension:notification"]
+    assert notification == {"checkForUpdates": False, "fetchNews": "false"}
+
+
+def test_committed_notebooks_carry_the_metadata_lab_writes():
+    from ipykernel.ipkernel import IPythonKernel
+
+    assert build_reports.METADATA["language_info"] == IPythonKernel.language_info
+    for path in sorted((ROOT / "notebooks").glob("*.ipynb")):
+        assert json.loads(path.read_text(encoding="utf-8"))["metadata"] == \
+            build_reports.METADATA, path.name

@@ -45,6 +45,10 @@ ALLOWED: dict[str, dict[str, str]] = {
         "0.3": "the largest (b) difference of the Table 6.1 comparison above, rounded",
         "2000": "the upper end of the candidate grids searched (lg_avc.audit.case_study.GRID_SEARCH)",
     },
+    "09_explore": {
+        "1": "the unit factor of (1 + e) e^{j phi}, a counter-force delivered without error",
+        "2": "the 2 of omega_0 = 2 pi / T, the definition of the cycle rate",
+    },
 }
 
 REF = re.compile(r"""(?xim)

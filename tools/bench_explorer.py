@@ -294,7 +294,7 @@ def kernel_benchmark(repeats: int = 3) -> dict[str, list[float]]:
     from lg_avc.presentation import explorers as ex
 
     out = {}
-    for key, (spec, _) in ex.EXPLORERS.items():
+    for key, spec in ex.EXPLORERS.items():
         explorer = ex.Explorer(spec)
         times = []
         for _ in range(repeats):

@@ -6,15 +6,15 @@
 function): the AVC model of Chapter IV (:mod:`.avc_model`), the cancellation
 at the cycle rate of Chapter VII (:mod:`.cancellation`) and the quarter cars of
 Chapter V (:mod:`.quarter_car`). :mod:`.registry` lists them
-(:data:`EXPLORERS`) with the name of the saved default figure that stands in
-for the controls without a kernel.
+(:data:`EXPLORERS`).
 
 Adding an explorer: write its ``compute`` (values -> data or
 :class:`~.mechanism.Invalid`), ``panels`` (fixed axes, once) and ``draw``
 (data -> ``canvas.line`` / ``canvas.text`` calls), list its controls in an
-``ExplorerSpec``, add it to :data:`EXPLORERS` and to
-``lg_avc.presentation.catalog``, and show it in ``notebooks/09_explore.ipynb``
-with ``explorer_view``.
+``ExplorerSpec``, add it to :data:`EXPLORERS`, and show it in
+``notebooks/09_explore.ipynb`` with ``ExplorerView(spec, "<figure name>")``, the
+figure (its default state, shown without a kernel) listed in
+``lg_avc.presentation.catalog``.
 """
 
 from __future__ import annotations
