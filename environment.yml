@@ -30,5 +30,6 @@ dependencies:
   - jupyter_client=8.10.0
   - playwright=1.65.2
   - jupyter-server-mathjax=0.2.6
+  - threadpoolctl=3.8.0
   - pip:
     - -e .

@@ -180,14 +180,14 @@ def test_the_view_has_a_control_per_parameter_and_loads_presets():
 
 def test_without_a_kernel_the_output_shows_the_saved_figure_and_says_why():
     assert len(FIGURES) == len(ex.EXPLORERS) == 3
+    bundle = ex.ExplorerView(ex.CANCELLATION, FIGURES["cancellation"])._repr_mimebundle_()
+    assert "application/vnd.jupyter.widget-view+json" in bundle
+    assert bundle["text/html"] == ex.static_html(ex.CANCELLATION, FIGURES["cancellation"])
+    assert "need a running kernel" in bundle["text/plain"]
     for key, spec in ex.EXPLORERS.items():
-        figure = FIGURES[key]
-        bundle = ex.ExplorerView(spec, figure)._repr_mimebundle_()
-        assert "application/vnd.jupyter.widget-view+json" in bundle
-        assert f"../figures/{figure}.png" in bundle["text/html"]
-        assert "need a running kernel" in bundle["text/html"]
-        assert "need a running kernel" in bundle["text/plain"]
-        assert (ROOT / "figures" / f"{figure}.png").exists()
+        html = ex.static_html(spec, FIGURES[key])
+        assert f"../figures/{FIGURES[key]}.png" in html and "need a running kernel" in html
+        assert (ROOT / "figures" / f"{FIGURES[key]}.png").exists()
 
 
 def test_a_spec_needs_one_default_per_control():

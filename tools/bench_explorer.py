@@ -229,8 +229,18 @@ def wait_kernel_idle(page, timeout: float = STARTUP_TIMEOUT) -> None:
 def run_all_cells(page, explorers: int) -> None:
     """Run every cell (Run menu) and wait for ``explorers`` explorer outputs."""
     wait_kernel_idle(page)
-    page.click("div.lm-MenuBar-itemLabel:text-is('Run')")
-    page.click("li.lm-Menu-item[data-command='runmenu:run-all']")
+    started = ("() => Array.from(document.querySelectorAll('.jp-NotebookPanel:not(.lm-mod-hidden) "
+               ".jp-InputPrompt')).some(p => /\\[(\\*|\\d+)\\]/.test(p.textContent))")
+    for attempt in range(3):           # a menu clicked while Lab is still busy may not open
+        page.click("div.lm-MenuBar-itemLabel:text-is('Run')")
+        page.click("li.lm-Menu-item[data-command='runmenu:run-all']")
+        try:
+            page.wait_for_function(started, timeout=10_000)
+            break
+        except Exception:              # playwright's TimeoutError
+            if attempt == 2:
+                raise
+            page.keyboard.press("Escape")
     page.wait_for_function(f"document.querySelectorAll('.lg-avc-explorer').length >= {explorers}",
                            timeout=STARTUP_TIMEOUT * 1000)
     wait_kernel_idle(page)
@@ -303,7 +313,7 @@ def kernel_benchmark(repeats: int = 3) -> dict[str, list[float]]:
                     continue
                 for v in values:
                     explorer.update(**{name: v})
-                    times.append(explorer.timing["total"])
+                    times.append((explorer.timing["total"], explorer.timing["cpu"]))
         out[key] = times
     return out
 
@@ -342,10 +352,10 @@ def main(argv=None) -> int:
     parser.add_argument("--kernel", action="store_true", help="kernel side only")
     args = parser.parse_args(argv)
     kernel = kernel_benchmark()
-    print("kernel side (compute + draw + encode, per update)")
-    for key, times in kernel.items():
-        print(_summary(f"  {key}", times, 1e3, "ms"))
-    print(_summary("  all", sum(kernel.values(), []), 1e3, "ms"))
+    print("kernel side (compute + draw + encode, per update): wall clock, then processor time")
+    for key, times in {**kernel, "all": sum(kernel.values(), [])}.items():
+        print(_summary(f"  {key} (wall)", [t for t, _ in times], 1e3, "ms"))
+        print(_summary(f"  {key} (cpu)", [c for _, c in times], 1e3, "ms"))
     if args.kernel:
         return 0
     browser = browser_benchmark()

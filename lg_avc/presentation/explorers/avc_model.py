@@ -21,7 +21,6 @@ from lg_avc.core.frequency import frequency_response, log_grid, magnitude_db, ph
 from lg_avc.core.parameters import CASES, TABLE_4_1, AVCParameters
 from lg_avc.core.validation import ParameterError
 from lg_avc.presentation.explorers.mechanism import Choice, ExplorerSpec, Invalid, Slider
-from lg_avc.studies.quarter_car.responses import channel_time_response
 
 __all__ = ["AVC_FIELDS", "AVCLimits", "AVCState", "avc_state", "AVC_MODEL"]
 
@@ -99,12 +98,29 @@ def _notes(p: AVCParameters) -> tuple[str, ...]:
     return tuple(notes)
 
 
+def _step_responses(ss, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``z1``, ``z2`` under both unit inputs and ``z2`` under ``F2`` alone, switched on at 0.
+
+    Exact, from the eigen-decomposition ``A = V diag(lam) V^-1``:
+    ``y(t) = C V diag((e^{lam t} - 1) / lam) V^-1 B u`` (``A`` is invertible for a valid
+    parameter set), all three in one exponential and one product.
+    """
+    lam, V = np.linalg.eig(ss.A)
+    CV = ss.C @ V                                   # (outputs, modes)
+    WB = np.linalg.solve(V, ss.B)                   # (modes, inputs)
+    gains = np.stack([CV[0] * WB[:, :].sum(axis=1), CV[1] * WB.sum(axis=1),
+                      CV[1] * WB[:, ss.input_index["F2"]]], axis=1)
+    P = (np.exp(np.outer(t, lam)) - 1.0) / lam
+    y = np.real(P @ gains)
+    return y[:, 0], y[:, 1], y[:, 2]
+
+
 def avc_state(p: AVCParameters, limits: AVCLimits = _LIMITS, n_omega: int = 600,
-              n_time: int = 1500) -> AVCState:
+              n_time: int = 1000) -> AVCState:
     """Pole-zero map, ``z22`` Bode data and the step responses for ``p``.
 
-    The step responses are exact (eigen-decomposition of ``A``; a step of the
-    unit inputs, that is of the Table 4.1 forces in the thesis's scaling).
+    The step responses are exact (:func:`_step_responses`; a step of the unit inputs,
+    that is of the Table 4.1 forces in the thesis's scaling).
     """
     if not isinstance(p, AVCParameters):
         raise ParameterError(f"avc_state needs AVCParameters; got {type(p).__name__}")
@@ -112,8 +128,7 @@ def avc_state(p: AVCParameters, limits: AVCLimits = _LIMITS, n_omega: int = 600,
     # zeros of z22 = (M1 s^2 + c s + k1 + k2) F2 / (M2 det): roots of the LM's dynamic stiffness
     zeros = np.roots([p.M1, p.c, p.k1 + p.k2])
     t = np.linspace(*limits.time, n_time)
-    step = {(out, inp): channel_time_response(ss, t, out, inp, "step")
-            for out in ("z1", "z2") for inp in ("F1", "F2")}
+    z1, z2, z2_alone = _step_responses(ss, t)
     if p.F2 != 0:
         decades = np.log10(limits.omega[1] / limits.omega[0])
         omega = log_grid(*limits.omega, points_per_decade=max(1, int(n_omega / decades)))
@@ -121,9 +136,7 @@ def avc_state(p: AVCParameters, limits: AVCLimits = _LIMITS, n_omega: int = 600,
         mag, ph = magnitude_db(H), phase_deg(H)
     else:
         omega = mag = ph = np.empty(0)
-    return AVCState(p, ss.poles(), zeros, omega, mag, ph, t,
-                    step["z1", "F1"] + step["z1", "F2"], step["z2", "F1"] + step["z2", "F2"],
-                    step["z2", "F2"], _notes(p))
+    return AVCState(p, ss.poles(), zeros, omega, mag, ph, t, z1, z2, z2_alone, _notes(p))
 
 
 def _compute(values: Mapping[str, object]):

@@ -56,7 +56,7 @@ class CancellationState:
     z2_change_db, ft_change_db : float
         RMS with counter-force over RMS without, dB.
     counter_force_peak, lm_stroke_peak : float
-        Peak counter-force, N, and peak LM displacement ``z1``, m.
+        Peak counter-force, N, and peak LM displacement ``z1``, m (on the time grid).
     omega : float
         Cycle rate, rad/s.
     notes : tuple of str
@@ -88,6 +88,21 @@ def _operating_point(p: AVCParameters) -> tuple[object, dict[str, HarmonicRespon
     return profile, operating_point(p, profile)
 
 
+@functools.lru_cache(maxsize=4)
+def _basis(max_order: int, points_per_cycle: int) -> tuple[np.ndarray, np.ndarray]:
+    """Two cycles in cycles ``t/T`` and ``exp(j h 2 pi t/T)`` for orders ``1..max_order``: a
+    harmonic sum is then ``Re(X basis)`` (the same for every cycle time)."""
+    cycles = np.linspace(0.0, 2.0, 2 * points_per_cycle + 1)
+    basis = np.exp(2j * np.pi * np.outer(np.arange(1, max_order + 1), cycles))
+    basis.setflags(write=False)
+    return cycles, basis
+
+
+def _sum(phasors: np.ndarray, basis: np.ndarray) -> np.ndarray:
+    """``Re(sum_h X_h basis_h)`` (einsum: a product this small runs faster without BLAS threads)."""
+    return np.real(np.einsum("h,hk->k", phasors, basis))
+
+
 def _levels(signal: np.ndarray, reference: complex, orders: np.ndarray) -> np.ndarray:
     with np.errstate(divide="ignore"):
         db = 20.0 * np.log10(np.abs(signal[orders - 1]) / abs(reference))
@@ -95,7 +110,7 @@ def _levels(signal: np.ndarray, reference: complex, orders: np.ndarray) -> np.nd
 
 
 def cancellation_state(case: str, cycle_time: float, strategy: str, amplitude_error: float,
-                       phase_error_deg: float, points_per_cycle: int = 200) -> CancellationState:
+                       phase_error_deg: float, points_per_cycle: int = 256) -> CancellationState:
     """Steady state at the cycle rate of one strategy delivered with errors.
 
     Raises
@@ -113,18 +128,20 @@ def cancellation_state(case: str, cycle_time: float, strategy: str, amplitude_er
     error = (1.0 + amplitude_error) * np.exp(1j * math.radians(phase_error_deg))
     r = harmonic_response(p, profile, F1=chosen.signals["F1"] * error,
                           Fc=chosen.signals["Fc"] * error)
-    t = np.linspace(0.0, 2.0 * p.cycle_time, 2 * points_per_cycle + 1)
-    waves = {name: (base.waveform(name, t), r.waveform(name, t)) for name in ("z2", "FT")}
+    cycles, basis = _basis(profile.max_order, points_per_cycle)
+    waves = {name: (_sum(base.signals[name], basis), _sum(r.signals[name], basis))
+             for name in ("z2", "FT")}
     peaks = {name: float(np.max(np.abs(w[0]))) for name, w in waves.items()}
     odd = profile.orders[profile.orders % 2 == 1]
     path = "Fc" if np.any(chosen.signals["Fc"] != 0) else "F1"
-    counter = r.peak(path)
+    counter = float(np.max(np.abs(_sum(r.signals[path], basis))))
+    stroke = float(np.max(np.abs(_sum(r.signals["z1"], basis))))
     notes = []
     if strategy != "none" and amplitude_error == -1.0:
         notes.append("The counter-force is zero (amplitude error -100 %), so the response is "
                      "the one without counter-force.")
     return CancellationState(
-        t / p.cycle_time, waves["z2"][0] / peaks["z2"], waves["z2"][1] / peaks["z2"],
+        cycles, waves["z2"][0] / peaks["z2"], waves["z2"][1] / peaks["z2"],
         waves["FT"][0] / peaks["FT"], waves["FT"][1] / peaks["FT"], odd,
         _levels(base.signals["z2"], base.signals["z2"][0], odd),
         _levels(r.signals["z2"], base.signals["z2"][0], odd),
@@ -133,7 +150,7 @@ def cancellation_state(case: str, cycle_time: float, strategy: str, amplitude_er
         peaks["z2"], peaks["FT"],
         20.0 * math.log10(max(r.rms("z2"), 1e-300) / base.rms("z2")),
         20.0 * math.log10(max(r.rms("FT"), 1e-300) / base.rms("FT")),
-        counter, r.peak("z1"), profile.omega, tuple(notes))
+        counter, stroke, profile.omega, tuple(notes))
 
 
 def _compute(values: Mapping[str, object]):
@@ -177,13 +194,13 @@ def _draw(canvas, d: CancellationState) -> None:
                 color="#1f77b4", label="$F_T$ with")
     canvas.legend("levels", ["z2_open_db", "z2_db", "ft_open_db", "ft_db"], loc="lower left",
                   ncols=2)
-    canvas.text("readout", "levels", 0.97, 0.97,
-                f"$\\omega_0$ = 2$\\pi$/T = {d.omega:.1f} rad/s\n"
-                f"peak $z_2$ without: {1e3 * d.z2_peak_open:.3g} mm\n"
-                f"peak $F_T$ without: {d.ft_peak_open:.3g} N\n"
-                f"RMS change: $z_2$ {d.z2_change_db:+.1f} dB, $F_T$ {d.ft_change_db:+.1f} dB\n"
+    canvas.text("readout", "levels", 0.97, 0.97,          # plain text: no mathtext per update
+                f"\u03c9\u2080 = 2\u03c0/T = {d.omega:.1f} rad/s\n"
+                f"peak z2 without: {1e3 * d.z2_peak_open:.3g} mm\n"
+                f"peak FT without: {d.ft_peak_open:.3g} N\n"
+                f"RMS change: z2 {d.z2_change_db:+.1f} dB, FT {d.ft_change_db:+.1f} dB\n"
                 f"peak counter-force: {d.counter_force_peak:.3g} N\n"
-                f"peak LM stroke $z_1$: {1e3 * d.lm_stroke_peak:.3g} mm",
+                f"peak LM stroke z1: {1e3 * d.lm_stroke_peak:.3g} mm",
                 ha="right", va="top", fontsize=8.5,
                 bbox={"boxstyle": "round", "facecolor": "white", "edgecolor": "0.7"})
 

@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import contextlib
 import dataclasses
+import functools
 import io
 import math
 import textwrap
@@ -32,12 +33,13 @@ import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from PIL import Image
+from threadpoolctl import ThreadpoolController
 
 from lg_avc.core.validation import ParameterError
 from lg_avc.presentation.style import STYLE
 
 __all__ = ["Slider", "Choice", "Invalid", "ExplorerSpec", "Canvas", "Renderer", "Explorer",
-    "check_values", "evaluate", "finite_or_nan"]
+    "check_values", "evaluate", "finite_or_nan", "one_blas_thread"]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -181,6 +183,17 @@ def check_values(spec: ExplorerSpec, values: Mapping[str, object]) -> dict:
     return out
 
 
+@functools.cache
+def _blas() -> ThreadpoolController:
+    return ThreadpoolController()
+
+
+def one_blas_thread():
+    """A context in which BLAS and LAPACK run on one thread: the explorers' matrices are
+    tiny, and waking a pool of threads for each product costs more than the product."""
+    return _blas().limit(limits=1, user_api="blas")
+
+
 def evaluate(spec: ExplorerSpec, values: Mapping[str, object]):
     try:
         return spec.compute(values)
@@ -271,8 +284,11 @@ class Canvas:
 
 
 def _png(rgba: np.ndarray) -> bytes:
+    """PNG of an RGBA buffer, fastest compression (the picture is sent, not stored)."""
     out = io.BytesIO()
-    Image.fromarray(np.ascontiguousarray(rgba[..., :3])).save(out, format="PNG", compress_level=1)
+    h, w = rgba.shape[:2]
+    Image.frombuffer("RGBA", (w, h), rgba, "raw", "RGBA", 0, 1).save(out, format="PNG",
+                                                                    compress_level=1)
     return out.getvalue()
 
 
@@ -380,24 +396,29 @@ class Explorer:
     def update(self, **changes):
         """Set control values, recompute and redraw; return the data or :class:`Invalid`.
 
-        ``timing`` then holds the seconds spent computing, drawing and encoding.
+        ``timing`` then holds the seconds spent computing, drawing and encoding, their
+        ``total`` and the processor time of the update (``cpu``, which other processes on
+        the machine do not inflate).
         """
         self.values.update(check_values(self.spec, changes))
+        c0 = time.process_time()
         t0 = time.perf_counter()
-        self.state = evaluate(self.spec, self.values)
-        t1 = time.perf_counter()
-        if isinstance(self.state, Invalid):
-            message = self.state.message
-            if message not in self._messages:
-                self._messages[message] = self.renderer.message_png(message)
-            t2 = time.perf_counter()
-            self.picture = self._messages[message]
-        else:
-            self.renderer.draw(self.state)
-            t2 = time.perf_counter()
-            self.picture = self.renderer.png()
+        with one_blas_thread():
+            self.state = evaluate(self.spec, self.values)
+            t1 = time.perf_counter()
+            if isinstance(self.state, Invalid):
+                message = self.state.message
+                if message not in self._messages:
+                    self._messages[message] = self.renderer.message_png(message)
+                t2 = time.perf_counter()
+                self.picture = self._messages[message]
+            else:
+                self.renderer.draw(self.state)
+                t2 = time.perf_counter()
+                self.picture = self.renderer.png()
         t3 = time.perf_counter()
-        self.timing = {"compute": t1 - t0, "draw": t2 - t1, "encode": t3 - t2, "total": t3 - t0}
+        self.timing = {"compute": t1 - t0, "draw": t2 - t1, "encode": t3 - t2, "total": t3 - t0,
+                       "cpu": time.process_time() - c0}
         return self.state
 
     def select(self, name: str, option: str):
