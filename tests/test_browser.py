@@ -140,7 +140,8 @@ def test_explorers_in_jupyterlab(session):
     assert page.locator(".lm-TabBar-tab.jp-mod-dirty").count() == 0, \
         "opening the notebook marked it modified"
     assert page.locator(".jp-FileBrowser").first.is_visible(), "the file browser is not open"
-    bench.run_all_cells(page, explorers=len(ex.EXPLORERS))
+    bench.run_all_cells(page)
+    assert page.locator(".lg-avc-explorer").count() == len(ex.EXPLORERS)
     latencies = []
     for key, spec in ex.EXPLORERS.items():
         root = bench.explorer_root(page, key)

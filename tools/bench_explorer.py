@@ -226,23 +226,30 @@ def wait_kernel_idle(page, timeout: float = STARTUP_TIMEOUT) -> None:
                            timeout=timeout * 1000)
 
 
-def run_all_cells(page, explorers: int) -> None:
-    """Run every cell (Run menu) and wait for ``explorers`` explorer outputs."""
+_PROMPTS = ("Array.from(document.querySelectorAll('.jp-NotebookPanel:not(.lm-mod-hidden) "
+            ".jp-CodeCell .jp-InputPrompt')).map(p => p.textContent)")
+
+
+def run_all_cells(page, timeout: float = 300.0) -> None:
+    """Run every cell of the shown notebook (Run menu) and wait until each has run."""
     wait_kernel_idle(page)
-    started = ("() => Array.from(document.querySelectorAll('.jp-NotebookPanel:not(.lm-mod-hidden) "
-               ".jp-InputPrompt')).some(p => /\\[(\\*|\\d+)\\]/.test(p.textContent))")
+    dialog = page.locator("dialog.jp-Dialog")
+    if dialog.count():
+        raise RuntimeError(f"JupyterLab shows a dialog: {dialog.first.inner_text()!r}")
+    before = page.evaluate(f"() => {_PROMPTS}")
     for attempt in range(3):           # a menu clicked while Lab is still busy may not open
         page.click("div.lm-MenuBar-itemLabel:text-is('Run')")
         page.click("li.lm-Menu-item[data-command='runmenu:run-all']")
         try:
-            page.wait_for_function(started, timeout=10_000)
+            page.wait_for_function(f"(before) => {_PROMPTS}.join() !== before.join()",
+                                   arg=before, timeout=10_000)
             break
-        except Exception:              # playwright's TimeoutError
+        except Exception:              # playwright's TimeoutError: try the menu again
             if attempt == 2:
                 raise
             page.keyboard.press("Escape")
-    page.wait_for_function(f"document.querySelectorAll('.lg-avc-explorer').length >= {explorers}",
-                           timeout=STARTUP_TIMEOUT * 1000)
+    page.wait_for_function(f"() => {_PROMPTS}.every(t => /\\[\\d+\\]/.test(t))",
+                           timeout=timeout * 1000)
     wait_kernel_idle(page)
 
 
@@ -331,7 +338,7 @@ def browser_benchmark(samples_per_step: int = 1) -> dict[str, list[float]]:
             browser = launch_chromium(pw, binary)
             page = browser.new_page(viewport={"width": 1280, "height": 800})
             open_notebook(page, lab, "notebooks/09_explore.ipynb")
-            run_all_cells(page, explorers=3)
+            run_all_cells(page)
             for _ in range(samples_per_step):
                 for key, name, values in BROWSER_STEPS:
                     root = explorer_root(page, key)
