@@ -186,7 +186,7 @@ QUARTER_CAR = ExplorerSpec(
         Slider("mu", "mu (kg)", *_R["mu"]),
         Slider("v1", "v1 (N s/m)", *_R["v1"], when=("model", ("44",))),
         Slider("v2", "v2 (N/m)", *_R["v2"], when=("model", ("44",))),
-        Choice("lqr", "LQR weights", tuple((k, f"LQR {k} (section 5.2.2)") for k in LQR_WEIGHTS),
+        Choice("lqr", "preset", tuple((k, f"LQR {k} (section 5.2.2)") for k in LQR_WEIGHTS),
                _LQR, when=("model", ("45",))),
         _log("q1", "q1", "45"), _log("q2", "q2", "45"), _log("q3", "q3", "45"),
         _log("q4", "q4", "45"), _log("r", "r", "45"),
