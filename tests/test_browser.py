@@ -1,14 +1,15 @@
 """The workbook in a real browser: Debian's Chromium, driven by Playwright.
 
 One JupyterLab (127.0.0.1, a token, throwaway config and settings, the
-workbook's server configuration of ``jupyter/``) serves the working tree. The
-tests run ``notebooks/09_explore.ipynb`` at 1280x800 with the file browser
+workbook's server configuration of ``jupyter/``) serves a scratch copy of the
+working tree (``notebooks/`` copied, everything else linked: the server rewrites
+saved files in place, and tests beside this one read the notebooks). The tests run ``notebooks/09_explore.ipynb`` at 1280x800 with the file browser
 open, move sliders and selectors of every explorer and check, on screenshots of
 the picture, that each panel changes, that an invalid value replaces the figure
 by the message, that a zero force says why its response is zero, that no
 readout is clipped and that the picture never collapses; they open every
-notebook and check that none is marked modified and that saving them leaves the
-tree as it was; and they open the HTML reports from disk with the network off
+notebook and check that none is marked modified and that saving them writes back
+the committed bytes (and that the project's ``git status`` does not change); and they open the HTML reports from disk with the network off
 and check the math, the titles and the links. The measured latencies are
 reported as a warning (visible in the summary of a parallel run).
 
@@ -55,13 +56,15 @@ def git_status() -> str:
 
 
 @pytest.fixture(scope="module")
-def reports(tmp_path_factory):
+def tree(tmp_path_factory):
+    """The scratch copy of the project the Lab session works on (notebooks copied)."""
+    return bench.scratch_tree(tmp_path_factory.mktemp("lab"))
+
+
+@pytest.fixture(scope="module")
+def reports(tree):
     """HTML reports of the committed notebooks, exported in the background while the Lab
-    tests run, into a folder beside links to everything the reports point at."""
-    tree = tmp_path_factory.mktemp("tree")
-    for item in ROOT.iterdir():
-        if item.name not in ("reports", ".git"):
-            (tree / item.name).symlink_to(item)
+    tests run, into the scratch tree (beside links to everything the reports point at)."""
     proc = subprocess.Popen([sys.executable, str(ROOT / "tools" / "html_export.py"),
                              str(tree / "reports"), *map(str, NOTEBOOKS)],
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
@@ -78,10 +81,12 @@ def reports(tmp_path_factory):
 
 
 @pytest.fixture(scope="module")
-def session(reports):
-    before = {p: p.read_bytes() for p in NOTEBOOKS}
+def session(tree, reports):
+    """Lab on the scratch tree, Chromium, one page; the committed notebooks' bytes and the
+    project's ``git status`` to compare with."""
+    before = {tree / "notebooks" / p.name: p.read_bytes() for p in NOTEBOOKS}
     status = git_status()
-    with tempfile.TemporaryDirectory() as tmp, bench.LabServer(ROOT, Path(tmp)) as lab, \
+    with tempfile.TemporaryDirectory() as tmp, bench.LabServer(tree, Path(tmp)) as lab, \
             playwright_api.sync_playwright() as pw:
         browser = bench.launch_chromium(pw, BINARY)
         page = browser.new_page(viewport={"width": 1280, "height": 800})
@@ -89,9 +94,6 @@ def session(reports):
             yield lab, browser, page, before, status
         finally:
             browser.close()
-            changed = [p for p, data in before.items() if p.read_bytes() != data]
-            for p in changed:        # never leave the tree modified, even on failure
-                p.write_bytes(before[p])
 
 
 def changed_notebooks(before: dict, settle: float = 10.0) -> list[str]:

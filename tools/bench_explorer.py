@@ -94,6 +94,23 @@ def _free_port() -> int:
         return sock.getsockname()[1]
 
 
+def scratch_tree(folder: Path) -> Path:
+    """A working copy of the project for a Lab session: ``notebooks/`` copied, everything
+    else linked (so the kernels import this ``lg_avc`` and write this ``figures/``).
+
+    Jupyter's server rewrites a saved file in place (not by rename), so a session that saves
+    the project's own notebooks could let a test running beside it read half a file.
+    """
+    tree = Path(folder) / "tree"
+    tree.mkdir(parents=True)
+    for item in ROOT.iterdir():
+        if item.name == "notebooks":
+            shutil.copytree(item, tree / item.name, ignore=shutil.ignore_patterns(".*"))
+        elif item.name not in (".git", "reports"):
+            (tree / item.name).symlink_to(item)
+    return tree
+
+
 class LabServer:
     """JupyterLab on 127.0.0.1 with a token, the workbook's server configuration
     (``jupyter/``) and throwaway config, settings, workspaces and runtime dirs.
@@ -334,7 +351,7 @@ def browser_benchmark(samples_per_step: int = 1) -> dict[str, list[float]]:
         raise RuntimeError(why)
     out: dict[str, list[float]] = {}
     with tempfile.TemporaryDirectory() as tmp:
-        with LabServer(ROOT, Path(tmp)) as lab, sync_playwright() as pw:
+        with LabServer(scratch_tree(Path(tmp)), Path(tmp)) as lab, sync_playwright() as pw:
             browser = launch_chromium(pw, binary)
             page = browser.new_page(viewport={"width": 1280, "height": 800})
             open_notebook(page, lab, "notebooks/09_explore.ipynb")
