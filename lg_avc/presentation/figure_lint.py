@@ -12,7 +12,8 @@ nbval fails on a figure that does not pass). The rules:
    label (a secondary axis's label under a title, for instance);
 3. every axis with numeric tick labels has a label that ends with its unit in
    brackets, ``"Frequency (rad/s)"``, ``"(1)"`` for a pure number, or with a
-   counting unit (``"PRA cycle"``); categorical axes (named ticks) are exempt;
+   counting unit (``"PRA cycle"``); categorical axes (named ticks) are exempt, and
+   so is an unlabelled axis shared with a labelled one;
 4. on an axis declared a magnitude axis (:func:`register_magnitude_axes`, done by
    :func:`lg_avc.presentation.bode_axes` and friends) every curve is a
    registered frequency response (:func:`register_curve`); on a resolved curve
@@ -219,6 +220,11 @@ def _unit_rules(fig) -> list[str]:
             if not _tick_labels(axis):
                 continue
             label = axis.get_label_text()
+            shared = ax.get_shared_x_axes() if which == "x" else ax.get_shared_y_axes()
+            siblings = [a for a in shared.get_siblings(ax) if a is not ax]
+            if not label.strip() and any(has_unit(getattr(a, f"{which}axis").get_label_text())
+                                         for a in siblings):
+                continue          # a shared axis: its sibling carries the label (label_outer)
             if not has_unit(label):
                 problems.append(f"the {which} axis of {_name(ax)} has no label with a unit "
                                 f"in brackets (label {label!r})")
