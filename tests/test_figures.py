@@ -305,15 +305,16 @@ def test_the_unit_rule():
     fig, ax = _labelled()
     ax.set_xlabel("time")
     assert any("x axis" in p and "no label with a unit" in p for p in lint_figure(fig))
-    fig = plt.figure()                                        # stacked panels sharing x
-    top = fig.add_subplot(2, 1, 1)
-    bottom = fig.add_subplot(2, 1, 2, sharex=top)
-    for ax in (top, bottom):
-        ax.plot([0, 1], [0, 1])
-        ax.set_ylabel("y (m)")
-    assert any("x axis" in p for p in lint_figure(fig))       # neither has a label
-    bottom.set_xlabel("Time (s)")
-    assert lint_figure(fig) == []                             # the sibling carries it
+    for label, passes in (("", False), ("Time (s)", True)):   # stacked panels sharing x
+        fig = plt.figure()
+        top = fig.add_subplot(2, 1, 1)
+        bottom = fig.add_subplot(2, 1, 2, sharex=top)
+        for ax in (top, bottom):
+            ax.plot([0, 1], [0, 1])
+            ax.set_ylabel("y (m)")
+        bottom.set_xlabel(label)                              # the top one never has one
+        problems = lint_figure(fig)
+        assert (problems == []) == passes, problems
 
 
 def test_a_title_over_an_axis_label_fails():

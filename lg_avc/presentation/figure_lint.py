@@ -301,7 +301,11 @@ def lint_figure(fig) -> list[str]:
 
     The figure is drawn once (without rendering to a file) at the resolution
     it will be saved with (``rcParams["savefig.dpi"]``), so that the positions
-    of its texts and legends are those of the saved file.
+    of its texts and legends are those of the saved file; the axes positions
+    are put back afterwards. Lint a figure once, when it is finished (as
+    :func:`lg_avc.presentation.save_figure` does): after a draw the layout
+    engine starts from its previous solution, so a figure changed and linted
+    again can show a layout that a single draw of the final figure would not.
     """
     saved_dpi = mpl.rcParams["savefig.dpi"]
     dpi = fig.dpi if saved_dpi == "figure" else float(saved_dpi)
