@@ -1,7 +1,7 @@
 """The derived text files of the workbook, rendered from the package.
 
 :data:`ARTIFACTS` lists every file the report command writes besides the
-notebooks and their figures: the ledger CSV and the results section of the
+notebooks and their figures: the ledger CSV, the claim verdicts and the generated sections of the
 README. Each entry is a path relative to the project root and a function from
 the file's current text (``""`` if it does not exist) to its new text; the
 report builder writes them, and a test checks that the committed files equal
@@ -12,8 +12,10 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
+from lg_avc.audit.claims.thesis import claims_csv
 from lg_avc.audit.ledger import ledger, ledger_csv
 from lg_avc.presentation.catalog import readme_with_results
+from lg_avc.presentation.findings import readme_with_findings
 
 __all__ = ["ARTIFACTS", "render"]
 
@@ -22,13 +24,18 @@ def _ledger_csv(_current: str) -> str:
     return ledger_csv(ledger())
 
 
+def _claims_csv(_current: str) -> str:
+    return claims_csv()
+
+
 def _readme(current: str) -> str:
-    return readme_with_results(current)
+    return readme_with_findings(readme_with_results(current))
 
 
 #: Path relative to the project root -> function of the current text giving the new text.
 ARTIFACTS: dict[str, Callable[[str], str]] = {
     "figures/reproduction_ledger.csv": _ledger_csv,
+    "figures/claims.csv": _claims_csv,
     "README.md": _readme,
 }
 
