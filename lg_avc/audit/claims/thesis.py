@@ -13,6 +13,7 @@ import csv
 import functools
 import io
 import math
+from collections.abc import Callable
 
 import numpy as np
 
