@@ -61,7 +61,10 @@ NOTEBOOKS: tuple[tuple[str, str, str], ...] = (
      "cancellation at the operating frequency, FXLMS, LQR and H-infinity"),
     ("08_reproduction_audit.ipynb", "Reproduction audit",
      "every printed equation checked symbolically; the ledger summarised"),
-    ("09_explore.ipynb", "Explorer", "sliders for every model parameter"),
+    ("09_explore.ipynb", "Explorers",
+     "sliders for the AVC model, the cancellation at the cycle rate and the quarter cars"),
+    ("10_design_study.ipynb", "Design study",
+     "base force, tuned and adaptive absorbers, actuator sizing, transients, mounts, the designer's chart"),
 )
 
 
@@ -210,24 +213,69 @@ _CHAPTER_7: tuple[CatalogEntry, ...] = (
 )
 
 
+_NB10 = "10_design_study.ipynb"
+
+
+_DESIGN: tuple[CatalogEntry, ...] = (
+    CatalogEntry("Workbook", "Force transmissibility and LG response before AVC, after AVC and "
+                 "under each strategy, with the exact peaks", _NB10,
+                 ("ext10_01_transmissibility.png",)),
+    CatalogEntry("Workbook", "The LM retuned as a tuned vibration absorber: undamped, Den Hartog, "
+                 "band-optimal, adaptive, against cycle-rate drift", _NB10,
+                 ("ext10_02_tuned_absorber.png",)),
+    CatalogEntry("Workbook", "Run-up and misfire ringing on the base; FXLMS and internal-model "
+                 "LQR under drift and jitter", _NB10, ("ext10_03_transients_and_drift.png",)),
+    CatalogEntry("Workbook", "The workbook's conclusions over decades of mount frequency, with "
+                 "mount damping", _NB10, ("ext10_04_mount_sweep.png",)),
+    CatalogEntry("Workbook", "Impact forces consistent with the PRA's travel, over the impact "
+                 "width", _NB10, ("ext10_05_consistent_excitation.png",)),
+    CatalogEntry("Workbook", "The designer's chart: the cheapest strategy that meets a base-force "
+                 "target under drift, over cycle times and mounts", _NB10,
+                 ("ext10_06_designers_chart.png",)),
+)
+
+
 _NB8 = "08_reproduction_audit.ipynb"
 
 
 _AUDIT: tuple[CatalogEntry, ...] = (
     CatalogEntry("Workbook", "Roots of the derived and the printed eq. 4.8: the abstract's real "
-                 "RHP pole comes from the misprinted constant term", _NB8,
-                 ("ext8_01_characteristic_roots.png",), "abstract."),
+                 "RHP pole comes from the misprinted constant term or the indefinite eq. 4.40",
+                 _NB8, ("ext8_01_characteristic_roots.png",), "abstract."),
+    CatalogEntry("Sections 4.2.3-4.3.5", "Stability, phase levels, peak counts and peak signs "
+                 "of the Chapter IV Bode plots, recomputed", _NB8, ("reproduction_ledger.csv",),
+                 "section_4_"),
+    CatalogEntry("Sections 6.1-6.2", "Phase levels, peak counts and peak signs of Figures 6.1 "
+                 "and 6.2, recomputed", _NB8, ("reproduction_ledger.csv",), "section_6_"),
     CatalogEntry("Workbook", "z22 with the derived and the printed eq. 4.9d numerator, against "
                  "Table 6.2's LG zeros", _NB8, ("ext8_02_z22_numerator.png",)),
     CatalogEntry("Workbook", "z22 of the exact, the derived modal and the printed modal "
                  "(eq. 4.44, rigid-body mode) models", _NB8, ("ext8_03_modal_models.png",)),
-    CatalogEntry("Workbook", "Reproduction ledger: statuses by chapter", _NB8,
-                 ("ext8_04_ledger_status.png",)),
+    CatalogEntry("Workbook", "The hypotheses the ledger names: how each was found, its choices, "
+                 "what it explains and how strong that makes it", _NB8, ("hypotheses.csv",)),
+    CatalogEntry("Workbook", "Reproduction ledger by chapter: statuses, explained rows by the "
+                 "strength of their hypothesis", _NB8, ("ext8_04_ledger_status.png",)),
+)
+
+
+_NB9 = "09_explore.ipynb"
+
+
+_EXPLORERS: tuple[CatalogEntry, ...] = (
+    CatalogEntry("Workbook", "Explorer of the AVC model, default state (Table 4.1, 3BM): "
+                 "pole-zero map, Bode plot of z22, response to the forces switched on", _NB9,
+                 ("ext9_01_avc_model_explorer.png",)),
+    CatalogEntry("Workbook", "Explorer of the cancellation at the cycle rate, default state: "
+                 "z2 and FT over two cycles, harmonic levels, with a 10 % and 10 degree error",
+                 _NB9, ("ext9_02_cancellation_explorer.png",)),
+    CatalogEntry("Workbook", "Explorer of the Chapter V quarter cars, default state ([45], LQR C): "
+                 "travel per road displacement, step response, poles", _NB9,
+                 ("ext9_03_quarter_car_explorer.png",)),
 )
 
 
 CATALOG: tuple[CatalogEntry, ...] = (
-    _CHAPTER_3 + _CHAPTER_4 + _CHAPTER_5 + _CHAPTER_6 + _CHAPTER_7 + _AUDIT
+    _CHAPTER_3 + _CHAPTER_4 + _CHAPTER_5 + _CHAPTER_6 + _CHAPTER_7 + _AUDIT + _EXPLORERS + _DESIGN
 )
 
 
