@@ -9,6 +9,7 @@ import io
 
 import pytest
 
+from lg_avc.audit.claims import evidence as claim_evidence
 from lg_avc.audit.claims import thesis
 from lg_avc.audit.claims.verdicts import VERDICTS, Claim, Evidence, judge_claim, verdict
 from lg_avc.presentation.findings import findings_markdown, readme_with_findings
@@ -45,7 +46,7 @@ def test_claims_are_unique_and_cover_the_abstract_and_chapter_vii(verdicts):
     texts = [v.claim.text for v in verdicts]
     assert len(set(keys)) == len(keys) and len(set(texts)) == len(texts)
     locations = {v.claim.location for v in verdicts}
-    assert {"Abstract", "Section 7.3", "Section 7.5", "Section 7.6"} <= locations
+    assert {"Abstract", "Section 7.3", "Section 7.4", "Section 7.5", "Section 7.6"} <= locations
 
 
 def test_the_headline_verdicts(verdicts):
@@ -69,7 +70,7 @@ def test_a_claim_whose_evidence_changes_changes_its_verdict():
 
 
 def test_mode_1_carries_most_of_the_h2_norm():
-    share = thesis.mode_1_h2_share("3BM")
+    share = claim_evidence.mode_1_h2_share("3BM")
     assert 0.5 < share < 1.0
 
 

@@ -36,7 +36,7 @@ def findings_markdown(verdicts=None) -> str:
     verdicts = claim_verdicts() if verdicts is None else verdicts
     counts = Counter(v.verdict for v in verdicts)
     summary = ", ".join(f"{counts[k]} {k}" for k in VERDICTS if counts[k])
-    lines = [f"Every claim sentence of the abstract and of sections 7.3, 7.5 and 7.6, and the "
+    lines = [f"Every claim sentence of the abstract and of sections 7.3 to 7.6, and the "
              f"chapter summaries they rest on (sections 4.5, 6.2), with the computed evidence "
              f"that decides it ({len(verdicts)} claims: {summary}). The same rows are in "
              f"[`figures/claims.csv`](figures/claims.csv).", "",

@@ -1,8 +1,9 @@
-"""Every claim sentence of the abstract and of sections 7.3, 7.5 and 7.6, and the chapter
+"""Every claim sentence of the abstract and of sections 7.3 to 7.6, and the chapter
 summaries they rest on (sections 4.5 and 6.2), each with the evidence that decides it.
 
-The sentences are quoted verbatim (:data:`CLAIMS`); each evidence function computes
-its numbers from the model, the studies and the audit, and
+The sentences are quoted verbatim (:data:`CLAIMS`); each names an evidence function of
+:mod:`lg_avc.audit.claims.evidence`, which computes its numbers from the model, the
+studies and the audit, and
 :func:`lg_avc.audit.claims.verdicts.verdict` turns them into a verdict.
 :func:`claim_verdicts` evaluates them all (once per process).
 """
@@ -12,474 +13,150 @@ from __future__ import annotations
 import csv
 import functools
 import io
-import math
-from collections.abc import Callable
 
-import numpy as np
+from lg_avc.audit.claims.evidence import EVIDENCE as E
+from lg_avc.audit.claims.evidence import not_checkable, recomputed
+from lg_avc.audit.claims.verdicts import Claim, ClaimVerdict, judge_claim
+from lg_avc.core.parameters import CASES
 
-from lg_avc.assumptions import LQR_WEIGHTS_AVC
-from lg_avc.audit.claims.chapter_5 import claim_checks
-from lg_avc.audit.claims.verdicts import Claim, ClaimVerdict, Evidence, judge_claim
-from lg_avc.audit.errata.consequences import eq_4_40_state_eigenvalues, rhp_verdict
-from lg_avc.audit.printed import printed_values
-from lg_avc.core.avc import (
-    avc_state_space,
-    avc_transfer_matrix,
-    before_avc_state_space,
-)
-from lg_avc.core.frequency import db_ratio, frequency_response, log_grid
-from lg_avc.core.modal import complex_modes, modal_damping_ratios
-from lg_avc.core.parameters import CASES, TABLE_4_1
-from lg_avc.core.resonance import oscillatory_roots, peak_search, resonance_frequencies
-from lg_avc.studies.cancellation.feedforward import operating_point
-from lg_avc.studies.cancellation.impact import impact_profile
-from lg_avc.studies.cancellation.lqr import CancellationLQRWeights, lqr_design
-from lg_avc.studies.case_study.ranking import (
-    RANKING_METRICS,
-    case_response,
-    rank_driven_forces,
-)
-from lg_avc.studies.case_study.scaling import time_scaled_response
+__all__ = ["CLAIMS", "claim_verdicts", "claims_csv"]
 
-__all__ = ["CLAIMS", "claim_verdicts", "claims_csv", "mode_1_h2_share"]
-
-_NB04, _NB05, _NB06, _NB07, _NB08 = (
-    "04_modeling_and_simulation", "05_quarter_car_validation", "06_case_study",
-    "07_conclusion_and_future_work", "08_reproduction_audit")
-
-
-# --- the computations behind the evidence ------------------------------------------------
-
-@functools.lru_cache(maxsize=None)
-def _rhp_counts() -> tuple[int, int]:
-    rows = rhp_verdict()
-    return (sum(r["derived_real_rhp"] + r["derived_rhp"] for r in rows),
-            sum(r["printed_real_rhp"] for r in rows))
-
-
-def _max_real_part() -> float:
-    """Largest real part over the poles and the zeros of z22, every case (1/s)."""
-    parts = []
-    for case in CASES:
-        G = avc_transfer_matrix(case)[1, 1]
-        parts += list(np.real(G.poles())) + list(np.real(G.zeros()))
-    return float(max(parts))
-
-
-def _slowest_decay(case: str = "3BM") -> tuple[float, float]:
-    """Time constant of the slowest mode (s) and its damping ratio."""
-    modes = complex_modes(avc_state_space(case))
-    k = int(np.argmax(modes.eigenvalues.real))
-    lam = modes.eigenvalues[k]
-    return float(-1.0 / lam.real), float(-lam.real / abs(lam))
-
-
-@functools.lru_cache(maxsize=None)
-def _peaks(case: str = "3BM") -> dict[str, float]:
-    """Before and after AVC: the LG resonance frequencies (rad/s) and the highest peak (dB)."""
-    before = before_avc_state_space(case)
-    w_before = float(resonance_frequencies(before)[0])
-    peak_before = peak_search(before, (w_before / 2, 2 * w_before)).magnitude_db
-    r = case_response(case)
-    return {"w_before": w_before, "peak_before_db": peak_before, "w_first": r.lm_resonance,
-            "peak_after_db": r.lm_peak_db, "amplitude_m": 10 ** (r.lm_peak_db / 20.0),
-            "force_n": TABLE_4_1[case].F2}
-
-
-def _phase_swings(sys) -> int:
-    """Number of 180-degree phase swings of a lightly damped SISO response (oscillatory poles and zeros)."""
-    return int(oscillatory_roots(sys.poles()).size + oscillatory_roots(sys.zeros()).size)
-
-
-def _tf_against_ss() -> float:
-    """Largest relative difference between the transfer matrix and the state space (same scaling)."""
-    w = log_grid(0.1, 100.0, 200)
-    worst = 0.0
-    for case in CASES:
-        H_tf = frequency_response(avc_transfer_matrix(case), w)
-        H_ss = frequency_response(avc_state_space(case), w)
-        worst = max(worst, float(np.max(np.abs(H_tf - H_ss) / np.abs(H_ss))))
-    return worst
-
-
-@functools.lru_cache(maxsize=None)
-def _chapter_5() -> tuple[int, int]:
-    checks = claim_checks()
-    return sum(c.holds for c in checks), len(checks)
-
-
-def mode_1_h2_share(case: str = "3BM") -> float:
-    """Share of the squared H2 norm of ``z22`` that the in-phase mode carries.
-
-    For lightly damped, well separated modes ``z22(s) = sum_k r_k/(s - p_k)`` and the
-    squared H2 norm is approximately ``sum_k |r_k|^2 / (2 |Re p_k|)`` over the upper
-    poles (twice that with the conjugates); the share of mode 1 is its term over the
-    sum, so the H2 norm grows like ``zeta_1^(-1/2)`` when that term dominates.
-    """
-    sys = avc_state_space(case)[1, 1]
-    values, vectors = np.linalg.eig(sys.A)
-    left = np.linalg.inv(vectors)
-    residues = (sys.C @ vectors)[0] * (left @ sys.B)[:, 0]
-    upper = values.imag > 0
-    terms = np.abs(residues[upper]) ** 2 / (-values[upper].real)
-    order = np.argsort(values[upper].imag)
-    return float(terms[order][0] / terms.sum())
-
-
-@functools.lru_cache(maxsize=None)
-def _cycle_rate(case: str = "3BM") -> dict[str, float]:
-    """At the cycle rate, the thesis's F1 = F2 and an internal-model LQR against no control (dB)."""
-    p = TABLE_4_1[case]
-    sine = impact_profile(p, impact_width=0.5, max_order=1)
-    op = operating_point(p, sine)
-    thesis = db_ratio(op["none"].amplitude("z2"), op["thesis"].amplitude("z2"))
-    weights = CancellationLQRWeights(internal_model_scale=LQR_WEIGHTS_AVC["internal_model_scale"])
-    design = lqr_design(p, weights)
-    H = frequency_response(design.closed_loop(), [p.operating_frequency], "z2", "F2")[0]
-    open_loop = frequency_response(avc_state_space(p, "newton"), [p.operating_frequency],
-                                   "z2", "F2")[0]
-    lm = op["cancel_z2"]
-    return {"thesis_db": float(thesis), "internal_model_db": float(db_ratio(open_loop, H)),
-            "lm_force_ratio": lm.amplitude("F1") / lm.amplitude("F2"),
-            "lm_base_force_db": float(db_ratio(op["none"].amplitude("FT"), lm.amplitude("FT")))}
-
-
-@functools.lru_cache(maxsize=None)
-def _ranking() -> dict:
-    ranking = rank_driven_forces(input_scaling="thesis")
-    firsts = [m for m in RANKING_METRICS if m != "avc_change_db" and ranking.best(m) == ("5BM",)]
-    nu = np.geomspace(0.3, 15.0, 400)
-    spread = max(float(np.max(np.abs(20 * np.log10(time_scaled_response(c, nu)
-                                                   / time_scaled_response("3BM", nu)))))
-                 for c in CASES)
-    return {"firsts": len(firsts), "criteria": len(RANKING_METRICS) - 1, "spread_db": spread,
-            "h2_share": mode_1_h2_share("3BM"), "zeta_1": float(modal_damping_ratios("3BM")[0][0])}
-
-
-def _highest_printed_frequency() -> float:
-    return max(v.value for prefix in ("table_6_1.", "table_6_2.")
-               for v in printed_values(prefix) if v.unit == "rad/s")
-
-
-# --- the evidence of each claim ----------------------------------------------------------------
-
-def _stable_evidence() -> Evidence:
-    worst = _max_real_part()
-    return Evidence("largest real part of the poles and z22 zeros, every case (the forces enter no "
-                    "pole: the model is linear)", worst, "1/s", "every pole has Re < 0", worst < 0.0,
-                    "", f"{_NB04}, section 4.2.3")
-
-
-def _no_rhp_evidence() -> Evidence:
-    worst = _max_real_part()
-    tau, zeta = _slowest_decay("3BM")
-    return Evidence("largest real part of the poles and z22 zeros, every case", worst, "1/s",
-                    "every pole and zero has Re < 0", worst < 0.0,
-                    f"the in-phase pair lies only {abs(worst):.1e} 1/s left of the imaginary axis "
-                    f"(damping ratio {zeta:.1e})" if zeta < 1e-3 else "", f"{_NB04}, section 4.2.3")
-
-
-def _rhp_evidence() -> Evidence:
-    derived, printed = _rhp_counts()
-    eig = eq_4_40_state_eigenvalues()
-    return Evidence(
-        "poles with Re > 0 of det(M s^2 + C s + K) derived from eq. 4.5, summed over 3BM, 5BM, 3BC",
-        float(derived), "", "at least one real pole in the right half plane", derived > 0, "",
-        f"{_NB08}, stability claims: the abstract's pole comes from a misprint, the printed eq. 4.8 "
-        f"constant ({printed} real RHP roots over the three cases, one each) or the textbook "
-        f"stiffness of eq. 4.40 (det K = -5k^2, a real pole at +{float(np.max(eig.real)):.3f} for "
-        f"m = k = 1)")
-
-
-def _instability_evidence() -> Evidence:
-    worst = _max_real_part()
-    return Evidence("largest real part of the poles and z22 zeros, every case", worst, "1/s",
-                    "some pole has Re >= 0 (instability)", worst >= 0.0, "",
-                    f"{_NB04}, section 4.2.3")
-
-
-def _decay_evidence() -> Evidence:
-    tau, zeta = _slowest_decay("3BM")
-    cycles = tau / TABLE_4_1["3BM"].cycle_time
-    caveat = (f"the in-phase mode (damping ratio {zeta:.2e}) decays with a time constant of "
-              f"{tau:.0f} s, {cycles:.0f} engine cycles" if cycles > 100 else "")
-    return Evidence("time constant of the slowest mode of the AVC model, 3BM", tau, "s",
-                    "every mode decays (finite time constant)", math.isfinite(tau) and tau > 0,
-                    caveat, f"{_NB04}, section 4.3.4 (Figures 4.9, 4.10)")
-
-
-def _resonance_evidence() -> Evidence:
-    k = _peaks("3BM")
-    reduced = math.isinf(k["peak_before_db"]) and math.isfinite(k["peak_after_db"])
-    delayed = k["w_first"] > k["w_before"]
-    caveat = (f"the LG alone is undamped, so any damping bounds its peak; the first peak after AVC "
-              f"is still {k['peak_after_db']:.1f} dB re 1 m per unit input at {k['w_first']:.3f} "
-              f"rad/s, a linear-model amplitude of {k['amplitude_m']:.0f} m for {k['force_n']:g} N"
-              if k["amplitude_m"] > 1.0 else "")
-    return Evidence("highest LG peak before AVC (undamped) and after AVC, 3BM, unit input = Table 4.1 "
-                    "force; first resonance before and after", k["peak_after_db"], "dB",
-                    f"the peak falls from unbounded and the first resonance moves up "
-                    f"({k['w_before']:.3f} -> {k['w_first']:.3f} rad/s)", reduced and delayed,
-                    caveat, f"{_NB06}, section 6.6; {_NB04}, section 4.2.5")
-
-
-def _phase_evidence() -> Evidence:
-    before = _phase_swings(before_avc_state_space("3BM"))
-    after = _phase_swings(avc_state_space("3BM")[1, 1])
-    return Evidence("180-degree phase swings of the LG response z22 after AVC (one per lightly damped "
-                    f"pole or zero pair); before AVC: {before}", float(after), "",
-                    "fewer phase swings after AVC than before", after < before, "",
-                    f"{_NB04}, section 4.2.5 (Figures 4.6, 4.8, 4.12)")
-
-
-def _same_model_evidence() -> Evidence:
-    diff = _tf_against_ss()
-    return Evidence("largest relative difference between the transfer-function and the state-space "
-                    "responses at the same input scaling, every case, 0.1-100 rad/s", diff, "",
-                    "the two approaches give different responses (> 1e-6)", diff > 1e-6, "",
-                    f"{_NB04}, section 4.3.5")
-
-
-def _tf_forces_evidence() -> Evidence:
-    diff = _tf_against_ss()
-    return Evidence("largest relative difference between the force-scaled transfer matrix and the "
-                    "state space, every case", diff, "",
-                    "the transfer-function approach cannot carry the force amplitudes "
-                    "(differs from the state space once they are included)", diff > 1e-6, "",
-                    f"{_NB04}, section 4.3.5")
-
-
-def _proportional_evidence() -> Evidence:
-    zeta, _ = modal_damping_ratios("3BM")
-    ratio = 0.02 / float(zeta[0])
-    eig = eq_4_40_state_eigenvalues()
-    zero_modes = int(np.sum(np.abs(eig) < 1e-9))
-    rigid = float(np.max(eig.real))
-    caveat = ("the \"contradictions\" of the printed Figures 4.13, 4.14 come from the textbook "
-              f"template of eq. 4.40-4.44 (indefinite stiffness, a real pole at +{rigid:.3f}); built "
-              "for this model, the proportional response differs from the exact one by the damping "
-              "of the in-phase mode") if rigid > 0 or zero_modes else ""
-    return Evidence("assumed 2 % over the damping ratio the damper gives the in-phase mode, 3BM",
-                    ratio, "", "the proportional model misrepresents the damping (ratio > 2)",
-                    ratio > 2.0, caveat, f"{_NB04}, section 4.4.7; {_NB08}")
-
-
-def _chapter_5_evidence() -> Evidence:
-    held, total = _chapter_5()
-    return Evidence("comparative claims of Chapter V that the rebuilt models confirm "
-                    f"({held} of {total})", held / total, "",
-                    "most comparisons with the papers agree (share >= 0.5)", held / total >= 0.5, "",
-                    f"{_NB05}, the claim table")
-
-
-def _validation_evidence() -> Evidence:
-    held, total = _chapter_5()
-    return Evidence("parameters or equations the quarter-car models share with the LG model", 0.0, "",
-                    "the validation model is the LG model or shares its parameters", False, "",
-                    f"{_NB05} ({held} of {total} comparative claims hold; a quarter car checks the "
-                    "simulation method on another system, not the LG model)")
-
-
-def _five_bm_evidence() -> Evidence:
-    r = _ranking()
-    caveat = (f"the three cases are one system on three time scales (normalised responses within "
-              f"{r['spread_db']:.2f} dB), so the ranking measures F T^2; the RMS criterion is the "
-              f"H2 norm, {100 * r['h2_share']:.0f} % of which comes from the in-phase mode (damping "
-              f"ratio {r['zeta_1']:.1e}, H2 ~ zeta^-1/2)") if r["spread_db"] < 1.0 else ""
-    return Evidence("criteria (of the ranking, force-scaled) that put 5BM first", float(r["firsts"]),
-                    f"of {r['criteria']}", "5BM first by every criterion", r["firsts"] == r["criteria"],
-                    caveat, f"{_NB06}, section 6.6")
-
-
-def _three_bm_evidence() -> Evidence:
-    a = case_response("3BM")
-    c = case_response("3BC")
-    shift = c.lm_peak_db - a.lm_peak_db
-    ratio = 20 * math.log10(TABLE_4_1["3BC"].F2 / TABLE_4_1["3BM"].F2)
-    return Evidence("3BC minus 3BM at the first peak of z22 (force-scaled)", shift, "dB",
-                    "the LG responds less under 3BM", shift > 0,
-                    f"the difference is the force ratio 20 log10(212.5/75) = {ratio:.2f} dB at every "
-                    "frequency; combustion is not in the model" if abs(shift - ratio) < 0.01 else "",
-                    f"{_NB06}, section 6.2")
-
-
-def _desirable_level_evidence() -> Evidence:
-    k = _cycle_rate("3BM")
-    achieved = k["internal_model_db"] > 20.0
-    caveat = (f"not with the thesis's counter-force F1 = F2, which changes z2 at the cycle rate by "
-              f"{k['thesis_db']:+.2f} dB; an internal-model controller cancels it, and a counter-force "
-              f"through the LM spring needs {k['lm_force_ratio']:.1f} times the impact force and "
-              f"raises the force on the base by {-k['lm_base_force_db']:.1f} dB")
-    return Evidence("reduction of z2 at the cycle rate by an LQR with an internal model of the cycle "
-                    "rate, 3BM", k["internal_model_db"], "dB",
-                    "some control reduces the LG vibration at the engine's cycle rate by more than 20 dB",
-                    achieved, caveat if k["thesis_db"] < 1.0 else "", f"{_NB07}, sections 7.3, 7.6")
-
-
-def _investigation_evidence() -> Evidence:
-    w_max = _highest_printed_frequency()
-    w_op = min(TABLE_4_1[c].operating_frequency for c in CASES)
-    return Evidence("highest frequency at which the thesis evaluates a response (Tables 6.1, 6.2)",
-                    w_max, "rad/s", "the thesis investigates control of the LG vibration", True,
-                    f"every evaluated frequency lies below the engines' cycle rates ({w_op:.1f} rad/s "
-                    "and above): no cancellation at the operating point is computed"
-                    if w_max < w_op else "", f"{_NB07}, section 7.1")
-
-
-def _data_evidence() -> Evidence:
-    p = TABLE_4_1["3BM"]
-    kt2 = p.k3 * p.cycle_time ** 2
-    return Evidence("k3 T^2 of Table 4.1 (3BM): the mount stiffness as the cycle-time rule gives it",
-                    kt2, "kg", "the model's stiffnesses and damping are not measured", True, "",
-                    "03_methodology, section 4.1.4")
-
-
-def _proposal_evidence() -> Evidence:
-    k = _cycle_rate("3BM")
-    return Evidence("reduction of z2 at the cycle rate by the thesis's anti-phase counter-force "
-                    "F1 = F2 (Table 4.1), sinusoidal impact force, 3BM", k["thesis_db"], "dB",
-                    "the counter-force reduces the LG vibration at the engine's cycle rate",
-                    k["thesis_db"] > 0.0, "", f"{_NB07}, section 7.3")
-
-
-def _recomputed(quantity: str, value: float, where: str) -> Callable[[], Evidence]:
-    """Evidence for a sentence that says what was computed: the workbook computes it too."""
-    def evidence() -> Evidence:
-        return Evidence(quantity, value, "", "the workbook recomputes it from the model", value > 0,
-                        "", where)
-    return evidence
-
-
-def _not_checkable(reason: str) -> Callable[[], Evidence]:
-    def evidence() -> Evidence:
-        return Evidence(f"no quantity of the model decides it: {reason}", None, "", "—", None, "",
-                        "—")
-    return evidence
+_NB04, _NB05, _NB06 = ("04_modeling_and_simulation", "05_quarter_car_validation", "06_case_study")
 
 
 #: Every claim, in thesis order.
 CLAIMS: tuple[Claim, ...] = (
     Claim("abstract_vibration_source", "Abstract",
           "The unbalanced forces provide an undesirable impact force acting on the engine block, "
-          "causing the engine to vibrate.", _not_checkable("it is the model's premise (the impact force is its input, section 3.3)")),
+          "causing the engine to vibrate.",
+          not_checkable("it is the model's premise (the impact force is its input, section 3.3)")),
     Claim("abstract_importance", "Abstract",
           "The control of vibration for the LG becomes crucial, because proper vibration controls "
           "maintain a consistent electricity output and maximize the efficiency of the engine.",
-          _not_checkable("there is no electrical or efficiency model (Appendix B is qualitative)")),
+          not_checkable("there is no electrical or efficiency model (Appendix B is qualitative)")),
     Claim("abstract_proposal", "Abstract",
           "Current work proposed using a linear motor (LM) to create an anti-phase momentum into the "
-          "system to counter the impact forces created by PRA.", _proposal_evidence),
+          "system to counter the impact forces created by PRA.", E["proposal"]),
     Claim("abstract_instability", "Abstract",
           "Simulation shows the system instability characteristics, the time and frequency "
-          "responses for LG.", _instability_evidence),
+          "responses for LG.", E["instability"]),
     Claim("abstract_rhp_pole", "Abstract",
           "The results showed the existence of a real pole at the right hand side of complex plane "
-          "which contribute to the system instability.", _rhp_evidence),
+          "which contribute to the system instability.", E["rhp"]),
     Claim("abstract_time_response", "Abstract",
           "The non-proportional damped time response obtained using state-space approach shows the "
           "overall interaction between mass forcer and PRA decreased with respect to time.",
-          _decay_evidence),
+          E["decay"]),
     Claim("abstract_resonance", "Abstract",
           "The frequency responses showed that with the application of active vibration "
           "cancellation, the resonance can be delayed and the magnitude of the resonance can be "
-          "reduced.", _resonance_evidence),
+          "reduced.", E["resonance"]),
     Claim("abstract_validation", "Abstract",
-          "A lumped-mass quarter car suspension model is used for validation.", _validation_evidence),
+          "A lumped-mass quarter car suspension model is used for validation.", E["validation"]),
     Claim("abstract_case_study", "Abstract",
           "Case study is carried out to decide the best available driven forces that drive the LG.",
-          _recomputed("driven forces ranked by the case study (section 6.6)", float(len(CASES)),
+          recomputed("driven forces ranked by the case study (section 6.6)", float(len(CASES)),
                       f"{_NB06}, section 6.6")),
     Claim("abstract_conclusion", "Abstract",
           "The conclusion of current study showed that with proper vibration control for the LG, "
           "the vibration level of LG can be reduced to a desirable level while maintaining the "
-          "optimum operating conditions.", _desirable_level_evidence),
+          "optimum operating conditions.", E["desirable_level"]),
     Claim("sec4_5_tf_forces", "Section 4.5",
           "Frequency response obtained using transfer function approach is not considered, because "
           "the method does not consider the amount and direction of applied force.",
-          _tf_forces_evidence),
+          E["tf_forces"]),
     Claim("sec4_5_state_space", "Section 4.5",
           "State-space is more suitable approach because it meets objective of present study "
-          "without idealization of the model.", _same_model_evidence),
+          "without idealization of the model.", E["same_model"]),
     Claim("sec6_2_3bm", "Section 6.2",
           "LG operates better on 3BM rather than 3BC because the combustion process is very hard to "
-          "control.", _three_bm_evidence),
+          "control.", E["three_bm"]),
     Claim("sec6_2_5bm", "Section 6.2",
           "Among the driven forces, 5BM is the more suitable. The resonance for 5BM happens after "
-          "3BM and 3BC, with much more negative magnitudes are obtained.", _five_bm_evidence),
+          "3BM and 3BC, with much more negative magnitudes are obtained.", E["five_bm"]),
     Claim("sec7_3_methods", "Section 7.3",
           "The pole-zero plots and root locus plots are obtained using transfer function approach.",
-          _recomputed("pole-zero maps and root loci recomputed from the transfer matrix (Figures "
+          recomputed("pole-zero maps and root loci recomputed from the transfer matrix (Figures "
                       "4.3-4.5)", 3.0, f"{_NB04}, sections 4.2.3, 4.2.4")),
     Claim("sec7_3_stable", "Section 7.3",
           "Transfer function approach does not consider the magnitude and direction of available "
-          "forces, the system is stable initially.", _stable_evidence),
+          "forces, the system is stable initially.", E["stable"]),
     Claim("sec7_3_no_rhp", "Section 7.3",
           "No presence of RHP, with all the 'poles' and 'zeros' are on the left hand side of the "
-          "complex plane.", _no_rhp_evidence),
+          "complex plane.", E["no_rhp"]),
     Claim("sec7_3_two_responses", "Section 7.3",
           "Two types of time responses are obtained; proportional and non-proportional damped time "
-          "response.", _recomputed("time responses recomputed (complex modes, Figures 4.9, 4.10; "
+          "response.", recomputed("time responses recomputed (complex modes, Figures 4.9, 4.10; "
                                    "proportional, Figures 4.13, 4.14)", 2.0,
                                    f"{_NB04}, sections 4.3.4, 4.4.7")),
     Claim("sec7_3_time_response", "Section 7.3",
           "The non-proportional damped time response showed the interactions of masses LM and LG, "
           "with the overall amplitude of the interactions reduced after the application of AVC.",
-          _decay_evidence),
+          E["decay"]),
     Claim("sec7_3_proportional", "Section 7.3",
           "As for the proportional damped time responses, some contradictions to the mathematical "
           "modeling are appealing. Thus, the non-proportional damped time response is a more "
-          "relevant approach.", _proportional_evidence),
+          "relevant approach.", E["proportional"]),
     Claim("sec7_3_four_functions", "Section 7.3",
           "Frequency responses are obtained using all approaches derived in four distinct transfer "
-          "functions.", _recomputed("entries of the 2x2 transfer matrix recomputed for the three "
+          "functions.", recomputed("entries of the 2x2 transfer matrix recomputed for the three "
                                     "approaches (Figures 4.7, 4.11, 4.15)", 4.0,
                                     f"{_NB04}, sections 4.2.5, 4.3.5, 4.4.8")),
     Claim("sec7_3_lg_focus", "Section 7.3",
           "However, only the function that represents the LG is focused.",
-          _recomputed("features of z22 recomputed (Tables 6.1, 6.2)", 24.0, f"{_NB06}")),
+          recomputed("features of z22 recomputed (Tables 6.1, 6.2)", 24.0, f"{_NB06}")),
     Claim("sec7_3_phase", "Section 7.3",
           "The frequency responses showed that with the application of AVC more consistent of phase "
-          "is achieved", _phase_evidence),
+          "is achieved", E["phase"]),
     Claim("sec7_3_magnitude", "Section 7.3",
-          "and the magnitude of resonance is reduced with delay.", _resonance_evidence),
+          "and the magnitude of resonance is reduced with delay.", E["resonance"]),
     Claim("sec7_3_state_space", "Section 7.3",
           "State-space approach is selected as a more suitable and relevant approach compare to "
-          "other two methods.", _same_model_evidence),
+          "other two methods.", E["same_model"]),
     Claim("sec7_3_validation", "Section 7.3",
           "Lumped-mass quarter car suspension model is selected for validation purpose.",
-          _validation_evidence),
+          E["validation"]),
     Claim("sec7_3_three_models", "Section 7.3",
           "Three literatures using different methods are evaluated for validation.",
-          _recomputed("quarter-car models rebuilt from their equations of motion ([44], [45], [46])",
+          recomputed("quarter-car models rebuilt from their equations of motion ([44], [45], [46])",
                       3.0, f"{_NB05}")),
     Claim("sec7_3_similar_results", "Section 7.3",
           "By using the parameters highlighted in the literatures, similar results are achieved with "
-          "minor differences due to different approaches.", _chapter_5_evidence),
+          "minor differences due to different approaches.", E["chapter_5"]),
     Claim("sec7_3_limited_stroke", "Section 7.3",
           "The case studies examined the LG under motoring limited stroke.",
-          _recomputed("driven forces of the case study (3BM, 5BM, 3BC)", float(len(CASES)),
+          recomputed("driven forces of the case study (3BM, 5BM, 3BC)", float(len(CASES)),
                       f"{_NB06}")),
     Claim("sec7_3_case_study", "Section 7.3",
           "The results showed that with the appropriate AVC applied to the LG, the resonance can be "
-          "delayed and the magnitude of the resonance also can be reduced.", _resonance_evidence),
+          "delayed and the magnitude of the resonance also can be reduced.", E["resonance"]),
     Claim("sec7_3_5bm", "Section 7.3",
           "The drive force, 5BM offers the optimum operating conditions for LG under motoring "
-          "limited stroke.", _five_bm_evidence),
+          "limited stroke.", E["five_bm"]),
+    Claim("sec7_4_detailed_model", "Section 7.4",
+          "A more detailed and specific mathematical modeling should be used.",
+          E["detailed_model"]),
+    Claim("sec7_4_optimal_control", "Section 7.4",
+          "For enhancement, instead of state-space approach, optimal control law or robust control "
+          "theory can be applied.", E["optimal_control"]),
+    Claim("sec7_4_experiments", "Section 7.4",
+          "If possible, experimental works should be carried out to test the effectiveness of AVC "
+          "for LG.", not_checkable("there is no experiment to compare with (section 7.5)")),
     Claim("sec7_5_data", "Section 7.5",
           "The lack of real experimental data and related literatures to prove the AVC for LG cause "
-          "the difficulty to validate the simulation results.", _data_evidence),
+          "the difficulty to validate the simulation results.", E["data"]),
     Claim("sec7_6_review", "Section 7.6",
           "The review of literature highlighted the importance of active vibration control in "
-          "structure and machinery.", _not_checkable("a statement about the literature (Chapter II)")),
+          "structure and machinery.", not_checkable("a statement about the literature (Chapter II)")),
     Claim("sec7_6_literature", "Section 7.6",
           "However the literature does not show any related vibration control for free-piston "
-          "linear generator engine.", _not_checkable("a statement about the literature (Chapter II)")),
+          "linear generator engine.", not_checkable("a statement about the literature (Chapter II)")),
     Claim("sec7_6_investigation", "Section 7.6",
           "Present study makes use of some fundamental control approach to investigate the active "
-          "vibration control for a free-piston linear generator engine.", _investigation_evidence),
+          "vibration control for a free-piston linear generator engine.", E["investigation"]),
     Claim("sec7_6_documented", "Section 7.6",
           "The works conducted still has not been documented yet.",
-          _not_checkable("a statement about publication")),
+          not_checkable("a statement about publication")),
 )
 
 

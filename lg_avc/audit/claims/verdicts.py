@@ -29,7 +29,7 @@ __all__ = ["VERDICTS", "Evidence", "Claim", "ClaimVerdict", "verdict", "judge_cl
 #: The verdict vocabulary, strongest agreement first.
 VERDICTS = ("holds", "holds with a caveat", "does not hold", "cannot be checked")
 
-_LOCATIONS = ("Abstract", "Section 4.5", "Section 6.2", "Section 7.3", "Section 7.5",
+_LOCATIONS = ("Abstract", "Section 4.5", "Section 6.2", "Section 7.3", "Section 7.4", "Section 7.5",
               "Section 7.6")
 
 
