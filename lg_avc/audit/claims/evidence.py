@@ -27,7 +27,7 @@ from lg_avc.core.avc import (
 )
 from lg_avc.core.frequency import db_ratio, frequency_response, log_grid
 from lg_avc.core.modal import complex_modes, modal_damping_ratios
-from lg_avc.core.parameters import CASES, TABLE_4_1
+from lg_avc.core.parameters import CASES, TABLE_4_1, get_case
 from lg_avc.core.resonance import oscillatory_roots, peak_search, resonance_frequencies
 from lg_avc.studies.cancellation.actuator import InertialActuator
 from lg_avc.studies.cancellation.feedforward import operating_point
@@ -47,7 +47,7 @@ from lg_avc.studies.design.excitation import consistent_profile
 from lg_avc.studies.design.summary import strategy_summary
 from lg_avc.studies.methodology import pra_mass
 
-__all__ = ["EVIDENCE", "recomputed", "not_checkable", "mode_1_h2_share"]
+__all__ = ["EVIDENCE", "recomputed", "not_checkable", "mode_1_h2_share", "design_summary"]
 
 _NB04, _NB05, _NB06, _NB07, _NB08, _NB10 = (
     "04_modeling_and_simulation", "05_quarter_car_validation", "06_case_study",
@@ -319,9 +319,23 @@ def _internal_model_lqr(case: str = "3BM"):
 
 
 @functools.lru_cache(maxsize=None)
-def _design_summary(case: str = "3BM") -> dict:
-    """Notebook 10's strategies on the thesis's mount at the fixed PRA travel, over the drift band."""
-    p = TABLE_4_1[case]
+def design_summary(case: str = "3BM") -> dict:
+    """Notebook 10's strategies on the thesis's mount at the fixed PRA travel, over the drift band.
+
+    Parameters
+    ----------
+    case : str
+        A Table 4.1 case.
+
+    Returns
+    -------
+    dict of str to lg_avc.studies.design.SummaryRow
+        By strategy key: the mount alone, the counter-forces of notebook 07, the
+        LQR with an internal model, a passive absorber tuned to the cycle rate and
+        the adaptive absorber, over ``DesignTarget()``'s band at
+        ``PRA_TRAVEL`` of travel.
+    """
+    p = get_case(case)
     profile = consistent_profile(impact_profile(p), pra_mass(p.M2), PRA_TRAVEL.value)
     a1 = abs(profile.phasors()[0]) / p.operating_frequency ** 2
     rows = strategy_summary(p, a1,
@@ -339,7 +353,7 @@ def _fair_forces() -> dict[str, float]:
 
 
 def _desirable_level_evidence() -> Evidence:
-    rows = _design_summary("3BM")
+    rows = design_summary("3BM")
     k = _cycle_rate("3BM")
     target = DesignTarget()
     ok = [r for key, r in rows.items()
@@ -375,7 +389,7 @@ def _optimal_control_evidence() -> Evidence:
     open_loop = frequency_response(avc_state_space(p, "newton"), [w0], "z2", "F2")[0]
     hinf = frequency_response(hinf_design(p).closed_loop(), [w0], "z2", "F2")[0]
     hinf_db = float(db_ratio(open_loop, hinf))
-    lqr = _design_summary("3BM")["lqr_im"]
+    lqr = design_summary("3BM")["lqr_im"]
     drift = 100 * DesignTarget().drift
     caveat = (f"an LQR with an internal model cancels z2 at the cycle rate, but both are fixed at one "
               f"rate: under ±{drift:g} % drift the LQR keeps {lqr.worst_z2_reduction_db:+.1f} dB and "

@@ -75,9 +75,9 @@ STRATEGY_LABELS: dict[str, str] = {
     "thesis": "(b) thesis: F1 = F2 (anti-phase on the LM)",
     "cancel_z2": "(c) LM counter-force cancelling z2 at the fundamental",
     "cancel_z2_all": "(c') LM counter-force cancelling z2 at every harmonic",
-    "cancel_ft": "(c'') LM counter-force cancelling FT at the fundamental",
-    "collocated": "(d) collocated -F2 on the block, fundamental",
-    "collocated_all": "(d') collocated -F2(t) on the block, every harmonic",
+    "cancel_ft": "(d) LM counter-force cancelling FT at the fundamental",
+    "collocated": "(e) collocated -F2 on the block, fundamental",
+    "collocated_all": "(e') collocated -F2(t) on the block, every harmonic",
 }
 
 

@@ -23,7 +23,7 @@ vectorised expression:
     an inertial actuator on the engine block, tracking the rate, with the least
     force that meets the target at each rate;
 ``lm``
-    the LM of the Table 4.1 rule driven to reduce ``FT`` (strategy (c'') of
+    the LM of the Table 4.1 rule driven to reduce ``FT`` (strategy (d) of
     notebook 07), tracking, with the least force that meets the target.
 
 A candidate qualifies if it meets the target everywhere in the band within
@@ -91,7 +91,7 @@ CHART_STRATEGIES: dict[str, str] = {
     "absorber": "passive absorber (band-optimal)",
     "adaptive": "adaptive absorber (LM emulating the stiffness)",
     "collocated": "inertial actuator on the engine block",
-    "lm": "LM counter-force on FT (c'')",
+    "lm": "LM counter-force on FT (d)",
 }
 
 

@@ -136,13 +136,13 @@ def strategy_summary(p: AVCParameters | str, fundamental_per_omega2: float, *,
         G_f = getattr(per_f2, target_name)
         G_u = getattr(per_f1, target_name)
         fixed = -getattr(at0[0], target_name) / getattr(at0[1], target_name)
-        tag = "c" if name == "z2" else "c''"
+        tag = "c" if name == "z2" else "d"
         lm(f"cancel_{name}_fixed", f"({tag}) LM cancelling {name} at ω0, fixed gain",
            fixed * np.ones_like(w))
         lm(f"cancel_{name}_tracking", f"({tag}) LM cancelling {name}, tracking (FXLMS)", -G_f / G_u)
     # Collocated -F2: z2 = z1 = FT = 0 at every rate, the block does not move.
     still = np.zeros_like(w, dtype=complex)
-    add("collocated", "(d) collocated -F2 on the block", still, still, still, force=-F, body=still)
+    add("collocated", "(e) collocated -F2 on the block", still, still, still, force=-F, body=still)
     for key, (label, design) in (designs or {}).items():
         cl = design.closed_loop()
         H = frequency_response(cl, w)
