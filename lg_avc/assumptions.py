@@ -76,7 +76,7 @@ DAMPING_RATIO = _a(
     "ζ = 0.02: the design ratio of the Table 4.1 rule, the modal damping of both elastic "
     "modes (section 4.4) and of Appendix A's modal form",
     "the thesis's own value; the damper really gives other ratios (computed in notebook 03)",
-    0.02, "1", (_NB03, _NB04, _NB06, _NB08))
+    0.02, "1", (_NB03, _NB04, _NB06, _NB08, _NB10))
 
 #: The mass ratios of section 4.1.4, read as masses.
 MASS_SPLIT = _a(
@@ -84,7 +84,7 @@ MASS_SPLIT = _a(
     "PRA/LG block = 1/4, forcer/LM block = 2.9/7.1 (section 4.1.4)",
     "$M_2$ = PRA + block (5 + 20 kg), $M_1$ = forcer + block (2.9 + 7.1 kg)",
     "the 5 kg PRA is Table A.1's \"moving mass ≈ 5 kg\"",
-    {"lg_block_over_pra": 4.0, "lm_block_over_forcer": 7.1 / 2.9}, "1", (_NB03,))
+    {"lg_block_over_pra": 4.0, "lm_block_over_forcer": 7.1 / 2.9}, "1", (_NB03, _NB10))
 
 #: The factor of the recovered Table 4.1 rule ``k = 2 r / T^2``.
 TABLE_4_1_RULE = _a(
@@ -100,7 +100,7 @@ PRA_TRAVEL = _a(
     "pra_travel", "PRA motion for eq. 3.6", "\"120 mm of stroke\"",
     "the PRA travels 60 mm, harmonic at $2\\pi/T$",
     "120 mm counted over both cylinders, as Chapter VI's 138 mm = 2 × 69 mm (Table A.1)",
-    0.060, "m", (_NB03,))
+    0.060, "m", (_NB03, _NB09, _NB10))
 
 #: Where the exhaust port closes, from TDC.
 TRAPPED_LENGTH = _a(
@@ -384,7 +384,7 @@ MOUNT_DAMPING = _a(
     "elastomer-like damping ratio $\\zeta_3 = c_3/(2\\sqrt{k_3M_2})$ of 5 %, with 0 and 20 % "
     "beside it",
     "real mounts dissipate; 5 % is a common order for rubber, and the sweep shows what it changes",
-    {"design": 0.05, "sweep": (0.0, 0.05, 0.2)}, "1", (_NB10,))
+    {"design": 0.05, "sweep": (0.0, 0.05, 0.2)}, "1", (_NB09, _NB10))
 
 #: The sweep of the mount frequency.
 MOUNT_SWEEP = _a(
@@ -394,7 +394,7 @@ MOUNT_SWEEP = _a(
     "from the thesis's soft mount past the cycle rate to a stiff bolted-down engine; 3 Hz is "
     "a mount soft enough to be usual, too stiff to isolate a 4.5 Hz engine alone",
     {"f_min": 0.1, "f_max": 30.0, "points_per_decade": 40, "summary_frequency": 3.0}, "Hz",
-    (_NB10,))
+    (_NB09, _NB10))
 
 #: The tuned vibration absorber.
 ABSORBER_DESIGN = _a(
@@ -475,7 +475,9 @@ EXPLORER_RANGES = _a(
     "0–0.5 s with the masses, stiffnesses and damping of the case kept (the mounts do not change "
     "with the engine's rate), counter-force errors ±100 % and ±180°, starting from 10 % and 10°. "
     "Quarter cars: masses 0–600 kg and 0–400 kg, the LQR and H2 weights on logarithmic sliders "
-    "over the printed values. The lower ends of the mass, stiffness and cycle-time ranges are "
+    "over the printed values. Design study: mount 0-10 Hz, damping ratios 0-0.3, absorber tuning "
+    "0-1.5 of the cycle rate, drift 0-30 %, starting from notebook 10's summary design. The lower "
+    "ends of the mass, stiffness, cycle-time, mount-frequency and tuning ranges are "
     "invalid values (zero) on purpose",
     "a zero mass, stiffness or cycle time shows the validation message instead of a figure; "
     "a perfect counter-force would start the cancellation explorer at an empty residual",
@@ -488,7 +490,10 @@ EXPLORER_RANGES = _a(
                      "v2": (0.0, 32000.0, 100.0), "q1": (0.0, 10.0, 0.1), "q2": (0.0, 10.0, 0.1),
                      "q3": (0.0, 10.0, 0.1), "q4": (0.0, 10.0, 0.1), "r": (-3.0, 2.0, 0.1),
                      "rho_travel": (0.0, 8.0, 0.1), "rho_tyre": (0.0, 8.0, 0.1),
-                     "ct": (0.0, 2000.0, 10.0)}},
+                     "ct": (0.0, 2000.0, 10.0)},
+     "design": {"mount_frequency": (0.0, 10.0, 0.05), "mount_damping": (0.0, 0.3, 0.005),
+                "tuning": (0.0, 1.5, 0.01), "absorber_damping": (0.0, 0.3, 0.001),
+                "drift": (0.0, 0.3, 0.005)}},
     "", (_NB09,))
 
 #: Every assumption, in notebook order.

@@ -131,6 +131,8 @@ SCENARIOS = {
     "cancellation": (("phase_error", -40), ("strategy", "(b) thesis: F1 = F2 (anti-phase on the LM)"),
                      ("cycle_time", 0), ("amplitude_error", -1, "counter-force is zero")),
     "quarter_car": (("mu", 60), ("model", "[44] smart suspension"), ("ms", 0), None),
+    "design": (("tuning", 0.9), ("case", "5BM (Table 4.1)"), ("mount_frequency", 0),
+               ("drift", 0, "No drift")),
 }
 
 

@@ -21,6 +21,7 @@ import lg_avc as la
 from lg_avc.presentation import explorers as ex
 from lg_avc.presentation.catalog import CATALOG
 from lg_avc.studies import cancellation as cx
+from lg_avc.studies import design as ds
 from lg_avc.studies import quarter_car as qc
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -113,6 +114,33 @@ def test_quarter_car_states_are_the_chapter_v_models():
     np.testing.assert_allclose(h2.active_db, la.magnitude_db(H))
 
 
+def test_design_states_are_the_absorber_and_mount_of_notebook_10():
+    p = ds.with_mount("3BM", 2 * np.pi * 3.0, 0.05)
+    w0 = p.operating_frequency
+    # no drift, an undamped absorber tuned to the cycle rate: the base force is nulled there
+    still = ex.DESIGN.evaluate(drift=0.0, absorber_damping=0.0)
+    assert still.worst_db["passive"] == -np.inf and still.worst_db["adaptive"] == -np.inf
+    assert "No drift" in still.notes[0]
+    # the mount alone, at the band's edges, is |k3 + j w c3| / |k3 - M2 w^2 + j w c3|
+    d = ex.DESIGN.evaluate()
+    w = np.array([0.95, 1.05]) * w0
+    _, ft = ds.mount_alone_response(p, w, 1.0)
+    assert d.worst_db["mount"] == pytest.approx(float(np.max(20 * np.log10(np.abs(ft)))), abs=1e-9)
+    # the band grid goes through every resonance in it: an undamped mount at the cycle rate
+    # reads as unbounded
+    tuned = ex.DESIGN.evaluate(mount_frequency=w0 / (2 * np.pi), mount_damping=0.0)
+    assert tuned.worst_db["mount"] == np.inf
+    # the adaptive absorber of notebook 10's summary: that table evaluates 11 rates of the band,
+    # the explorer 201 and the resonances, so it finds the worst case a little higher
+    a1 = ex.design._force_per_omega2("3BM")
+    rows = {r.key: r for r in ds.strategy_summary(p, a1, adaptive=ds.tuned_absorber(p))}
+    assert rows["adaptive"].worst_ft_db - 1.0 < d.worst_db["adaptive"] <= rows["adaptive"].worst_ft_db + 1.0
+    for field, value in (("mount_frequency", 0.0), ("tuning", 0.0), ("drift", 1.0),
+                         ("mount_damping", -0.1)):
+        state = ex.DESIGN.evaluate(**{field: value})
+        assert isinstance(state, ex.Invalid) and field in state.message and "must be" in state.message
+
+
 def test_the_canvas_updates_artists_in_place_and_never_lays_out_again():
     explorer = ex.Explorer(ex.AVC_MODEL)
     renderer = explorer.renderer
@@ -179,7 +207,7 @@ def test_the_view_has_a_control_per_parameter_and_loads_presets():
 
 
 def test_without_a_kernel_the_output_shows_the_saved_figure_and_says_why():
-    assert len(FIGURES) == len(ex.EXPLORERS) == 3
+    assert len(FIGURES) == len(ex.EXPLORERS) == 4
     bundle = ex.ExplorerView(ex.CANCELLATION, FIGURES["cancellation"])._repr_mimebundle_()
     assert "application/vnd.jupyter.widget-view+json" in bundle
     assert bundle["text/html"] == ex.static_html(ex.CANCELLATION, FIGURES["cancellation"])
@@ -202,5 +230,6 @@ def test_the_notebook_says_the_ranges_reach_invalid_values_on_purpose():
     assert "invalid values on purpose" in prose and "need a running kernel" in prose
     source = " ".join("".join(c["source"]) for c in cells if c["cell_type"] == "code")
     for key, spec in ex.EXPLORERS.items():
-        name = {"avc": "AVC_MODEL", "cancellation": "CANCELLATION", "quarter_car": "QUARTER_CAR"}
+        name = {"avc": "AVC_MODEL", "cancellation": "CANCELLATION", "quarter_car": "QUARTER_CAR",
+                "design": "DESIGN"}
         assert f'ExplorerView(ex.{name[key]}, "{FIGURES[key]}")' in source, key

@@ -320,6 +320,8 @@ BROWSER_STEPS = (
     ("cancellation", "cycle_time", (0.18, 0.3, 0.22)),
     ("quarter_car", "q1", (1e8, 1e7, 1e9)),
     ("quarter_car", "mu", (60, 30, 40)),
+    ("design", "tuning", (0.9, 1.1, 1.0)),
+    ("design", "mount_damping", (0.0, 0.2, 0.05)),
 )
 
 

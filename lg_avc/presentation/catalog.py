@@ -271,6 +271,10 @@ _EXPLORERS: tuple[CatalogEntry, ...] = (
     CatalogEntry("Workbook", "Explorer of the Chapter V quarter cars, default state ([45], LQR C): "
                  "travel per road displacement, step response, poles", _NB9,
                  ("ext9_03_quarter_car_explorer.png",)),
+    CatalogEntry("Workbook", "Explorer of the absorber and the mount (design study), default state "
+                 "(3BM, 3 Hz mount with 5 % damping, the LM retuned to the cycle rate): force on "
+                 "the base per impact force and absorber stroke over the drift band", _NB9,
+                 ("ext9_04_design_explorer.png",)),
 )
 
 

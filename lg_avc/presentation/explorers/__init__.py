@@ -4,8 +4,9 @@
 :mod:`.view` the ipywidgets view. Each explorer is one module holding an
 :class:`~.mechanism.ExplorerSpec` (its controls, a data function and a draw
 function): the AVC model of Chapter IV (:mod:`.avc_model`), the cancellation
-at the cycle rate of Chapter VII (:mod:`.cancellation`) and the quarter cars of
-Chapter V (:mod:`.quarter_car`). :mod:`.registry` lists them
+at the cycle rate of Chapter VII (:mod:`.cancellation`), the quarter cars of
+Chapter V (:mod:`.quarter_car`) and the absorber and mount of the design study
+(:mod:`.design`). :mod:`.registry` lists them
 (:data:`EXPLORERS`).
 
 Adding an explorer: write its ``compute`` (values -> data or
@@ -21,12 +22,14 @@ from __future__ import annotations
 
 from lg_avc.presentation.explorers import avc_model as _avc_model
 from lg_avc.presentation.explorers import cancellation as _cancellation
+from lg_avc.presentation.explorers import design as _design
 from lg_avc.presentation.explorers import mechanism as _mechanism
 from lg_avc.presentation.explorers import quarter_car as _quarter_car
 from lg_avc.presentation.explorers import registry as _registry
 from lg_avc.presentation.explorers import view as _view
 from lg_avc.presentation.explorers.avc_model import *  # noqa: E402,F401,F403
 from lg_avc.presentation.explorers.cancellation import *  # noqa: E402,F401,F403
+from lg_avc.presentation.explorers.design import *  # noqa: E402,F401,F403
 from lg_avc.presentation.explorers.mechanism import *  # noqa: E402,F401,F403
 from lg_avc.presentation.explorers.quarter_car import *  # noqa: E402,F401,F403
 from lg_avc.presentation.explorers.registry import *  # noqa: E402,F401,F403
@@ -35,6 +38,7 @@ from lg_avc.presentation.explorers.view import *  # noqa: E402,F401,F403
 __all__ = [
     *_avc_model.__all__,
     *_cancellation.__all__,
+    *_design.__all__,
     *_mechanism.__all__,
     *_quarter_car.__all__,
     *_registry.__all__,
