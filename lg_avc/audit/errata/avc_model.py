@@ -80,14 +80,17 @@ ERRATA: tuple[Erratum, ...] = (
     ),
     Erratum(
         id="eq3_4_linear_spring_slope", location="Eq. 3.2-3.4", chapter="III",
-        title="Linear air-spring law F = k x has the slope of the wrong sign",
+        title="Linear air-spring law F = k x: its sign depends on how x is defined",
         lhs=r"\frac{dF}{dx}",
         printed=printed_spring_slope,
         derived=lambda: symbolic.air_spring_slope(),
-        check="dF/dx of eq. 3.2 by sympy: negative for every x > -l (the compression force "
-              "grows towards TDC, x decreasing). About an operating point x0 the linear law is "
-              "dF = -k dx with k = n F(x0)/(x0 + l) "
-              "(lg_avc.studies.methodology.air_spring_stiffness).",
+        check="dF/dx of eq. 3.2 by sympy, with x the distance from TDC as eq. 3.2 defines it: "
+              "negative for every x > -l (the compression force grows towards TDC, x "
+              "decreasing), so F = k x with k > 0 has the opposite slope. Measured as the "
+              "compression (towards TDC) instead, the same law has the right sign; eq. 3.4 does "
+              "not say which x it means, so this is a sign convention left undefined rather "
+              "than a wrong law. About an operating point x0 the linear law is dF = -k dx with "
+              "k = n F(x0)/(x0 + l) (lg_avc.studies.methodology.air_spring_stiffness).",
         consequence="None on the thesis's results: eq. 3.4 is never evaluated and the air "
                     "spring does not enter Table 4.1. Notebook 03 evaluates the correct "
                     "linearisation with the Table A.1 geometry: orders of magnitude stiffer "

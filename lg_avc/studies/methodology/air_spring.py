@@ -14,7 +14,7 @@ from lg_avc.core.validation import POSITIVE, ParameterError, ParameterSet, param
 from lg_avc.studies.methodology.impact import THESIS_STROKE, OperatingStroke
 
 __all__ = ["AirSpring", "TABLE_A_1_AIR_SPRING", "air_spring_force", "air_spring_stiffness",
-    "air_spring_secant_stiffness", "turnaround_distance"]
+    "air_spring_secant_stiffness", "air_spring_work", "turnaround_distance"]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -136,6 +136,21 @@ def air_spring_secant_stiffness(x_inner: float, spring: AirSpring = TABLE_A_1_AI
         raise ParameterError("x_inner must be < the trapped length (m)")
     rise = air_spring_force(x_inner, spring) - air_spring_force(spring.trapped_length, spring)
     return float(rise / (spring.trapped_length - x_inner))
+
+
+def air_spring_work(x_inner: float, spring: AirSpring = TABLE_A_1_AIR_SPRING) -> float:
+    """Work of compressing the trapped charge from the port to ``x_inner``, J.
+
+    Eq. 3.2 integrated from ``x_inner`` to the trapped length:
+    ``K1 K2^n ((x_inner + l)^(1 - n) - K2^(1 - n)) / (n - 1)``, and
+    ``K1 K2 ln(K2 / (x_inner + l))`` for ``n = 1``. When motoring (no combustion) it is
+    the kinetic energy the PRA must bring to the port to turn at ``x_inner``.
+    """
+    x_inner = float(_positions(x_inner, spring))
+    n, l, K2 = spring.polytropic_index, spring.crevice_length, spring.K2
+    if n == 1.0:
+        return float(spring.K1 * K2 * math.log(K2 / (x_inner + l)))
+    return float(spring.K1 * K2 ** n * ((x_inner + l) ** (1.0 - n) - K2 ** (1.0 - n)) / (n - 1.0))
 
 
 def turnaround_distance(stroke: OperatingStroke = THESIS_STROKE,
