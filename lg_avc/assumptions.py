@@ -391,16 +391,29 @@ def assumption(key: str) -> Assumption:
     Raises
     ------
     KeyError
-        For an unknown key (the message lists the known ones).
+        For an unknown key, in the message format of ``lg_avc.core.validation``
+        (this module imports nothing of ``lg_avc``): the function, the argument
+        and the known keys.
     """
     for a in REGISTER:
         if a.key == key:
             return a
-    raise KeyError(f"no assumption {key!r}; known: {', '.join(a.key for a in REGISTER)}")
+    raise KeyError(f"assumption.key must be one of {', '.join(a.key for a in REGISTER)}; "
+                   f"got {key!r}")
 
 
 def for_notebook(notebook: str) -> tuple[Assumption, ...]:
-    """The entries a notebook's choices table lists (``notebook`` is its file stem)."""
+    """The entries a notebook's choices table lists (``notebook`` is its file stem;
+    none for a notebook the register does not name).
+
+    Raises
+    ------
+    TypeError
+        If ``notebook`` is not a string.
+    """
+    if not isinstance(notebook, str):
+        raise TypeError(f"for_notebook.notebook must be a notebook's file stem (a string); "
+                        f"got {notebook!r} of type {type(notebook).__name__}")
     return tuple(a for a in REGISTER if notebook in a.notebooks)
 
 

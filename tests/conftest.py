@@ -1,16 +1,4 @@
-"""Shared test configuration.
-
-matplotlib is switched to Agg inside the test process only: the environment
-variable MPLBACKEND is deliberately not set, because nbval's kernels inherit
-the environment and must keep the inline backend. PYTHONHASHSEED is fixed so
-that kernels started by nbval hash strings as the report builder's do.
-"""
-
-import os
-
-os.environ.setdefault("PYTHONHASHSEED", "0")
-os.environ["LG_AVC_FIGURE_LINT"] = "1"   # save_figure checks every figure (nbval kernels inherit this)
-
-import matplotlib  # noqa: E402
-
-matplotlib.use("Agg")
+"""The test configuration lives in the project's ``conftest.py`` (one level up), so that it
+applies to every pytest run inside the project, from any directory: pinned kernel
+environment, figures written to a temporary folder, PNG outputs compared, the checkout
+left unchanged."""

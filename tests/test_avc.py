@@ -155,8 +155,8 @@ def test_root_locus_in_c_is_exact(case):
     # c -> infinity: the masses lock together at sqrt((k1 + k3) / (M1 + M2)).
     w_locked = np.sqrt((p.k1 + p.k3) / (p.M1 + p.M2))
     np.testing.assert_allclose(np.sort(np.abs(L.zeros())), [0.0, w_locked, w_locked], atol=1e-9)
-    far = la.poles_over_damping(p, np.array([1e6]))[0]
-    assert np.min(np.abs(np.abs(far) - w_locked)) < 1e-3
+    far = la.poles_over_damping(p, np.array([1e4]))[0]   # about the largest c AVCParameters allows
+    assert np.min(np.abs(np.abs(far) - w_locked)) < 1e-5
 
 
 def test_damping_sweep_finds_the_best_damper():

@@ -176,7 +176,7 @@ def test_bad_keys_tables_and_features_fail_clearly():
         acs.comparisons("6.3")
     with pytest.raises(la.ParameterError, match="Table 6.2.feature must be one of"):
         acs.feature_values("6.2", "3BM", "pole")
-    with pytest.raises(KeyError, match="valid names"):
+    with pytest.raises(la.ParameterError, match="feature_values.case must be a Table 4.1 case name"):
         acs.feature_values("6.2", "4BM", "lg_pole")
 
 

@@ -333,5 +333,5 @@ def test_bad_inputs_raise():
         E.eq_4_40_state_eigenvalues(m=-1.0)
     with pytest.raises(ParameterError, match="even"):
         E.mode_poles([1.0, 2.0, 3.0])
-    with pytest.raises(KeyError, match="valid names"):
+    with pytest.raises(ParameterError, match="rhp_verdict.cases must be a non-empty sequence of"):
         E.rhp_verdict(("4BM",))

@@ -206,5 +206,5 @@ def test_other_bad_inputs_raise():
         lm.cycle_rate_response("3BM", np.array([-1.0, 1.0]))
     with pytest.raises(ParameterError, match="cycle_time"):
         lm.rule_parameters(la.TABLE_4_1["3BM"].replace(cycle_time=None))
-    with pytest.raises(KeyError, match="valid names"):
+    with pytest.raises(ParameterError, match="frequency_picture.case must be a Table 4.1 case name"):
         lm.frequency_picture("4BM")

@@ -37,7 +37,7 @@ def test_unknown_case_lists_valid_names():
         la.TABLE_4_1["4BM"]
     for name in ("3BM", "5BM", "3BC"):
         assert name in str(err.value)
-    with pytest.raises(KeyError):
+    with pytest.raises(ParameterError, match="avc_state_space.p must be a Table 4.1 case name"):
         la.avc_state_space("3bm")
 
 

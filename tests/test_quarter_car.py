@@ -167,7 +167,7 @@ def test_lqr_is_optimal_against_perturbed_gains():
 
 
 def test_unknown_lqr_weighting_raises():
-    with pytest.raises(KeyError, match="'A'"):
+    with pytest.raises(la.ParameterError, match="lqr_design_45.weights must be one of .'A'"):
         qc.lqr_design_45("F")
 
 

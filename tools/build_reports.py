@@ -1,13 +1,29 @@
 """Build every report of the workbook.
 
-Executes each notebook under ``notebooks/`` in order and in place (nbclient,
-the ``python3`` kernel of the running environment), which refreshes the PNG
-figures under ``figures/``; writes the reproduction ledger to
-``figures/reproduction_ledger.csv``, regenerates the results section of
-``README.md`` from ``lg_avc.catalog`` and writes an HTML copy of each notebook
-to ``reports/`` (git-ignored). Prints one line per notebook with its wall time.
-If a cell raises, stops with a message naming the notebook and the cell and
-leaves that notebook file untouched.
+Executes each notebook under ``notebooks/`` in place (nbclient, the
+``python3`` kernel of the running environment), which refreshes the PNG
+figures under ``figures/``; writes the derived files of
+``lg_avc.presentation.artifacts`` (the reproduction ledger
+``figures/reproduction_ledger.csv``, the results section of ``README.md``) and
+an HTML copy of each notebook to ``reports/`` (git-ignored). Prints one line
+per notebook with its wall time.
+
+* **In parallel**: the notebooks are independent, so they run side by side,
+  one kernel per available core (``--jobs``), the longest first (the wall
+  times of the last build are kept in ``reports/timings.json``); the derived
+  files are rendered meanwhile in a separate process. The results are
+  byte-identical to a build one notebook after another (``--jobs 1``).
+* **Checked first**: every notebook is read and validated before anything
+  runs; a corrupt one stops the build with one line naming it.
+* **Atomic**: every notebook, HTML copy and derived file is written to a
+  temporary file and renamed (as the figures are by ``save_figure``), so an
+  interrupted build leaves each file old or new, never half-written. If a
+  cell raises, the build stops with one line naming the notebook and the cell,
+  and leaves that notebook untouched.
+* **Quiet on Ctrl-C**: the kernels are shut down and one line says so.
+* **Pinned**: the kernels run in the environment of
+  :mod:`kernel_environment` (``MPLBACKEND``, ``PYTHONHASHSEED``, ...),
+  whatever the user's shell has.
 
 The stored notebooks are normalised so that a rebuild is byte-identical:
 no execution timestamps, no widget model ids or widget state, a fixed notebook
@@ -17,29 +33,32 @@ Usage::
 
     python tools/build_reports.py                 # every notebook
     python tools/build_reports.py notebooks/04_modeling_and_simulation.ipynb
+    python tools/build_reports.py --jobs 1        # one after another
 """
 
 from __future__ import annotations
 
 import argparse
+import asyncio
+import json
 import os
+import subprocess
 import sys
+import tempfile
+import threading
 import time
 from pathlib import Path
 
 import nbformat
-import zmq
-from jupyter_client.manager import KernelManager
-from nbclient import NotebookClient
-from nbclient.exceptions import CellExecutionError
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from html_export import export_html  # noqa: E402  (tools/ is not a package)
+from kernel_environment import pin  # noqa: E402  (tools/ is not a package)
 
 ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOKS = ROOT / "notebooks"
 REPORTS = ROOT / "reports"
 FIGURES = ROOT / "figures"
+TIMINGS = REPORTS / "timings.json"
 
 METADATA = {
     "kernelspec": {"display_name": "Python 3 (ipykernel)", "language": "python", "name": "python3"},
@@ -47,9 +66,15 @@ METADATA = {
 }
 RANDOM_MIME = ("application/vnd.jupyter.widget-view+json",)
 
+#: Exit status after Ctrl-C (128 + SIGINT), as a shell reports it.
+INTERRUPTED = 130
+
+#: Estimated wall time (s) of rendering the derived files, for the schedule.
+ARTIFACTS_ESTIMATE = 6.0
+
 
 class NotebookFailed(RuntimeError):
-    """A cell raised while executing a notebook."""
+    """A notebook could not be read, executed or written (the message names it)."""
 
 
 def normalise(nb) -> None:
@@ -64,6 +89,52 @@ def normalise(nb) -> None:
             output.get("metadata", {}).pop("widgets", None)
 
 
+def shown(path: Path) -> str:
+    """``path`` relative to the project if it is inside it, else as given."""
+    try:
+        return path.resolve().relative_to(ROOT).as_posix()
+    except ValueError:
+        return str(path)
+
+
+def one_line(text: object) -> str:
+    """The first non-empty line of ``text`` (messages are printed on one line)."""
+    lines = [line.strip() for line in str(text).splitlines() if line.strip()]
+    return lines[0] if lines else ""
+
+
+def write_atomically(target: Path, data: bytes) -> None:
+    """Write ``data`` to ``target`` through a temporary file in the same folder and a rename
+    (the file is left untouched if it already holds ``data``)."""
+    target.parent.mkdir(parents=True, exist_ok=True)
+    if target.is_file() and target.read_bytes() == data:
+        return
+    fd, temporary = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(data)
+        os.chmod(temporary, 0o644)
+        os.replace(temporary, target)
+    except BaseException:
+        Path(temporary).unlink(missing_ok=True)
+        raise
+
+
+def read_notebook(path: Path):
+    """Read and validate one notebook; :class:`NotebookFailed` names it otherwise."""
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise NotebookFailed(f"{shown(path)}: cannot be read ({one_line(exc)})") from None
+    try:
+        nb = nbformat.reads(text, as_version=4)
+        nbformat.validate(nb)
+    except Exception as exc:  # noqa: BLE001 - NotJSONError, ValidationError, KeyError, ...
+        raise NotebookFailed(f"{shown(path)}: not a valid notebook "
+                             f"({type(exc).__name__}: {one_line(exc)})") from None
+    return nb
+
+
 def _failed_cell(nb) -> str:
     for index, cell in enumerate(nb.cells):
         for output in cell.get("outputs", []):
@@ -71,69 +142,206 @@ def _failed_cell(nb) -> str:
                 first = cell.source.strip().splitlines()[0] if cell.source.strip() else ""
                 return (f"cell {index} (execution count {cell.get('execution_count')}, "
                         f"first line {first!r}) raised {output.get('ename')}: "
-                        f"{output.get('evalue')}")
+                        f"{one_line(output.get('evalue'))}")
     return "a cell raised (no error output recorded)"
 
 
-def execute(path: Path, timeout: int = 600) -> float:
-    """Execute one notebook in place; return its wall time in seconds."""
-    nb = nbformat.read(path, as_version=4)
+async def execute(path: Path, nb, reports: Path, timeout: int = 600) -> float:
+    """Execute one notebook and write it in place; return its wall time in seconds."""
+    import zmq
+    from jupyter_client.manager import AsyncKernelManager
+    from nbclient import NotebookClient
+    from nbclient.exceptions import CellExecutionError
+
     # CurveZMQ between client and kernel where available (ipykernel >= 7.3 warns otherwise).
-    km = KernelManager(kernel_name="python3",
-                       transport_encryption="auto" if zmq.has("curve") else "disabled")
-    client = NotebookClient(
-        nb, km=km, kernel_name="python3", timeout=timeout, allow_errors=False,
-        record_timing=False,
-        resources={"metadata": {"path": str(path.parent)}},
-    )
+    km = AsyncKernelManager(kernel_name="python3",
+                            transport_encryption="auto" if zmq.has("curve") else "disabled")
+    client = NotebookClient(nb, km=km, kernel_name="python3", timeout=timeout,
+                            allow_errors=False, record_timing=False,
+                            resources={"metadata": {"path": str(path.parent)}})
     start = time.perf_counter()
     try:
-        client.execute()
-    except CellExecutionError as exc:
-        raise NotebookFailed(f"{path.relative_to(ROOT)}: {_failed_cell(nb)}") from exc
+        await client.async_execute()
+    except CellExecutionError:
+        raise NotebookFailed(f"{shown(path)}: {_failed_cell(nb)}") from None
+    except (asyncio.CancelledError, NotebookFailed):
+        raise
+    except Exception as exc:  # noqa: BLE001 - a dead kernel, a timeout: name the notebook
+        raise NotebookFailed(f"{shown(path)}: {type(exc).__name__}: {one_line(exc)}") from None
     finally:
         if km.has_kernel:  # the client does not own a kernel manager it was given
-            km.shutdown_kernel(now=False)
+            await asyncio.shield(km.shutdown_kernel(now=False))
     elapsed = time.perf_counter() - start
-    normalise(nb)
-    nbformat.write(nb, path)
-    export_html(nb, path, REPORTS)
+
+    def store():
+        from html_export import export_html
+
+        normalise(nb)
+        text = nbformat.writes(nb)
+        write_atomically(path, (text if text.endswith("\n") else text + "\n").encode("utf-8"))
+        export_html(nb, path, reports)
+
+    try:
+        await asyncio.to_thread(store)
+    except OSError as exc:
+        raise NotebookFailed(f"{shown(path)}: cannot be written ({one_line(exc)})") from None
     return elapsed
 
 
-def write_artifacts() -> list[str]:
-    """Write every file of :data:`lg_avc.presentation.artifacts.ARTIFACTS`; return their paths."""
-    from lg_avc.presentation.artifacts import render
+_RENDER = """
+import json, sys
+from pathlib import Path
+root = Path(sys.argv[1])
+from lg_avc.presentation.artifacts import render
+def read(relative):
+    path = root / relative
+    return path.read_text(encoding="utf-8") if path.exists() else ""
+json.dump(render(read), sys.stdout)
+"""
 
-    def read(relative: str) -> str:
-        path = ROOT / relative
-        return path.read_text(encoding="utf-8") if path.exists() else ""
 
-    texts = render(read)
+async def render_artifacts() -> dict[str, str]:
+    """The new text of every derived file, rendered in a separate process (path -> text)."""
+    out = await asyncio.to_thread(subprocess.run, [sys.executable, "-c", _RENDER, str(ROOT)],
+                                  capture_output=True, text=True, encoding="utf-8")
+    if out.returncode:
+        lines = [line for line in out.stderr.splitlines() if line.strip()]
+        raise NotebookFailed(f"derived files (lg_avc.presentation.artifacts): "
+                             f"{lines[-1] if lines else f'exit status {out.returncode}'}")
+    return json.loads(out.stdout)
+
+
+def write_artifacts(texts: dict[str, str]) -> list[str]:
+    """Write the rendered derived files (atomically); return their paths."""
     for relative, text in texts.items():
-        (ROOT / relative).write_text(text, encoding="utf-8", newline="")
+        write_atomically(ROOT / relative, text.encode("utf-8"))
     return list(texts)
+
+
+def _estimates(paths: list[Path]) -> dict[str, float]:
+    try:
+        known = json.loads(TIMINGS.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        known = {}
+    # Without a previous build, the file size stands for the run time (outputs, figures).
+    return {shown(p): float(known.get(shown(p), p.stat().st_size / 1e5)) for p in paths}
+
+
+async def build(notebooks: list[tuple[Path, object]], jobs: int, artifacts: bool,
+                reports: Path) -> tuple[dict[str, float], list[str]]:
+    """Run the notebooks (and the derived files) on ``jobs`` slots, longest first."""
+    estimate = _estimates([p for p, _ in notebooks])
+    queue = sorted(notebooks, key=lambda item: -estimate[shown(item[0])])
+    slots = asyncio.Semaphore(jobs)
+    times: dict[str, float] = {}
+    written: list[str] = []
+
+    async def notebook(path, nb):
+        async with slots:
+            elapsed = await execute(path, nb, reports)
+        times[shown(path)] = elapsed
+        print(f"{shown(path):<52} {elapsed:6.1f} s", flush=True)
+
+    async def derived():
+        async with slots:
+            texts = await render_artifacts()
+        written.extend(write_artifacts(texts))
+
+    jobs_in_order = [lambda p=p, nb=nb: notebook(p, nb) for p, nb in queue]
+    if artifacts:
+        # Placed in the schedule by its estimated time, like a notebook.
+        position = sum(estimate[shown(p)] > ARTIFACTS_ESTIMATE for p, _ in queue)
+        jobs_in_order.insert(position, derived)
+    tasks = [asyncio.ensure_future(job()) for job in jobs_in_order]   # the slots go in this order
+    try:
+        await asyncio.gather(*tasks)
+    finally:
+        for task in tasks:
+            task.cancel()
+        await asyncio.gather(*tasks, return_exceptions=True)
+    return times, written
+
+
+def _run_in_thread(coroutine):
+    """Run ``coroutine`` on an event loop in a worker thread; Ctrl-C in the main thread
+    cancels it (the kernels are shut down) and is re-raised as KeyboardInterrupt."""
+    loop = asyncio.new_event_loop()
+    result: dict = {}
+
+    def target():
+        asyncio.set_event_loop(loop)
+        task = loop.create_task(coroutine)
+        result["task"] = task
+        try:
+            result["value"] = loop.run_until_complete(task)
+        except BaseException as exc:  # noqa: BLE001 - handed to the main thread
+            result["error"] = exc
+        finally:
+            loop.run_until_complete(loop.shutdown_asyncgens())
+            loop.close()
+
+    thread = threading.Thread(target=target, name="build", daemon=True)
+    thread.start()
+    try:
+        while thread.is_alive():
+            thread.join(0.2)
+    except KeyboardInterrupt:
+        task = result.get("task")
+        if task is not None and not loop.is_closed():
+            loop.call_soon_threadsafe(task.cancel)
+        thread.join(30)
+        raise
+    if "error" in result:
+        raise result["error"]
+    return result["value"]
+
+
+def jobs_available() -> int:
+    """The cores this process may run on."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # pragma: no cover - not Linux
+        return max(1, os.cpu_count() or 1)
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("notebooks", nargs="*", type=Path,
                         help="notebooks to build (default: all under notebooks/)")
+    parser.add_argument("--jobs", "-j", type=int, default=jobs_available(),
+                        help="notebooks run at the same time (default: the available cores)")
+    parser.add_argument("--no-artifacts", action="store_true",
+                        help="do not rewrite the derived files (ledger CSV, README results)")
+    parser.add_argument("--reports", type=Path, default=REPORTS,
+                        help="folder of the HTML copies (default: reports/)")
     args = parser.parse_args(argv)
-    os.environ.setdefault("PYTHONHASHSEED", "0")
+    if args.jobs < 1:
+        parser.error("--jobs must be an integer >= 1")
+    pin()
     paths = [p.resolve() for p in args.notebooks] or sorted(NOTEBOOKS.glob("[0-9][0-9]_*.ipynb"))
-    total = 0.0
-    for path in paths:
-        try:
-            elapsed = execute(path)
-        except NotebookFailed as exc:
-            print(f"FAILED  {exc}", file=sys.stderr)
-            return 1
-        total += elapsed
-        print(f"{path.relative_to(ROOT).as_posix():<52} {elapsed:6.1f} s", flush=True)
-    for relative in write_artifacts():
+    start = time.perf_counter()
+    try:
+        notebooks = [(p, read_notebook(p)) for p in paths]
+        times, written = _run_in_thread(build(notebooks, args.jobs, not args.no_artifacts,
+                                              args.reports))
+    except NotebookFailed as exc:
+        print(f"FAILED  {exc}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print("interrupted: the kernels are shut down; every file is either as before or "
+              "completely rewritten", file=sys.stderr)
+        return INTERRUPTED
+    for relative in written:
         print(f"{relative:<52} written")
-    print(f"{'total':<52} {total:6.1f} s")
+    try:
+        known = json.loads(TIMINGS.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        known = {}
+    if args.reports == REPORTS:
+        write_atomically(TIMINGS, json.dumps({**known, **times}, indent=1, sort_keys=True)
+                         .encode("utf-8"))
+    print(f"{'total (wall)':<52} {time.perf_counter() - start:6.1f} s "
+          f"({sum(times.values()):.1f} s of notebooks on {args.jobs} jobs)")
     return 0
 
 

@@ -17,6 +17,17 @@ from collections.abc import Callable, Iterable, Mapping
 from lg_avc.audit.printed import PRINTED_VALUES, PrintedValue
 from lg_avc.audit.registry import REPRODUCERS
 from lg_avc.audit.reproduction import STATUSES, accepted_explanation, judge
+from lg_avc.core.validation import (
+    UnknownNameError,
+    checked,
+    choice,
+    instance,
+    mapping,
+    optional,
+    path,
+    reject,
+    sequence,
+)
 
 __all__ = ["LedgerRow", "ledger", "ledger_csv", "write_ledger_csv", "status_counts"]
 
@@ -48,6 +59,11 @@ class LedgerRow:
         return self.reproduced - self.printed
 
 
+
+#: Ledger rows (a sequence of LedgerRow).
+_ROWS = sequence(instance(LedgerRow), nonempty=False)
+
+@checked(values=sequence(instance(PrintedValue), nonempty=False), registry=optional(mapping()))
 def ledger(
     values: Iterable[PrintedValue] = PRINTED_VALUES,
     registry: Mapping[str, Callable] | None = None,
@@ -74,7 +90,9 @@ def ledger(
         try:
             fn = registry[pv.key]
         except KeyError:
-            raise KeyError(f"no reproducer is registered for the printed value {pv.key!r}") from None
+            reject("ledger", "registry", "a registry with a reproducer for every printed value "
+                   f"(no reproducer is registered for {pv.key!r})", sorted(registry)[:3],
+                   UnknownNameError)
         rep = fn(pv)
         status, reason = judge(pv, rep)
         accepted = accepted_explanation(pv, rep)
@@ -93,6 +111,7 @@ def _fmt(x) -> str:
     return f"{x:.6g}" if isinstance(x, float) else str(x)
 
 
+@checked(rows=optional(_ROWS))
 def ledger_csv(rows: Iterable[LedgerRow] | None = None) -> str:
     """The ledger as CSV text (numbers to 6 significant digits, ``\\n`` line ends)."""
     rows = ledger() if rows is None else rows
@@ -104,12 +123,14 @@ def ledger_csv(rows: Iterable[LedgerRow] | None = None) -> str:
     return buffer.getvalue()
 
 
+@checked(path=path(), rows=optional(_ROWS))
 def write_ledger_csv(path, rows: Iterable[LedgerRow] | None = None) -> None:
     """Write :func:`ledger_csv` to ``path`` (UTF-8)."""
     with open(path, "w", encoding="utf-8", newline="") as fh:
         fh.write(ledger_csv(rows))
 
 
+@checked(rows=_ROWS, by=choice(('chapter', 'location', 'case', 'unit', 'status')))
 def status_counts(rows: Iterable[LedgerRow], by: str = "chapter") -> dict[str, dict[str, int]]:
     """Counts of each status grouped by a row attribute (default the chapter)."""
     counts: dict[str, dict[str, int]] = {}

@@ -15,6 +15,8 @@ from __future__ import annotations
 
 import dataclasses
 
+from lg_avc.core.validation import UnknownNameError, checked, instance, reject, sequence, text
+
 __all__ = ["PrintedValue", "PRINTED_VALUES", "printed_values", "printed_value"]
 
 
@@ -229,11 +231,13 @@ PRINTED_VALUES: tuple[PrintedValue, ...] = tuple(
 )
 
 
+@checked(prefix=text(nonempty=False), values=sequence(instance(PrintedValue), nonempty=False))
 def printed_values(prefix: str = "", values=PRINTED_VALUES) -> tuple[PrintedValue, ...]:
     """The printed values whose key starts with ``prefix`` (e.g. ``"table_6_2."``)."""
     return tuple(v for v in values if v.key.startswith(prefix))
 
 
+@checked(key=text(), values=sequence(instance(PrintedValue), nonempty=False))
 def printed_value(key: str, values=PRINTED_VALUES) -> PrintedValue:
     """The printed value with this key.
 
@@ -246,5 +250,6 @@ def printed_value(key: str, values=PRINTED_VALUES) -> PrintedValue:
         if v.key == key:
             return v
     prefixes = sorted({v.key.split(".")[0] for v in values})
-    raise KeyError(f"no printed value {key!r}; known locations: {', '.join(prefixes)}")
+    reject("printed_value", "key", f"the key of a printed value (known locations: "
+           f"{', '.join(prefixes)})", key, UnknownNameError)
 

@@ -10,11 +10,13 @@ not print: forgetting one is an error here, not a ledger row.
 
 from __future__ import annotations
 
+import types
 from collections.abc import Callable, Mapping
 from types import MappingProxyType
 
-from lg_avc.audit.printed import PRINTED_VALUES
+from lg_avc.audit.printed import PRINTED_VALUES, PrintedValue
 from lg_avc.audit.reproducers import case_study, methodology, quarter_car, stability
+from lg_avc.core.validation import checked, instance, sequence
 
 __all__ = ["REPRODUCERS", "REPRODUCER_SOURCES", "RegistryError", "merge"]
 
@@ -26,6 +28,10 @@ class RegistryError(RuntimeError):
     """A printed value without a reproducer, or a reproducer without a printed value."""
 
 
+@checked(
+    sources=sequence(instance(types.ModuleType, 'a reproducer module')),
+    values=sequence(instance(PrintedValue), nonempty=False),
+)
 def merge(sources=REPRODUCER_SOURCES, values=PRINTED_VALUES) -> Mapping[str, Callable]:
     """Merge the ``REPRODUCERS`` of ``sources`` and check them against ``values``.
 

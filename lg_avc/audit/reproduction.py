@@ -21,6 +21,7 @@ import dataclasses
 import math
 
 from lg_avc.audit.printed import PrintedValue
+from lg_avc.core.validation import checked, instance
 
 __all__ = ["STATUSES", "Explanation", "Reproduction", "accepted_explanation", "judge"]
 
@@ -71,6 +72,7 @@ def _within(printed: float, value: float, tolerance: float) -> bool:
     return math.isfinite(value) and abs(value - printed) <= tolerance
 
 
+@checked(printed=instance(PrintedValue), reproduction=instance(Reproduction))
 def accepted_explanation(printed: PrintedValue, reproduction: Reproduction) -> Explanation | None:
     """The first explanation within tolerance of the printed value, if the value itself is not."""
     if _within(printed.value, reproduction.value, reproduction.tolerance):
@@ -81,6 +83,7 @@ def accepted_explanation(printed: PrintedValue, reproduction: Reproduction) -> E
     return None
 
 
+@checked(printed=instance(PrintedValue), reproduction=instance(Reproduction))
 def judge(printed: PrintedValue, reproduction: Reproduction) -> tuple[str, str]:
     """Status and one-line reason for one printed value.
 

@@ -8,6 +8,7 @@ import dataclasses
 from lg_avc.audit.printed import PRINTED_VALUES, PrintedValue
 from lg_avc.core.parameters import TABLE_4_1
 from lg_avc.core.precision import printed_resolution
+from lg_avc.core.validation import UnknownNameError, checked, instance, reject, sequence
 from lg_avc.studies.methodology.rule import (
     RULE_FIELDS,
     THESIS_RULE,
@@ -65,11 +66,13 @@ def _printed_row(case: str, values) -> dict[str, PrintedValue]:
         key = f"table_4_1.{case.lower()}.{name}"
         matches = [v for v in values if v.key == key]
         if not matches:
-            raise KeyError(f"no printed value {key!r}")
+            reject("table_4_1_check", "values", f"printed values with every Table 4.1 entry "
+                   f"(no printed value {key!r})", len(values), UnknownNameError)
         out[name] = matches[0]
     return out
 
 
+@checked(values=sequence(instance(PrintedValue), nonempty=False), rule=instance(ParameterRule))
 def table_4_1_check(values=PRINTED_VALUES, rule: ParameterRule = THESIS_RULE) -> list[RuleCheck]:
     """Every printed Table 4.1 stiffness and damping rate against the rule.
 

@@ -5,6 +5,7 @@
 
 from __future__ import annotations
 
+from lg_avc.core import arguments as _arguments
 from lg_avc.core import avc as _avc
 from lg_avc.core import frequency as _frequency
 from lg_avc.core import logspace as _logspace
@@ -15,6 +16,7 @@ from lg_avc.core import precision as _precision
 from lg_avc.core import resonance as _resonance
 from lg_avc.core import riccati as _riccati
 from lg_avc.core import validation as _validation
+from lg_avc.core.arguments import *  # noqa: E402,F401,F403
 from lg_avc.core.avc import *  # noqa: E402,F401,F403
 from lg_avc.core.frequency import *  # noqa: E402,F401,F403
 from lg_avc.core.logspace import *  # noqa: E402,F401,F403
@@ -27,6 +29,7 @@ from lg_avc.core.riccati import *  # noqa: E402,F401,F403
 from lg_avc.core.validation import *  # noqa: E402,F401,F403
 
 __all__ = [
+    *_arguments.__all__,
     *_avc.__all__,
     *_frequency.__all__,
     *_logspace.__all__,

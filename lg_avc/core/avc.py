@@ -31,8 +31,8 @@ import control as ct
 import numpy as np
 
 from lg_avc.core.mechanics import mechanical_state_space
-from lg_avc.core.parameters import AVCParameters, get_case
-from lg_avc.core.validation import ParameterError
+from lg_avc.core.parameters import CASE_RULE, AVCParameters, get_case
+from lg_avc.core.validation import ParameterError, array, checked, choice, optional, reject, text
 
 __all__ = ["INPUT_SCALINGS", "AVC_STATES", "AVC_INPUTS", "AVC_OUTPUTS", "mass_matrix", "damping_matrix", "stiffness_matrix",
     "force_matrix", "avc_state_space", "characteristic_polynomial", "avc_transfer_matrix",
@@ -42,6 +42,7 @@ __all__ = ["INPUT_SCALINGS", "AVC_STATES", "AVC_INPUTS", "AVC_OUTPUTS", "mass_ma
 
 #: Valid values of the ``input_scaling`` keyword.
 INPUT_SCALINGS = ("thesis", "newton")
+_SCALING = choice(INPUT_SCALINGS)
 
 
 #: Signal names of the AVC model (eq. 4.11, 4.14): states, inputs, outputs.
@@ -50,18 +51,21 @@ AVC_INPUTS = ("F1", "F2")
 AVC_OUTPUTS = ("z1", "z2")
 
 
+@checked(p=CASE_RULE)
 def mass_matrix(p: AVCParameters) -> np.ndarray:
     """Mass matrix ``M`` of eq. 4.5, kg."""
     p = get_case(p)
     return np.array([[p.M1, 0.0], [0.0, p.M2]])
 
 
+@checked(p=CASE_RULE)
 def damping_matrix(p: AVCParameters) -> np.ndarray:
     """Damping matrix ``C`` of eq. 4.5, N s/m."""
     p = get_case(p)
     return p.c * np.array([[1.0, -1.0], [-1.0, 1.0]])
 
 
+@checked(p=CASE_RULE)
 def stiffness_matrix(p: AVCParameters) -> np.ndarray:
     """Stiffness matrix ``K`` of eq. 4.5, N/m."""
     p = get_case(p)
@@ -75,6 +79,7 @@ def _check_scaling(input_scaling: str) -> None:
         )
 
 
+@checked(p=CASE_RULE, input_scaling=_SCALING)
 def force_matrix(p: AVCParameters, input_scaling: str = "thesis") -> np.ndarray:
     """Generalised force per unit input, ``f = force_matrix(p) @ u`` (eq. 4.5).
 
@@ -89,6 +94,7 @@ def force_matrix(p: AVCParameters, input_scaling: str = "thesis") -> np.ndarray:
     return np.diag([-1.0, 1.0])
 
 
+@checked(p=CASE_RULE, input_scaling=_SCALING, damping=optional(array(shape=(2, 2))), name=text())
 def avc_state_space(p: AVCParameters | str, input_scaling: str = "thesis", *,
                     damping: np.ndarray | None = None, name: str = "avc") -> ct.StateSpace:
     """State space of the AVC model, eq. 4.13-4.17.
@@ -128,6 +134,7 @@ def _dynamic_stiffness_polys(p: AVCParameters) -> list[list[np.ndarray]]:
     return [[np.array([M[i, j], C[i, j], K[i, j]]) for j in range(2)] for i in range(2)]
 
 
+@checked(p=CASE_RULE)
 def characteristic_polynomial(p: AVCParameters | str) -> np.ndarray:
     """Determinant of eq. 4.7, ``det(M s^2 + C s + K)``, highest power first.
 
@@ -139,6 +146,7 @@ def characteristic_polynomial(p: AVCParameters | str) -> np.ndarray:
     return np.polysub(np.polymul(Z[0][0], Z[1][1]), np.polymul(Z[0][1], Z[1][0]))
 
 
+@checked(p=CASE_RULE, input_scaling=_SCALING)
 def avc_transfer_matrix(p: AVCParameters | str, input_scaling: str = "thesis") -> ct.TransferFunction:
     """The 2x2 transfer matrix of eq. 4.9, from Cramer's rule on eq. 4.7.
 
@@ -167,6 +175,7 @@ def avc_transfer_matrix(p: AVCParameters | str, input_scaling: str = "thesis") -
                  outputs=list(AVC_OUTPUTS), name="avc_tf")
 
 
+@checked(p=CASE_RULE)
 def damping_locus_system(p: AVCParameters | str) -> ct.TransferFunction:
     """Loop whose root locus in the gain ``c`` gives the AVC poles (Figure 4.5).
 
@@ -183,6 +192,7 @@ def damping_locus_system(p: AVCParameters | str) -> ct.TransferFunction:
                  name="damping_locus")
 
 
+@checked(p=CASE_RULE, c_values=array(ndim=1, ge=0))
 def poles_over_damping(p: AVCParameters | str, c_values: np.ndarray) -> np.ndarray:
     """Poles of the AVC model for each damping rate in ``c_values``.
 
@@ -195,9 +205,12 @@ def poles_over_damping(p: AVCParameters | str, c_values: np.ndarray) -> np.ndarr
         Each row sorted by imaginary part (rad/s).
     """
     p = get_case(p)
-    c_values = np.asarray(c_values, dtype=float)
-    if c_values.ndim != 1 or not np.all(np.isfinite(c_values)) or np.any(c_values < 0):
-        raise ParameterError("c_values must be a 1-D array of finite values >= 0 (N s/m)")
+    for c in (c_values.min(initial=0.0), c_values.max(initial=0.0)):
+        try:
+            p.replace(c=c)  # the extremes must be valid parameters (AVCParameters: limits)
+        except ParameterError as exc:
+            reject("poles_over_damping", "c_values", f"damping rates that give valid parameters "
+                   f"({exc})", c_values)
     A0 = avc_state_space(p.replace(c=0.0)).A
     dA = avc_state_space(p.replace(c=1.0)).A - A0
     eig = np.linalg.eigvals(A0[None, :, :] + c_values[:, None, None] * dA[None, :, :])
@@ -232,6 +245,7 @@ class DampingSweep:
         return int(np.argmax(self.slowest_decay))
 
 
+@checked(p=CASE_RULE, c_values=array(ndim=1, ge=0))
 def damping_sweep(p: AVCParameters | str, c_values: np.ndarray) -> DampingSweep:
     """How fast the slowest mode decays, and how well damped it is, over ``c``."""
     poles = poles_over_damping(p, c_values)
@@ -242,12 +256,14 @@ def damping_sweep(p: AVCParameters | str, c_values: np.ndarray) -> DampingSweep:
     return DampingSweep(np.asarray(c_values, dtype=float), poles, (-poles.real).min(axis=1), least)
 
 
+@checked(p=CASE_RULE, input_scaling=_SCALING)
 def static_displacement(p: AVCParameters | str, input_scaling: str = "thesis") -> np.ndarray:
     """Static solution ``K^-1 Bf``: displacement (m) per unit input, 2x2."""
     p = get_case(p)
     return np.linalg.solve(stiffness_matrix(p), force_matrix(p, input_scaling))
 
 
+@checked(p=CASE_RULE, input_scaling=_SCALING)
 def before_avc_state_space(p: AVCParameters | str, input_scaling: str = "thesis") -> ct.StateSpace:
     """The LG alone, before AVC: Appendix A, eq. A.1-A.7.
 
@@ -263,6 +279,7 @@ def before_avc_state_space(p: AVCParameters | str, input_scaling: str = "thesis"
     )
 
 
+@checked(p=CASE_RULE, input_scaling=_SCALING)
 def before_avc_transfer_function(p: AVCParameters | str, input_scaling: str = "thesis") -> ct.TransferFunction:
     """``z2/F2`` before AVC, eq. A.3: ``gain / (M2 s^2 + k3)``."""
     p = get_case(p)

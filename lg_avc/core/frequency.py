@@ -10,44 +10,81 @@ from __future__ import annotations
 import control as ct
 import numpy as np
 
-from lg_avc.core.validation import ParameterError
+from lg_avc.core.arguments import FREQUENCIES_RULE, SIGNAL_RULE, SYSTEM_RULE
+from lg_avc.core.validation import (
+    FINITE,
+    NONNEGATIVE,
+    POSITIVE,
+    ParameterError,
+    UnknownNameError,
+    anything,
+    array,
+    checked,
+    choice,
+    flag,
+    integer,
+    mapping,
+    reject,
+    text,
+)
 
-__all__ = ["log_grid", "frequency_response", "magnitude_db", "phase_deg", "lag_phase_deg", "db_ratio",
+#: Most points a frequency grid of :func:`log_grid` may have (160 MB of complex responses
+#: per channel; more is a typing error, not a finer plot).
+MAX_GRID_POINTS = 10_000_000
+
+__all__ = ["MAX_GRID_POINTS", "log_grid", "frequency_response", "magnitude_db", "phase_deg", "lag_phase_deg", "db_ratio",
     "signal_index"]
 
 
+@checked(w_min=POSITIVE, w_max=POSITIVE, points_per_decade=integer(ge=1))
 def log_grid(w_min: float, w_max: float, points_per_decade: int = 400) -> np.ndarray:
     """Logarithmically spaced frequencies from ``w_min`` to ``w_max`` (rad/s).
 
     Raises
     ------
     ParameterError
-        Unless ``0 < w_min < w_max`` are finite and ``points_per_decade >= 1``.
+        Unless ``0 < w_min < w_max`` are finite, ``points_per_decade >= 1``
+        and the grid has at most :data:`MAX_GRID_POINTS` points.
     """
-    if not (np.isfinite(w_min) and np.isfinite(w_max) and 0 < w_min < w_max):
-        raise ParameterError(
-            f"log_grid needs finite 0 < w_min < w_max (rad/s); got {w_min!r}, {w_max!r}"
-        )
-    if int(points_per_decade) != points_per_decade or points_per_decade < 1:
-        raise ParameterError(f"points_per_decade must be an integer >= 1; got {points_per_decade!r}")
+    if not w_max > w_min:
+        reject("log_grid", "w_max", f"a finite real number > w_min = {w_min:g} (rad/s)", w_max)
     n = int(np.ceil(np.log10(w_max / w_min) * points_per_decade)) + 1
+    if n > MAX_GRID_POINTS:
+        reject("log_grid", "points_per_decade", f"an integer >= 1 giving at most {MAX_GRID_POINTS} "
+               f"points over {np.log10(w_max / w_min):.3g} decades", points_per_decade)
     return np.logspace(np.log10(w_min), np.log10(w_max), n)
 
 
-def signal_index(labels_index: dict, key, kind: str, sys) -> int:
+@checked(
+    labels_index=mapping(),
+    key=SIGNAL_RULE,
+    kind=choice(("output", "input")),
+    sys=anything("a python-control system (named in the message)"),
+    owner=text(),
+)
+def signal_index(labels_index: dict, key, kind: str, sys,
+                 owner: str = "frequency_response") -> int:
+    """Index of the ``kind`` (``"output"`` or ``"input"``) ``key`` of ``sys`` (0 for ``None``).
+
+    Raises
+    ------
+    ParameterError
+        Named ``<owner>.<kind>``: an unknown signal name (also a ``KeyError``)
+        or an index out of range.
+    """
     if key is None:
         return 0
     if isinstance(key, str):
         if key not in labels_index:
-            raise ParameterError(f"system {sys.name!r} has no {kind} {key!r}; its {kind}s are "
-                                 f"{list(labels_index)}")
+            reject(owner, kind, f"one of the {kind}s of {sys.name!r}, {tuple(labels_index)} "
+                   f"(it has no {kind} {key!r})", key, UnknownNameError)
         return labels_index[key]
-    if isinstance(key, (int, np.integer)) and 0 <= key < len(labels_index):
-        return int(key)
-    raise ParameterError(f"{kind} must be a signal name or an index 0..{len(labels_index) - 1}; "
-                         f"got {key!r}")
+    if not 0 <= key < len(labels_index):
+        reject(owner, kind, f"a signal name or an index 0..{len(labels_index) - 1}", key)
+    return int(key)
 
 
+@checked(sys=SYSTEM_RULE, omega=FREQUENCIES_RULE, output=SIGNAL_RULE, input=SIGNAL_RULE)
 def frequency_response(sys: ct.LTI, omega, output=None, input=None) -> np.ndarray:
     """Complex frequency response ``G(j omega)``, vectorised over ``omega``.
 
@@ -101,12 +138,14 @@ def frequency_response(sys: ct.LTI, omega, output=None, input=None) -> np.ndarra
     return H[0, 0] if channel else H
 
 
+@checked(H=array(dtype=complex, nonempty=False, finite=False))
 def magnitude_db(H: np.ndarray) -> np.ndarray:
     """``20 log10 |H|`` in dB (``-inf`` where ``H == 0``)."""
     with np.errstate(divide="ignore"):
         return 20.0 * np.log10(np.abs(H))
 
 
+@checked(H=array(dtype=complex, nonempty=False), unwrap=flag())
 def phase_deg(H: np.ndarray, unwrap: bool = True) -> np.ndarray:
     """Phase of ``H`` in degrees, unwrapped along the last axis by default."""
     phase = np.angle(H)
@@ -115,6 +154,7 @@ def phase_deg(H: np.ndarray, unwrap: bool = True) -> np.ndarray:
     return np.degrees(phase)
 
 
+@checked(H=array(dtype=complex, nonempty=False), upper=FINITE)
 def lag_phase_deg(H: np.ndarray, upper: float = 90.0) -> np.ndarray:
     """Unwrapped phase (deg) shifted by whole turns into ``(upper - 360, upper]``.
 
@@ -126,6 +166,11 @@ def lag_phase_deg(H: np.ndarray, upper: float = 90.0) -> np.ndarray:
     return phase - 360.0 * np.ceil((phase - upper) / 360.0)
 
 
+@checked(
+    reference=array(dtype=complex, nonempty=False, finite=False),
+    value=array(dtype=complex, nonempty=False, finite=False),
+    floor=NONNEGATIVE,
+)
 def db_ratio(reference, value, floor: float = 1e-12):
     """Attenuation ``20 log10(|reference| / |value|)`` in dB (positive = reduction).
 

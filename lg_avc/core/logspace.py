@@ -10,9 +10,27 @@ from collections.abc import Iterable, Sequence
 import numpy as np
 
 from lg_avc.core.precision import significant_half_unit
-from lg_avc.core.validation import FINITE, ParameterError, ParameterSet, integer, param
+from lg_avc.core.validation import (
+    FINITE,
+    NONNEGATIVE,
+    ParameterError,
+    ParameterSet,
+    Rule,
+    array,
+    checked,
+    integer,
+    param,
+    reject,
+    sequence,
+)
 
 __all__ = ["LogspaceGrid", "LogspaceFit", "fit_logspace"]
+
+
+def _grid(value):
+    if not isinstance(value, LogspaceGrid):
+        raise TypeError
+    return value
 
 
 @dataclasses.dataclass(frozen=True)
@@ -47,12 +65,14 @@ class LogspaceGrid(ParameterSet):
         """The grid, rad/s."""
         return np.logspace(self.a, self.b, self.n)
 
+    @checked(w=array(gt=0, nonempty=False))
     def nearest_index(self, w):
         """Index of the grid point nearest (in log frequency) to ``w``."""
         i = np.rint((np.log10(np.asarray(w, dtype=float)) - self.a) / self.step)
         i = np.clip(i, 0, self.n - 1).astype(int)
         return int(i) if i.ndim == 0 else i
 
+    @checked(other=Rule("a LogspaceGrid", lambda v: _grid(v)), tol=NONNEGATIVE)
     def contains_points_of(self, other: "LogspaceGrid", tol: float = 1e-9) -> bool:
         """True if every point of ``other`` inside this grid's range is a point of this grid.
 
@@ -112,6 +132,13 @@ def _on_lattice(freqs, a, step, n, tol):
     return ok, i.astype(int)
 
 
+@checked(
+    frequencies=array(ndim=1, gt=0),
+    digits=integer(ge=1, le=17),
+    a_values=array(ndim=1),
+    b_values=array(ndim=1),
+    n_values=sequence(integer(ge=2)),
+)
 def fit_logspace(frequencies: Iterable[float], digits: int = 4,
                  a_values: Sequence[float] = range(-3, 2),
                  b_values: Sequence[float] = range(0, 5),
@@ -137,16 +164,15 @@ def fit_logspace(frequencies: Iterable[float], digits: int = 4,
     n_values : sequence of int
         Candidate numbers of points.
     """
-    freqs = np.unique(np.asarray(list(frequencies), dtype=float))
-    if freqs.size == 0 or not np.all(np.isfinite(freqs)) or np.any(freqs <= 0):
-        raise ParameterError("frequencies must be finite and > 0 (rad/s)")
+    freqs = np.unique(frequencies)
     tol = np.asarray(significant_half_unit(freqs, digits), dtype=float).reshape(-1)
     A, B, N = np.meshgrid(np.asarray(a_values, float), np.asarray(b_values, float),
                           np.asarray(n_values, int), indexing="ij")
     keep = (B > A) & (N >= 2)
     a, b, n = A[keep], B[keep], N[keep]
     if a.size == 0:
-        raise ParameterError("no candidate grid with b > a and n >= 2")
+        reject("fit_logspace", "b_values", "values giving at least one candidate grid with "
+               "b > a (for some a of a_values)", b_values)
     step = (b - a) / (n - 1)
     ok, idx = _on_lattice(freqs, a, step, n, tol)
     explained = ok.sum(axis=1)

@@ -6,9 +6,21 @@ from __future__ import annotations
 import control as ct
 import numpy as np
 
+from lg_avc.core.validation import array, checked, reject, sequence, text
+
 __all__ = ["mechanical_state_space"]
 
 
+@checked(
+    M=array(),
+    C=array(),
+    K=array(),
+    Bf=array(),
+    inputs=sequence(text()),
+    outputs=sequence(text()),
+    states=sequence(text()),
+    name=text(),
+)
 def mechanical_state_space(
     M: np.ndarray,
     C: np.ndarray,
@@ -36,8 +48,20 @@ def mechanical_state_space(
     name : str
         System name (given explicitly so that printed systems are stable).
     """
-    M, C, K, Bf = (np.atleast_2d(np.asarray(x, dtype=float)) for x in (M, C, K, Bf))
+    M, C, K, Bf = (np.atleast_2d(x) for x in (M, C, K, Bf))
     n = M.shape[0]
+    owner = "mechanical_state_space"
+    for name, value, shape in (("M", M, (n, n)), ("C", C, (n, n)), ("K", K, (n, n)),
+                               ("Bf", Bf, (n, len(inputs)))):
+        if value.shape != shape:
+            reject(owner, name, f"a {shape[0]}x{shape[1]} matrix (n = {n} coordinates, "
+                   f"{len(inputs)} inputs)", value)
+    if len(outputs) != n or len(states) != 2 * n:
+        reject(owner, "states" if len(outputs) == n else "outputs",
+               f"{2 * n if len(outputs) == n else n} signal names", states if len(outputs) == n
+               else outputs)
+    if np.linalg.cond(M) > 1e12:
+        reject(owner, "M", "a nonsingular mass matrix", M)
     Minv = np.linalg.inv(M)
     # First-order form in (q, q') ordering ...
     A_qv = np.block([[np.zeros((n, n)), np.eye(n)], [-Minv @ K, -Minv @ C]])

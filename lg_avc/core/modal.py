@@ -24,16 +24,27 @@ import numpy as np
 import scipy.linalg
 
 from lg_avc.assumptions import DAMPING_RATIO
+from lg_avc.core.arguments import STATE_SPACE_RULE
 from lg_avc.core.avc import (
     AVC_INPUTS,
     AVC_OUTPUTS,
+    INPUT_SCALINGS,
     damping_matrix,
     force_matrix,
     mass_matrix,
     stiffness_matrix,
 )
-from lg_avc.core.parameters import AVCParameters, get_case
-from lg_avc.core.validation import ParameterError
+from lg_avc.core.parameters import CASE_RULE, AVCParameters, get_case
+from lg_avc.core.validation import (
+    ParameterError,
+    Rule,
+    array,
+    checked,
+    choice,
+    instance,
+    integer,
+    reject,
+)
 
 __all__ = ["UndampedModes", "undamped_modes", "modal_damping_ratios", "modal_state_space",
     "ComplexModes", "complex_modes", "complex_mode_motion", "free_response",
@@ -59,6 +70,7 @@ class UndampedModes:
     shapes: np.ndarray
 
 
+@checked(p=CASE_RULE)
 def undamped_modes(p: AVCParameters | str) -> UndampedModes:
     """Solve ``K phi = omega^2 M phi`` (section 4.4.1-4.4.3)."""
     p = get_case(p)
@@ -67,6 +79,7 @@ def undamped_modes(p: AVCParameters | str) -> UndampedModes:
     return UndampedModes(np.sqrt(eigenvalues), shapes)
 
 
+@checked(p=CASE_RULE)
 def modal_damping_ratios(p: AVCParameters | str) -> tuple[np.ndarray, np.ndarray]:
     """Damping that the physical damper ``c`` gives each undamped mode.
 
@@ -86,12 +99,16 @@ def modal_damping_ratios(p: AVCParameters | str) -> tuple[np.ndarray, np.ndarray
 
 
 def _zeta_vector(zeta) -> np.ndarray:
-    zeta = np.broadcast_to(np.asarray(zeta, dtype=float), (2,))
-    if not np.all(np.isfinite(zeta)) or np.any(zeta < 0):
-        raise ParameterError(f"zeta must be finite and >= 0 (dimensionless); got {zeta!r}")
+    zeta = np.broadcast_to(_ZETA_ARRAY.test(zeta), (2,))
     return zeta
 
 
+_ZETA_ARRAY = array(ge=0)
+#: A modal damping ratio >= 0, or one per mode.
+_ZETA = Rule("a finite damping ratio >= 0, or a pair of them (one per mode)", _zeta_vector)
+
+
+@checked(p=CASE_RULE, zeta=_ZETA, input_scaling=choice(INPUT_SCALINGS))
 def modal_state_space(
     p: AVCParameters | str, zeta=DAMPING_RATIO.value, input_scaling: str = "thesis"
 ) -> ct.StateSpace:
@@ -156,6 +173,7 @@ class ComplexModes:
     output_shapes: np.ndarray
 
 
+@checked(sys=STATE_SPACE_RULE)
 def complex_modes(sys: ct.StateSpace) -> ComplexModes:
     """Complex eigenvalues and eigenvectors of ``sys.A`` (eq. 4.21-4.23).
 
@@ -175,10 +193,8 @@ def complex_modes(sys: ct.StateSpace) -> ComplexModes:
     values, vectors = np.linalg.eig(sys.A)
     upper = values.imag > 0
     if 2 * np.count_nonzero(upper) != values.size:
-        raise ParameterError(
-            "complex_modes needs every eigenvalue in a conjugate pair (all modes "
-            f"underdamped); eigenvalues are {np.round(values, 6)}"
-        )
+        reject("complex_modes", "sys", "a system whose modes are all underdamped (every "
+               "eigenvalue in a conjugate pair)", np.round(values, 6))
     values, vectors = values[upper], vectors[:, upper]
     order = np.argsort(values.imag)
     values, vectors = values[order], vectors[:, order]
@@ -187,6 +203,7 @@ def complex_modes(sys: ct.StateSpace) -> ComplexModes:
     return ComplexModes(values, vectors / pivot, shapes / pivot)
 
 
+@checked(modes=instance(ComplexModes), mode=integer(ge=0), t=array(ndim=1))
 def complex_mode_motion(modes: ComplexModes, mode: int, t: np.ndarray) -> np.ndarray:
     """Rotating complex motion ``e^{lambda t} x_m`` of one mode (eq. 4.19).
 
@@ -200,12 +217,12 @@ def complex_mode_motion(modes: ComplexModes, mode: int, t: np.ndarray) -> np.nda
     ndarray, shape (n_outputs, len(t)), complex
         Output (physical displacement) entries, per unit modal amplitude.
     """
-    if not 0 <= mode < modes.eigenvalues.size:
-        raise ParameterError(f"mode must be in 0..{modes.eigenvalues.size - 1}; got {mode!r}")
-    t = np.asarray(t, dtype=float)
+    if not mode < modes.eigenvalues.size:
+        reject("complex_mode_motion", "mode", f"an integer in 0..{modes.eigenvalues.size - 1}", mode)
     return modes.output_shapes[:, mode, None] * np.exp(modes.eigenvalues[mode] * t)[None, :]
 
 
+@checked(sys=STATE_SPACE_RULE, x0=array(ndim=1), t=array(ndim=1))
 def free_response(sys: ct.StateSpace, x0, t: np.ndarray) -> np.ndarray:
     """Free (unforced) response ``C e^{A t} x0`` as a sum of complex modes.
 
@@ -216,15 +233,15 @@ def free_response(sys: ct.StateSpace, x0, t: np.ndarray) -> np.ndarray:
     -------
     ndarray, shape (n_outputs, len(t))
     """
-    x0 = np.asarray(x0, dtype=float)
-    if x0.shape != (sys.nstates,) or not np.all(np.isfinite(x0)):
-        raise ParameterError(f"x0 must be a finite vector of length {sys.nstates}; got {x0!r}")
+    if x0.shape != (sys.nstates,):
+        reject("free_response", "x0", f"a vector of {sys.nstates} finite initial states", x0)
     values, vectors = np.linalg.eig(sys.A)
     a = np.linalg.solve(vectors, x0)
     y = (sys.C @ vectors) @ (a[:, None] * np.exp(np.outer(values, np.asarray(t, dtype=float))))
     return y.real
 
 
+@checked(p=CASE_RULE, z0=array(shape=(4,)), t=array(ndim=1), zeta=_ZETA)
 def modal_free_response(p: AVCParameters | str, z0, t: np.ndarray,
                         zeta=DAMPING_RATIO.value) -> np.ndarray:
     """Free response of the proportional-damped modal model (Figures 4.13, 4.14).
@@ -234,9 +251,6 @@ def modal_free_response(p: AVCParameters | str, z0, t: np.ndarray,
     propagated in the modal state space and back-transformed.
     """
     p = get_case(p)
-    z0 = np.asarray(z0, dtype=float)
-    if z0.shape != (4,) or not np.all(np.isfinite(z0)):
-        raise ParameterError(f"z0 must be a finite vector (z1, z1', z2, z2'); got {z0!r}")
     modes = undamped_modes(p)
     T = modes.shapes.T @ mass_matrix(p)
     xp_pos = T @ z0[[0, 2]]

@@ -13,17 +13,24 @@ import math
 from collections.abc import Iterator, Mapping
 from typing import Any
 
+import numpy as np
+
 from lg_avc.core.validation import (
     FINITE,
     NONNEGATIVE,
     POSITIVE,
     ParameterError,
     ParameterSet,
+    Rule,
+    checked,
+    entry,
+    mapping,
     optional,
     param,
+    text,
 )
 
-__all__ = ["AVCParameters", "ParameterTable", "CASES", "TABLE_4_1", "get_case"]
+__all__ = ["AVCParameters", "SPREAD_LIMIT", "ParameterTable", "CASES", "TABLE_4_1", "get_case", "CASE_RULE", "OPERATING_CASE_RULE"]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -55,7 +62,22 @@ class AVCParameters(ParameterSet):
     ------
     ParameterError
         If a field is not a finite real number, a mass or stiffness is not
-        > 0, ``c`` is negative, or ``cycle_time`` is given and not > 0.
+        > 0, ``c`` is negative, ``cycle_time`` is given and not > 0, a
+        non-zero value lies outside 1e-100..1e100 in magnitude (every
+        :class:`ParameterSet`), or the poles span more than the limit below.
+
+    Notes
+    -----
+    *Limits of the model in double precision.* The moduli of the four poles
+    (the time scales of the model) must span at most a factor
+    :data:`SPREAD_LIMIT` (``1e6``). The eigenvalues of the state matrix then
+    have a relative error below about ``1e-6`` (in a test against 60-digit
+    roots of the characteristic polynomial the error grows like
+    ``eps * spread**2``); beyond it the slow poles drown in the rounding of
+    the fast ones, down to spurious zero poles. A mass a million times the
+    other, or a damper so stiff that a mode is overdamped by the same factor,
+    is refused; a vanishing coupling (``k2 -> 0``, ``c = 0``) is not, since
+    it leaves the time scales alike.
     """
 
     M1: float = param(POSITIVE)
@@ -67,6 +89,18 @@ class AVCParameters(ParameterSet):
     F1: float = param(FINITE)
     F2: float = param(FINITE)
     cycle_time: float | None = param(optional(POSITIVE), None)
+
+    def _check(self) -> None:
+        # det(M s^2 + C s + K) (eq. 4.8, derived): its roots are the poles of the model.
+        M1, M2, k1, k2, k3, c = self.M1, self.M2, self.k1, self.k2, self.k3, self.c
+        moduli = np.abs(np.roots([M1 * M2, c * (M1 + M2), M1 * (k2 + k3) + M2 * (k1 + k2),
+                                  c * (k1 + k3), k1 * k2 + k1 * k3 + k2 * k3]))
+        spread = moduli.max() / moduli.min() if moduli.min() > 0 else math.inf
+        if not spread <= SPREAD_LIMIT:
+            raise ParameterError(
+                f"AVCParameters.(M1, M2, k1, k2, k3, c) must give poles whose moduli span at most "
+                f"a factor {SPREAD_LIMIT:g} (double precision resolves them only so far); "
+                f"these span {spread:.3g}")
 
     @property
     def operating_frequency(self) -> float:
@@ -85,6 +119,11 @@ class AVCParameters(ParameterSet):
         return 2.0 * math.pi / self.cycle_time
 
 
+#: Largest ratio of the moduli of the poles of :class:`AVCParameters` (see its Notes).
+SPREAD_LIMIT = 1e6
+
+
+@checked(name=text(), rows=mapping(keys=text()))
 class ParameterTable(Mapping):
     """A read-only mapping of case name to parameters.
 
@@ -139,22 +178,33 @@ TABLE_4_1 = ParameterTable(
 )
 
 
+#: The argument rule of every function taking a case: a Table 4.1 case name or an
+#: :class:`AVCParameters` (``@checked(p=CASE_RULE)``); the argument arrives as the parameters.
+CASE_RULE = entry(TABLE_4_1, AVCParameters,
+                  "a Table 4.1 case name ('3BM', '5BM', '3BC') or an AVCParameters")
+
+
+def _operating(value: Any) -> AVCParameters:
+    p = CASE_RULE.test(value)
+    if p.cycle_time is None:
+        raise ValueError
+    return p
+
+
+#: A case at the engine's operating point: a Table 4.1 case name, or an :class:`AVCParameters`
+#: whose ``cycle_time`` is set (the cycle rate ``2 pi / T`` is needed).
+OPERATING_CASE_RULE = Rule("a Table 4.1 case name ('3BM', '5BM', '3BC') or an AVCParameters "
+                           "with a cycle_time", _operating)
+
+
+@checked(case=CASE_RULE)
 def get_case(case: str | AVCParameters) -> AVCParameters:
     """Return the Table 4.1 row for ``case``, or ``case`` itself if given parameters.
 
     Raises
     ------
-    KeyError
-        For an unknown case name (the message lists the valid names).
     ParameterError
-        For an argument that is neither a case name nor ``AVCParameters``.
+        For an unknown case name or an argument that is neither a case name
+        nor ``AVCParameters`` (the message lists the valid names).
     """
-    if isinstance(case, AVCParameters):
-        return case
-    if isinstance(case, str):
-        return TABLE_4_1[case]
-    raise ParameterError(
-        f"case must be one of {', '.join(map(repr, CASES))} or an "
-        f"AVCParameters instance; got {case!r} of type {type(case).__name__}"
-    )
-
+    return case

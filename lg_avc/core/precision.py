@@ -7,7 +7,7 @@ import decimal
 
 import numpy as np
 
-from lg_avc.core.validation import ParameterError
+from lg_avc.core.validation import FINITE, ParameterError, array, checked, integer, reject
 
 __all__ = ["round_significant", "significant_half_unit", "printed_resolution"]
 
@@ -18,6 +18,7 @@ def _digits(digits) -> int:
     return int(digits)
 
 
+@checked(x=array(nonempty=False), digits=integer(ge=1, le=17))
 def round_significant(x, digits: int = 4):
     """``x`` rounded to ``digits`` significant digits (elementwise; 0 stays 0)."""
     digits = _digits(digits)
@@ -29,6 +30,7 @@ def round_significant(x, digits: int = 4):
     return float(out) if out.ndim == 0 else out
 
 
+@checked(x=array(nonempty=False), digits=integer(ge=1, le=17))
 def significant_half_unit(x, digits: int = 4):
     """Half a unit in the last of ``digits`` significant digits of ``x``.
 
@@ -37,13 +39,13 @@ def significant_half_unit(x, digits: int = 4):
     0.005 for 10.84 or -33.65, 0.0005 for -1.144 (``digits=4``).
     """
     digits = _digits(digits)
-    x = np.asarray(x, dtype=float)
-    if not np.all(np.isfinite(x)) or np.any(x == 0):
-        raise ParameterError("significant_half_unit needs finite, non-zero values")
+    if np.any(x == 0):
+        reject("significant_half_unit", "x", "finite, non-zero values", x)
     out = 0.5 * 10.0 ** (np.floor(np.log10(np.abs(x))) - (digits - 1))
     return float(out) if out.ndim == 0 else out
 
 
+@checked(value=FINITE)
 def printed_resolution(value: float) -> float:
     """Half a unit of the last printed digit of ``value`` (``5.113`` -> ``0.0005``).
 

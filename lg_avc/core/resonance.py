@@ -18,8 +18,18 @@ import math
 import control as ct
 import numpy as np
 
+from lg_avc.core.arguments import BAND_RULE, GRID_RULE, ROOTS_RULE, SIGNAL_RULE, SYSTEM_RULE
 from lg_avc.core.frequency import frequency_response, magnitude_db, signal_index
-from lg_avc.core.validation import ParameterError
+from lg_avc.core.validation import (
+    ParameterError,
+    array,
+    checked,
+    choice,
+    integer,
+    optional,
+    real,
+    reject,
+)
 
 __all__ = ["oscillatory_roots", "natural_frequencies", "damping_ratios",
     "resonance_frequencies", "antiresonance_frequencies", "Extremum", "sampled_extremum",
@@ -33,6 +43,7 @@ def _roots(roots) -> np.ndarray:
     return roots
 
 
+@checked(roots=ROOTS_RULE)
 def oscillatory_roots(roots) -> np.ndarray:
     """The roots with positive imaginary part (one of each conjugate pair), by ``|r|``.
 
@@ -43,6 +54,7 @@ def oscillatory_roots(roots) -> np.ndarray:
     return upper[np.argsort(np.abs(upper), kind="stable")]
 
 
+@checked(roots=ROOTS_RULE)
 def natural_frequencies(roots) -> np.ndarray:
     """Natural frequencies ``|r|`` (rad/s) of the oscillatory roots, ascending.
 
@@ -52,25 +64,28 @@ def natural_frequencies(roots) -> np.ndarray:
     return np.abs(oscillatory_roots(roots))
 
 
+@checked(roots=ROOTS_RULE)
 def damping_ratios(roots) -> np.ndarray:
     """Damping ratios ``-Re r / |r|`` of the oscillatory roots (order of :func:`natural_frequencies`)."""
     upper = oscillatory_roots(roots)
     return -upper.real / np.abs(upper)
 
 
-def _channel(sys: ct.LTI, output=None, input=None) -> ct.LTI:
+def _channel(sys: ct.LTI, output=None, input=None, owner: str = "peak_search") -> ct.LTI:
     """The SISO channel ``output <- input`` of ``sys`` (``sys`` itself if SISO)."""
     if sys.noutputs == 1 and sys.ninputs == 1:
         return sys
-    return sys[signal_index(sys.output_index, output, "output", sys),
-               signal_index(sys.input_index, input, "input", sys)]
+    return sys[signal_index(sys.output_index, output, "output", sys, owner),
+               signal_index(sys.input_index, input, "input", sys, owner)]
 
 
+@checked(sys=SYSTEM_RULE)
 def resonance_frequencies(sys: ct.LTI) -> np.ndarray:
     """Natural frequencies (rad/s) of the oscillatory poles of ``sys``, ascending."""
     return natural_frequencies(sys.poles())
 
 
+@checked(sys=SYSTEM_RULE, output=SIGNAL_RULE, input=SIGNAL_RULE)
 def antiresonance_frequencies(sys: ct.LTI, output=None, input=None) -> np.ndarray:
     """Natural frequencies (rad/s) of the oscillatory zeros of one channel, ascending.
 
@@ -80,7 +95,7 @@ def antiresonance_frequencies(sys: ct.LTI, output=None, input=None) -> np.ndarra
     output, input : str or int, optional
         The channel (default: the first; required to be meaningful for MIMO).
     """
-    return natural_frequencies(_channel(sys, output, input).zeros())
+    return natural_frequencies(_channel(sys, output, input, "antiresonance_frequencies").zeros())
 
 
 _KINDS = ("max", "min")
@@ -125,6 +140,12 @@ def _check_kind(kind: str) -> None:
         raise ParameterError(f"kind must be one of {_KINDS}; got {kind!r}")
 
 
+@checked(
+    omega=GRID_RULE,
+    H=array(ndim=1, dtype=complex),
+    band=optional(BAND_RULE),
+    kind=choice(_KINDS),
+)
 def sampled_extremum(omega, H, band=None, kind: str = "max") -> Extremum:
     """The extremum of ``|H|`` among the grid points inside ``band``.
 
@@ -149,16 +170,27 @@ def sampled_extremum(omega, H, band=None, kind: str = "max") -> Extremum:
     _check_kind(kind)
     omega = np.asarray(omega, dtype=float)
     mag = np.abs(np.asarray(H))
-    if omega.ndim != 1 or mag.shape != omega.shape:
-        raise ParameterError("omega and H must be 1-D arrays of the same length")
+    if mag.shape != omega.shape:
+        reject("sampled_extremum", "H", f"a 1-D array of {omega.size} responses (one per point "
+               "of omega)", H)
     lo, hi = (omega[0], omega[-1]) if band is None else _check_band(band)
     inside = np.flatnonzero((omega >= lo) & (omega <= hi))
     if inside.size == 0:
-        raise ParameterError(f"no grid point in the band ({lo:.6g}, {hi:.6g}) rad/s")
+        reject("sampled_extremum", "band", f"a band holding a point of omega "
+               f"({omega[0]:.6g}..{omega[-1]:.6g} rad/s); there is no grid point in it", band)
     k = inside[np.argmax(mag[inside]) if kind == "max" else np.argmin(mag[inside])]
     return Extremum(float(omega[k]), float(mag[k]), int(k))
 
 
+@checked(
+    sys=SYSTEM_RULE,
+    band=BAND_RULE,
+    kind=choice(_KINDS),
+    output=SIGNAL_RULE,
+    input=SIGNAL_RULE,
+    rtol=real(gt=0, lt=1),
+    max_iter=integer(ge=1),
+)
 def peak_search(sys: ct.LTI, band, kind: str = "max", output=None, input=None,
                 rtol: float = 1e-10, max_iter: int = 60) -> Extremum:
     """The true extremum of ``|H(j omega)|`` in ``band``, refined to ``rtol``.

@@ -6,9 +6,12 @@ from __future__ import annotations
 
 import numpy as np
 
+from lg_avc.core.validation import array, checked, optional
+
 __all__ = ["riccati_residual"]
 
 
+@checked(A=array(), B=array(), Q=array(), R=array(), S=array(), N=optional(array()))
 def riccati_residual(A, B, Q, R, S, N=None) -> float:
     """Relative residual of ``A'S + SA - (SB + N) R^-1 (B'S + N') + Q = 0``.
 
@@ -25,8 +28,13 @@ def riccati_residual(A, B, Q, R, S, N=None) -> float:
     S : array_like
         Candidate solution (n x n).
     """
-    A, B, Q, R, S = (np.atleast_2d(np.asarray(x, dtype=float)) for x in (A, B, Q, R, S))
-    N = np.zeros_like(B) if N is None else np.atleast_2d(np.asarray(N, dtype=float))
+    A, B, Q, R, S = (np.atleast_2d(x) for x in (A, B, Q, R, S))
+    N = np.zeros_like(B) if N is None else np.atleast_2d(N)
+    n, m = A.shape[0], B.shape[1] if B.ndim == 2 else 0
+    for name, value, shape in (("A", A, (n, n)), ("B", B, (n, m)), ("Q", Q, (n, n)),
+                               ("R", R, (m, m)), ("S", S, (n, n)), ("N", N, (n, m))):
+        if value.shape != shape:
+            reject("riccati_residual", name, f"a {shape[0]}x{shape[1]} matrix", value)
     SBN = S @ B + N
     res = A.T @ S + S @ A - SBN @ np.linalg.solve(R, SBN.T) + Q
     scale = np.linalg.norm(Q) + 2.0 * np.linalg.norm(A.T @ S)

@@ -15,8 +15,19 @@ The same rules serve two purposes:
   ``ParameterSet.__post_init__`` applies the rules, then the class's own
   :meth:`ParameterSet._check` for rules that tie several fields together, and
   :meth:`ParameterSet.replace` re-validates;
-* **function arguments**: ``rule(owner, name, value)``, for example
-  ``POSITIVE("tracking_tolerance", "omega", omega)``.
+* **function arguments**: a public function declares the rule of each
+  argument with :func:`checked` (``@checked(omega=POSITIVE)``), which checks
+  and normalises the arguments given before the body runs, names the
+  function in the message and records the rules (``fn.argument_rules``) so
+  that a test can see that every argument of every public function has one;
+  a single value is checked with ``rule(owner, name, value)``, for example
+  ``POSITIVE("tracking_tolerance", "omega", omega)``, and a rule that ties
+  several arguments together raises through :func:`reject`.
+
+Where a value is valid but a method cannot handle it (a step beyond the
+stability bound of an adaptive filter, parameters whose ratios exceed what
+double precision resolves), the function refuses it with the same message
+and its docstring states the limit.
 
 Real numbers reject ``bool``, strings, ``None``, complex numbers and arrays;
 integers reject ``bool`` and non-integral numbers (``2.0`` is not an integer
@@ -26,33 +37,25 @@ here); NumPy scalars of the right kind are accepted.
 from __future__ import annotations
 
 import dataclasses
+import functools
+import inspect
 import math
 import numbers
-from collections.abc import Callable, Iterable
+import os
+import re
+import reprlib
+from collections.abc import Callable, Iterable, Mapping
+from pathlib import Path
+from types import MappingProxyType
 from typing import Any
 
 import numpy as np
 
-__all__ = [
-    "ParameterError",
-    "Rule",
-    "real",
-    "integer",
-    "integers",
-    "choice",
-    "instance",
-    "array",
-    "text",
-    "flag",
-    "function",
-    "optional",
-    "POSITIVE",
-    "NONNEGATIVE",
-    "FINITE",
-    "param",
-    "ParameterSet",
-    "check_integer",
-]
+__all__ = ["ParameterError", "UnknownNameError", "Rule", "real", "integer", "integers", "choice",
+    "instance", "array", "text", "flag", "function", "optional", "unchanged", "anything", "pair",
+    "sequence", "entry", "pattern", "path", "mapping", "any_of", "POSITIVE", "NONNEGATIVE",
+    "FINITE", "SMALLEST", "LARGEST", "param", "ParameterSet", "check_integer", "reject",
+    "checked"]
 
 
 class ParameterError(ValueError):
@@ -61,6 +64,17 @@ class ParameterError(ValueError):
     Subclass of :class:`ValueError`; the message names the owner (class or
     function), the field or argument, the value received and the valid range.
     """
+
+
+class UnknownNameError(ParameterError, KeyError):
+    """An unknown name (a case, a signal, a registry key): a :class:`ParameterError`
+    that is also a :class:`KeyError`, as a failed lookup is."""
+
+    __str__ = BaseException.__str__
+
+
+class _Unknown(ValueError):
+    """Raised by a rule's test for a name that is not among the valid ones."""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -83,15 +97,48 @@ class Rule:
     def __call__(self, owner: str, name: str, value: Any) -> Any:
         try:
             return self.test(value)
-        except (TypeError, ValueError, OverflowError):
-            kind = "" if _plain(value) else f" of type {type(value).__name__}"
-            raise ParameterError(f"{owner}.{name} must be {self.wanted}; got {value!r}{kind}") \
-                from None
+        except _Unknown:
+            reject(owner, name, self.wanted, value, UnknownNameError)
+        except (TypeError, ValueError, OverflowError, ZeroDivisionError):
+            reject(owner, name, self.wanted, value)
 
 
 def _plain(value: Any) -> bool:
     """True if a value's repr already says what it is (numbers of the usual kinds)."""
     return isinstance(value, (int, float)) and not isinstance(value, bool)
+
+
+_REPR = reprlib.Repr()
+_REPR.maxstring = _REPR.maxother = 80
+_REPR.maxlist = _REPR.maxtuple = _REPR.maxdict = 6
+
+
+def _shown(value: Any) -> str:
+    """A short repr of ``value`` (long strings, sequences and arrays are abbreviated)."""
+    if isinstance(value, np.ndarray) and value.size > 6:
+        return f"array of shape {value.shape}"
+    if isinstance(value, np.generic):
+        return repr(value.item())
+    return _REPR.repr(value)
+
+
+def reject(owner: str, name: str, wanted: str, value: Any,
+           error: type[ParameterError] = ParameterError) -> None:
+    """Raise the standard :class:`ParameterError` for ``owner.name``.
+
+    For rules that tie several arguments or fields together (``w_max`` must
+    exceed ``w_min``), after each was checked by its own rule::
+
+        reject("log_grid", "w_max", f"a finite real number > w_min = {w_min:g}", w_max)
+
+    Raises
+    ------
+    ParameterError
+        ``"<owner>.<name> must be <wanted>; got <value>"`` (the value's type
+        is added unless it is a plain number).
+    """
+    kind = "" if _plain(value) else f" of type {type(value).__name__}"
+    raise error(f"{owner}.{name} must be {wanted}; got {_shown(value)}{kind}") from None
 
 
 def _as_float(value: Any) -> float:
@@ -160,8 +207,10 @@ def choice(options: Iterable[Any]) -> Rule:
     options = tuple(options)
 
     def test(value):
-        if isinstance(value, np.ndarray) or value not in options:
-            raise ValueError
+        if isinstance(value, np.ndarray):
+            raise TypeError
+        if value not in options:
+            raise _Unknown if isinstance(value, str) else ValueError
         return value
 
     return Rule(f"one of {options}", test)
@@ -180,20 +229,59 @@ def instance(cls: type | tuple[type, ...], words: str | None = None) -> Rule:
 
 
 def array(ndim: int | None = None, ge: float | None = None, gt: float | None = None,
-          nonempty: bool = True) -> Rule:
-    """A finite real array (returned as a read-only float ``ndarray``)."""
+          nonempty: bool = True, *, le: float | None = None, lt: float | None = None,
+          dtype: type = float, shape: tuple | None = None, increasing: bool = False,
+          min_size: int = 1, finite: bool = True) -> Rule:
+    """A finite real (or, with ``dtype=complex``, complex) array, returned read-only.
+
+    Parameters
+    ----------
+    ndim : int, optional
+        Required number of dimensions.
+    ge, gt, le, lt : float, optional
+        Bounds on every element (real arrays only).
+    nonempty : bool
+        Refuse an empty array (at least ``min_size`` elements).
+    dtype : {float, complex}
+    shape : tuple, optional
+        Required shape (``None`` entries match any length).
+    increasing : bool
+        Strictly increasing (a 1-D grid).
+    finite : bool
+        Refuse infinities (NaN is always refused).
+    """
+    kind = "complex" if dtype is complex else "real"
     parts = [f"{ndim}-D"] if ndim is not None else []
-    wanted = "a " + " ".join(parts + ["array of finite real numbers"])
-    wanted += f" >= {ge:g}" if ge is not None else ""
-    wanted += f" > {gt:g}" if gt is not None else ""
+    if shape is not None:
+        parts = ["x".join("n" if d is None else str(d) for d in shape)]
+    wanted = "a " + " ".join(parts + [f"array of {'finite ' if finite else ''}{kind} numbers"])
+    wanted += "" if finite else " (not NaN)"
+    for bound, sign in ((ge, ">="), (gt, ">"), (le, "<="), (lt, "<")):
+        wanted += f" {sign} {bound:g}" if bound is not None else ""
+    wanted += ", strictly increasing" if increasing else ""
+    wanted += f", at least {min_size} of them" if nonempty and min_size > 1 else ""
 
     def test(value):
-        if isinstance(value, (str, bytes)) or value is None:
+        if isinstance(value, (str, bytes, Mapping)) or value is None:
             raise TypeError
-        a = np.array(value, dtype=float)
-        if (ndim is not None and a.ndim != ndim) or (nonempty and a.size == 0) \
-                or not np.all(np.isfinite(a)) or (ge is not None and np.any(a < ge)) \
-                or (gt is not None and np.any(a <= gt)):
+        if dtype is not complex and np.iscomplexobj(value):
+            raise TypeError
+        if isinstance(value, np.ndarray) and value.dtype.kind not in "biufc":
+            raise TypeError
+        a = np.array(value, dtype=dtype)
+        if a.dtype.kind == "b" or (ndim is not None and a.ndim != ndim) \
+                or (nonempty and a.size < min_size) or np.any(np.isnan(a)) \
+                or (finite and not np.all(np.isfinite(a))):
+            raise ValueError
+        if shape is not None and (a.ndim != len(shape) or any(
+                d is not None and n != d for n, d in zip(a.shape, shape))):
+            raise ValueError
+        if dtype is not complex and ((ge is not None and np.any(a < ge))
+                                     or (gt is not None and np.any(a <= gt))
+                                     or (le is not None and np.any(a > le))
+                                     or (lt is not None and np.any(a >= lt))):
+            raise ValueError
+        if increasing and np.any(np.diff(a, axis=-1) <= 0):
             raise ValueError
         a.setflags(write=False)
         return a
@@ -238,10 +326,148 @@ def optional(rule: Rule) -> Rule:
     return Rule(f"None or {rule.wanted}", lambda v: None if v is None else rule.test(v))
 
 
+def _plural(wanted: str) -> str:
+    """``"a finite real number > 0"`` -> ``"finite real numbers > 0"`` (for pairs and sequences)."""
+    for one, many in (("a finite real number", "finite real numbers"), ("an integer", "integers"),
+                      ("a non-empty string", "non-empty strings"), ("a string", "strings")):
+        if wanted.startswith(one):
+            return many + wanted[len(one):]
+    return f"values that are {wanted}"
+
+
+def unchanged(rule: Rule) -> Rule:
+    """``rule``'s check, but the argument is passed on as given (not normalised).
+
+    For a function that uses the form of the argument (a case name as a label).
+    """
+    def test(value):
+        rule.test(value)
+        return value
+
+    return Rule(rule.wanted, test)
+
+
+def anything(words: str = "any value") -> Rule:
+    """Every value (for an argument that takes any object, say so explicitly)."""
+    return Rule(words, lambda value: value)
+
+
+def pair(rule: Rule, increasing: bool = True) -> Rule:
+    """Two values ``(low, high)`` passing ``rule``, with ``low < high`` (returned as a tuple)."""
+    wanted = f"a pair (low, high) of {_plural(rule.wanted)}" + \
+        (" with low < high" if increasing else "")
+
+    def test(value):
+        if isinstance(value, (str, bytes, Mapping)):
+            raise TypeError
+        lo, hi = value
+        lo, hi = rule.test(lo), rule.test(hi)
+        if increasing and not lo < hi:
+            raise ValueError
+        return lo, hi
+
+    return Rule(wanted, test)
+
+
+def sequence(rule: Rule, nonempty: bool = True, unique: bool = False) -> Rule:
+    """A sequence (not a string) of values each passing ``rule``, returned as a tuple."""
+    wanted = ("a non-empty " if nonempty else "a ") + f"sequence of {_plural(rule.wanted)}" + \
+        (" without repeats" if unique else "")
+
+    def test(value):
+        if isinstance(value, (str, bytes, Mapping)) or not isinstance(value, Iterable):
+            raise TypeError
+        items = tuple(rule.test(v) for v in value)
+        if (nonempty and not items) or (unique and len(set(items)) != len(items)):
+            raise ValueError
+        return items
+
+    return Rule(wanted, test)
+
+
+def entry(table: Mapping, cls: type, words: str | None = None) -> Rule:
+    """An instance of ``cls``, or the name of one of the rows of ``table`` (returned as the row).
+
+    For example "a Table 4.1 case name or AVCParameters": ``"3BM"`` gives
+    ``TABLE_4_1["3BM"]``.
+    """
+    names = ", ".join(repr(k) for k in table)
+    wanted = words or f"one of {names} or an instance of {cls.__name__}"
+
+    def test(value):
+        if isinstance(value, cls):
+            return value
+        if isinstance(value, str):
+            if value in tuple(table):
+                return table[value]
+            raise _Unknown
+        raise TypeError
+
+    return Rule(wanted, test)
+
+
+def pattern(regex: str, words: str) -> Rule:
+    """A string matching ``regex`` in full (``words`` describes it in the message)."""
+    compiled = re.compile(regex)
+
+    def test(value):
+        if not isinstance(value, str):
+            raise TypeError
+        if not compiled.fullmatch(value):
+            raise ValueError
+        return value
+
+    return Rule(words, test)
+
+
+def path() -> Rule:
+    """A file-system path (``str`` or ``os.PathLike``), returned as a :class:`pathlib.Path`."""
+    def test(value):
+        if not isinstance(value, (str, os.PathLike)) or not str(value):
+            raise TypeError
+        return Path(value)
+
+    return Rule("a path (str or os.PathLike)", test)
+
+
+def mapping(keys: Rule | None = None, values: Rule | None = None) -> Rule:
+    """A mapping (returned as a ``dict``) whose keys and values pass the rules given."""
+    wanted = "a mapping" + (f" from {keys.wanted}" if keys else "") + \
+        (f" to {values.wanted}" if values else "")
+
+    def test(value):
+        if not isinstance(value, Mapping):
+            raise TypeError
+        return {(keys.test(k) if keys else k): (values.test(v) if values else v)
+                for k, v in value.items()}
+
+    return Rule(wanted, test)
+
+
+def any_of(*rules: Rule) -> Rule:
+    """A value passing one of ``rules`` (tried in order)."""
+    def test(value):
+        for rule in rules:
+            try:
+                return rule.test(value)
+            except (TypeError, ValueError, OverflowError):
+                continue
+        raise ValueError
+
+    return Rule(" or ".join(r.wanted for r in rules), test)
+
+
 #: The three common rules for real numbers.
 POSITIVE = real(gt=0)
 NONNEGATIVE = real(ge=0)
 FINITE = real()
+
+#: The range of magnitudes a non-zero real field of a :class:`ParameterSet` may take. The
+#: models form products and quotients of two or three parameters (``k/M``, ``M1 M2``,
+#: ``k1 k2 + k2 k3``); beyond this range they underflow to zero (spurious zero poles) or
+#: overflow to inf (NaN).
+SMALLEST = 1e-100
+LARGEST = 1e100
 
 
 def param(rule: Rule, default: Any = dataclasses.MISSING, doc: str = "") -> Any:
@@ -252,15 +478,25 @@ def param(rule: Rule, default: Any = dataclasses.MISSING, doc: str = "") -> Any:
     return dataclasses.field(default=default, metadata=metadata)
 
 
+def _accepts(rule: Rule, value: Any) -> bool:
+    try:
+        rule.test(value)
+    except (TypeError, ValueError, OverflowError):
+        return False
+    return True
+
+
 class ParameterSet:
     """Base of every validated, frozen parameter table of :mod:`lg_avc`.
 
     Subclasses are ``@dataclasses.dataclass(frozen=True)`` classes whose fields
     are declared with :func:`param`. On construction every field is checked
-    by its rule and replaced by the normalised value; then :meth:`_check` runs
-    the rules that tie fields together. Nothing half-built is returned: an
-    invalid value raises :class:`ParameterError` naming the class, the field
-    and the valid range.
+    by its rule and replaced by the normalised value; a non-zero real value
+    must lie within :data:`SMALLEST` .. :data:`LARGEST` in magnitude (the
+    models underflow or overflow beyond); then :meth:`_check` runs the rules
+    that tie fields together. Nothing half-built is returned: an invalid
+    value raises :class:`ParameterError` naming the class, the field and the
+    valid range.
     """
 
     def __post_init__(self) -> None:
@@ -268,7 +504,12 @@ class ParameterSet:
         for f in dataclasses.fields(self):
             rule = f.metadata.get("rule")
             if rule is not None:
-                object.__setattr__(self, f.name, rule(owner, f.name, getattr(self, f.name)))
+                value = rule(owner, f.name, getattr(self, f.name))
+                if type(value) is float and value != 0 and not SMALLEST <= abs(value) <= LARGEST:
+                    zero = "0 or " if _accepts(rule, 0.0) else ""
+                    reject(owner, f.name, f"{rule.wanted}, {zero}of magnitude "
+                           f"{SMALLEST:g}..{LARGEST:g}", value)
+                object.__setattr__(self, f.name, value)
         self._check()
 
     def _check(self) -> None:
@@ -280,10 +521,72 @@ class ParameterSet:
                              f"got {getattr(self, name)!r}")
 
     def replace(self, **changes: Any):
-        """A validated copy with some fields changed."""
+        """A validated copy with some fields changed.
+
+        Raises
+        ------
+        ParameterError
+            For a name that is not a field, or a value its rule refuses.
+        """
+        fields = tuple(f.name for f in dataclasses.fields(self) if f.init)
+        for name in changes:
+            if name not in fields:
+                reject(f"{type(self).__name__}.replace", name,
+                       f"a field of {type(self).__name__} ({', '.join(fields)})", changes[name])
         return dataclasses.replace(self, **changes)
 
 
 def check_integer(owner: str, name: str, value: Any, minimum: int) -> int:
     """``value`` as an int ``>= minimum`` (``bool`` and non-integral numbers rejected)."""
     return integer(ge=minimum)(owner, name, value)
+
+
+def checked(**rules: Rule) -> Callable:
+    """Check the named arguments of a public function (or class) with their rules.
+
+    ``@checked(omega=POSITIVE, orders=integers(ge=1))`` above a function binds
+    each call's arguments to its signature, replaces every argument that was
+    given by the value its rule returns (so ``np.int64(3)`` arrives as ``3``
+    and a case name as its parameters) and only then runs the body; a bad
+    argument raises :class:`ParameterError` naming the function, the argument
+    and the valid range before anything is computed. Defaults are not
+    re-checked. Above a class (a dataclass that is not a
+    :class:`ParameterSet`) it checks the arguments of ``__init__``, so
+    ``dataclasses.replace`` is checked too.
+
+    The rules are kept as ``argument_rules`` on the function (on ``__init__``
+    for a class), so a test can list the arguments of every public function
+    that have no rule.
+
+    Raises
+    ------
+    TypeError
+        At decoration, for a rule naming no argument of the function.
+    """
+    def decorate(target):
+        if isinstance(target, type):
+            target.__init__ = _checking(target.__init__, rules, target.__name__)
+            return target
+        return _checking(target, rules, target.__qualname__)
+
+    return decorate
+
+
+def _checking(fn: Callable, rules: Mapping[str, Rule], owner: str) -> Callable:
+    signature = inspect.signature(fn)
+    unknown = sorted(set(rules) - set(signature.parameters))
+    if unknown:
+        raise TypeError(f"checked: {owner} has no argument {', '.join(unknown)}")
+    items = tuple(rules.items())
+
+    @functools.wraps(fn)
+    def wrapper(*args, **kwargs):
+        bound = signature.bind(*args, **kwargs)
+        given = bound.arguments
+        for name, rule in items:
+            if name in given:
+                given[name] = rule(owner, name, given[name])
+        return fn(*bound.args, **bound.kwargs)
+
+    wrapper.argument_rules = MappingProxyType(dict(rules))
+    return wrapper

@@ -13,6 +13,7 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from lg_avc.audit.ledger import ledger, ledger_csv
+from lg_avc.core.validation import checked, function
 from lg_avc.presentation.catalog import readme_with_results
 
 __all__ = ["ARTIFACTS", "render"]
@@ -33,6 +34,7 @@ ARTIFACTS: dict[str, Callable[[str], str]] = {
 }
 
 
+@checked(read=function())
 def render(read: Callable[[str], str]) -> dict[str, str]:
     """The new text of every artifact; ``read(path)`` gives a file's current text or ``""``."""
     return {path: make(read(path)) for path, make in ARTIFACTS.items()}

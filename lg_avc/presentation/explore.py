@@ -22,7 +22,19 @@ from lg_avc.assumptions import EXPLORER_RANGES
 from lg_avc.core.avc import avc_state_space, avc_transfer_matrix
 from lg_avc.core.frequency import frequency_response, log_grid, magnitude_db, phase_deg
 from lg_avc.core.parameters import CASES, TABLE_4_1, AVCParameters
-from lg_avc.core.validation import ParameterError
+from lg_avc.core.validation import (
+    FINITE,
+    POSITIVE,
+    ParameterError,
+    checked,
+    choice,
+    instance,
+    integer,
+    mapping,
+    optional,
+    pair,
+    text,
+)
 
 __all__ = ["FIELDS", "SLIDER_RANGES", "ExplorerLimits", "ExplorerData", "explorer_data",
     "explorer_update", "explorer_figure", "build_explorer"]
@@ -37,6 +49,15 @@ FIELDS = ("M1", "M2", "k1", "k2", "k3", "c", "F1", "F2")
 SLIDER_RANGES = EXPLORER_RANGES.value
 
 
+@checked(
+    real=pair(FINITE),
+    imag=pair(FINITE),
+    omega=pair(POSITIVE),
+    magnitude=pair(FINITE),
+    phase=pair(FINITE),
+    time=pair(FINITE),
+    displacement=pair(FINITE),
+)
 @dataclasses.dataclass(frozen=True)
 class ExplorerLimits:
     """Fixed axis limits of the three explorer panels."""
@@ -76,6 +97,12 @@ class ExplorerData:
     z2: np.ndarray
 
 
+@checked(
+    p=instance(AVCParameters),
+    limits=instance(ExplorerLimits),
+    n_omega=integer(ge=2),
+    n_time=integer(ge=2),
+)
 def explorer_data(p: AVCParameters, limits: ExplorerLimits = ExplorerLimits(),
                   n_omega: int = 600, n_time: int = 1500) -> ExplorerData:
     """Pole-zero map, ``z22`` Bode data and the step response for ``p``."""
@@ -92,6 +119,7 @@ def explorer_data(p: AVCParameters, limits: ExplorerLimits = ExplorerLimits(),
                         t, y[0], y[1])
 
 
+@checked(values=mapping(keys=text()), limits=instance(ExplorerLimits))
 def explorer_update(values: Mapping[str, float], limits: ExplorerLimits = ExplorerLimits()):
     """Validate slider values and compute the figure data.
 
@@ -109,6 +137,7 @@ def explorer_update(values: Mapping[str, float], limits: ExplorerLimits = Explor
     return explorer_data(p, limits)
 
 
+@checked(data=instance(ExplorerData), limits=instance(ExplorerLimits), title=optional(text()))
 def explorer_figure(data: ExplorerData, limits: ExplorerLimits = ExplorerLimits(),
                     title: str | None = None):
     """Draw the pole-zero map, the ``z22`` Bode plot and the step response."""
@@ -144,6 +173,7 @@ def explorer_figure(data: ExplorerData, limits: ExplorerLimits = ExplorerLimits(
     return fig
 
 
+@checked(limits=instance(ExplorerLimits), case=choice(CASES))
 def build_explorer(limits: ExplorerLimits = ExplorerLimits(), case: str = "3BM"):
     """ipywidgets controls (a case selector and one slider per parameter) and a live figure.
 

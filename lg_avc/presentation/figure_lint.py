@@ -8,9 +8,14 @@ nbval fails on a figure that does not pass).
 
 from __future__ import annotations
 
+from matplotlib.figure import Figure
+
+from lg_avc.core.validation import checked, instance
+
 __all__ = ["lint_figure"]
 
 
+@checked(fig=instance(Figure, 'a matplotlib Figure'))
 def lint_figure(fig) -> list[str]:
     """Problems of ``fig`` (none checked yet)."""
     return []

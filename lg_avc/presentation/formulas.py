@@ -13,6 +13,7 @@ from lg_avc.audit.errata.compare import (
     shown_latex,
     shown_text,
 )
+from lg_avc.core.validation import anything, checked, instance, pair, sequence, text
 
 __all__ = ["ErratumReport", "Formulas"]
 
@@ -24,6 +25,7 @@ def _lhs(lhs: str) -> str:
     return f"{lhs} " if lhs.rstrip().endswith(("=", r"\iff", ":")) else f"{lhs} = "
 
 
+@checked(entry=instance(Erratum))
 class ErratumReport:
     """Markdown (with LaTeX) and plain-text rendering of one entry."""
 
@@ -64,6 +66,10 @@ class ErratumReport:
         ])
 
 
+@checked(
+    items=sequence(pair(anything('a label or an expression'), increasing=False), nonempty=False),
+    title=text(nonempty=False),
+)
 class Formulas:
     """A list of labelled sympy expressions: LaTeX in a notebook, text elsewhere.
 

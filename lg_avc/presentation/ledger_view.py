@@ -7,11 +7,17 @@ from collections.abc import Iterable
 
 from lg_avc.audit.ledger import LedgerRow, status_counts
 from lg_avc.audit.reproduction import STATUSES
+from lg_avc.core.validation import checked, choice, instance, integer, optional, sequence, text
 from lg_avc.presentation.tables import Table
 
 __all__ = ["ledger_table", "status_table"]
 
 
+@checked(
+    rows=sequence(instance(LedgerRow), nonempty=False),
+    title=optional(text()),
+    reason_width=optional(integer(ge=2)),
+)
 def ledger_table(rows: Iterable[LedgerRow], title: str | None = None,
                  reason_width: int | None = None) -> Table:
     """The ledger rows as a :class:`lg_avc.presentation.tables.Table` for a notebook.
@@ -40,6 +46,11 @@ def ledger_table(rows: Iterable[LedgerRow], title: str | None = None,
     )
 
 
+@checked(
+    rows=sequence(instance(LedgerRow), nonempty=False),
+    by=choice(('chapter', 'location', 'case', 'unit', 'status')),
+    title=optional(text()),
+)
 def status_table(rows: Iterable[LedgerRow], by: str = "chapter", title: str | None = None) -> Table:
     """:func:`status_counts` as a table, with a total row."""
     counts = status_counts(rows, by)

@@ -15,12 +15,29 @@ from __future__ import annotations
 import matplotlib as mpl
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.axes import Axes
 
 from lg_avc.core.frequency import lag_phase_deg, magnitude_db, phase_deg
-from lg_avc.core.validation import ParameterError
+from lg_avc.core.validation import (
+    POSITIVE,
+    ParameterError,
+    any_of,
+    anything,
+    array,
+    checked,
+    choice,
+    flag,
+    instance,
+    optional,
+    pair,
+    text,
+)
 
 __all__ = ["STYLE", "CASE_COLORS", "CASE_LINESTYLES", "use_style", "case_style", "bode_axes",
     "PHASE_CONVENTIONS", "plot_bode", "add_hz_axis", "plot_pole_zero", "transfer_matrix_axes", "plot_transfer_matrix"]
+
+#: Bode axes: the (magnitude, phase) pair of bode_axes, or one magnitude Axes.
+_AXES = any_of(instance(Axes), pair(instance(Axes), increasing=False))
 
 
 #: rcParams applied by :func:`use_style`.
@@ -57,6 +74,7 @@ def use_style() -> None:
     mpl.rcParams.update(STYLE)
 
 
+@checked(case=choice(('3BM', '5BM', '3BC')), merged=flag())
 def case_style(case: str, merged: bool = False) -> dict:
     """Line keyword arguments for a driven-force case.
 
@@ -74,6 +92,7 @@ def case_style(case: str, merged: bool = False) -> dict:
     return {"color": CASE_COLORS[case], "linestyle": CASE_LINESTYLES[case], "label": case}
 
 
+@checked(magnitude_unit=text(), figsize=pair(POSITIVE, increasing=False), title=optional(text()))
 def bode_axes(magnitude_unit: str = "dB re 1 m per unit input", figsize=(7.0, 5.5),
               title: str | None = None):
     """A figure with magnitude (dB) and phase (deg) axes over rad/s.
@@ -96,6 +115,12 @@ def bode_axes(magnitude_unit: str = "dB re 1 m per unit input", figsize=(7.0, 5.
 PHASE_CONVENTIONS = ("unwrapped", "lag")
 
 
+@checked(
+    axes=_AXES,
+    omega=array(ndim=1, ge=0),
+    H=array(ndim=1, dtype=complex, finite=False),
+    phase=choice(PHASE_CONVENTIONS),
+)
 def plot_bode(axes, omega: np.ndarray, H: np.ndarray, phase: str = "unwrapped", **line_kwargs):
     """Draw ``20 log10 |H|`` and the phase on a pair of axes.
 
@@ -127,6 +152,7 @@ def plot_bode(axes, omega: np.ndarray, H: np.ndarray, phase: str = "unwrapped", 
     return lines
 
 
+@checked(ax=instance(Axes, 'matplotlib Axes'), label=text())
 def add_hz_axis(ax, label: str = "Frequency (Hz)"):
     """A secondary frequency axis in Hz on top of an axis in rad/s."""
     top = ax.secondary_xaxis("top", functions=(lambda w: w / (2.0 * np.pi),
@@ -135,6 +161,14 @@ def add_hz_axis(ax, label: str = "Frequency (Hz)"):
     return top
 
 
+@checked(
+    ax=instance(Axes, 'matplotlib Axes'),
+    poles=array(dtype=complex, nonempty=False),
+    zeros=array(dtype=complex, nonempty=False),
+    label=text(nonempty=False),
+    color=anything('a matplotlib colour or None'),
+    pole_marker=text(),
+)
 def plot_pole_zero(ax, poles, zeros=(), *, label: str = "", color=None,
                    pole_marker: str = "*"):
     """Poles as asterisks (``pole_marker``) and zeros as open circles (section 4.2.3)."""
@@ -153,6 +187,11 @@ def plot_pole_zero(ax, poles, zeros=(), *, label: str = "", color=None,
 _TF_NAMES = (("z11", "z12"), ("z21", "z22"))
 
 
+@checked(
+    quantity=choice(('magnitude', 'phase')),
+    figsize=pair(POSITIVE, increasing=False),
+    magnitude_unit=text(),
+)
 def transfer_matrix_axes(quantity: str = "magnitude", figsize=(9.0, 6.5),
                          magnitude_unit: str = "dB re 1 m per unit input"):
     """A 2x2 grid, one panel per entry ``z_ij`` of the transfer matrix.
@@ -177,6 +216,12 @@ def transfer_matrix_axes(quantity: str = "magnitude", figsize=(9.0, 6.5),
     return fig, axes
 
 
+@checked(
+    axes=anything('a 2x2 array of matplotlib Axes (transfer_matrix_axes)'),
+    omega=array(ndim=1, ge=0),
+    H=array(dtype=complex, shape=(2, 2, None), finite=False),
+    quantity=choice(('magnitude', 'phase')),
+)
 def plot_transfer_matrix(axes, omega: np.ndarray, H: np.ndarray, quantity: str = "magnitude",
                          **line_kwargs) -> None:
     """Draw the magnitude (dB) or unwrapped phase (deg) of each entry of ``H``.

@@ -12,8 +12,12 @@ import numbers
 from collections.abc import Sequence
 
 from lg_avc import assumptions
+from lg_avc.core.validation import anything, checked, choice, optional, reject, sequence, text
 
 __all__ = ["format_value", "Table", "choices_table"]
+
+#: Notebooks the register of assumptions names.
+_NOTEBOOKS = tuple(sorted({n for a in assumptions.REGISTER for n in a.notebooks}))
 
 
 def _is_zero(text: str) -> bool:
@@ -23,6 +27,7 @@ def _is_zero(text: str) -> bool:
         return False
 
 
+@checked(value=anything('a value to print'), spec=text(nonempty=False))
 def format_value(value, spec: str = ".4g") -> str:
     """Format one cell: numbers with ``spec``, ``None`` as an em dash, the rest as ``str``.
 
@@ -58,6 +63,12 @@ def format_value(value, spec: str = ".4g") -> str:
     return str(value)
 
 
+@checked(
+    header=sequence(text(nonempty=False)),
+    rows=sequence(sequence(anything('a cell value'), nonempty=False), nonempty=False),
+    formats=optional(sequence(text(nonempty=False))),
+    title=optional(text()),
+)
 class Table:
     """A titled table of rows.
 
@@ -75,11 +86,11 @@ class Table:
         self.header = list(header)
         self.formats = list(formats) if formats is not None else [".4g"] * len(self.header)
         if len(self.formats) != len(self.header):
-            raise ValueError("formats must have one entry per column")
-        self.cells = [[format_value(v, f) for v, f in zip(row, self.formats)] for row in rows]
-        for row in self.cells:
+            reject("Table", "formats", f"one format per column ({len(self.header)})", formats)
+        for row in rows:
             if len(row) != len(self.header):
-                raise ValueError(f"row {row!r} does not have {len(self.header)} columns")
+                reject("Table", "rows", f"rows of {len(self.header)} cells (one per column)", row)
+        self.cells = [[format_value(v, f) for v, f in zip(row, self.formats)] for row in rows]
         self.title = title
 
     def _repr_markdown_(self) -> str:
@@ -99,6 +110,7 @@ class Table:
 
 
 
+@checked(notebook=choice(_NOTEBOOKS))
 def choices_table(notebook: str) -> Table:
     """The choices a notebook makes where the thesis is silent, from :mod:`lg_avc.assumptions`.
 

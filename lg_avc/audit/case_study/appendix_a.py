@@ -12,18 +12,22 @@ import numpy as np
 
 from lg_avc.assumptions import DAMPING_RATIO
 from lg_avc.audit.case_study.grid import matlab_grid
+from lg_avc.core.arguments import GRID_RULE
 from lg_avc.core.avc import (
+    INPUT_SCALINGS,
     before_avc_state_space,
     before_avc_transfer_function,
     force_matrix,
 )
 from lg_avc.core.frequency import frequency_response
-from lg_avc.core.parameters import AVCParameters, get_case
+from lg_avc.core.parameters import CASE_RULE, AVCParameters, get_case
+from lg_avc.core.validation import NONNEGATIVE, checked, choice, optional
 from lg_avc.studies.case_study.appendix_a import before_avc_modal_state_space
 
 __all__ = ["thesis_before_avc_modal_state_space", "AppendixAForm", "appendix_a_checks"]
 
 
+@checked(p=CASE_RULE, input_scaling=choice(INPUT_SCALINGS))
 def thesis_before_avc_modal_state_space(p: AVCParameters | str,
                                         input_scaling: str = "thesis") -> ct.StateSpace:
     """Eq. A.8-A.12 as printed: ``x_p'' = -F_p2``, output ``y_p = x_p``.
@@ -61,6 +65,7 @@ class AppendixAForm:
     max_relative_difference: float
 
 
+@checked(p=CASE_RULE, omega=optional(GRID_RULE), zeta=NONNEGATIVE)
 def appendix_a_checks(p: AVCParameters | str, omega=None, zeta: float = DAMPING_RATIO.value) -> list[AppendixAForm]:
     """Appendix A, computed: the three forms of the LG before AVC compared.
 

@@ -39,10 +39,20 @@ from lg_avc.audit.printed import (
 from lg_avc.core.avc import avc_state_space
 from lg_avc.core.frequency import frequency_response, magnitude_db
 from lg_avc.core.logspace import LogspaceGrid
-from lg_avc.core.parameters import CASES, AVCParameters, get_case
+from lg_avc.core.parameters import CASES, CASE_RULE, AVCParameters, get_case
 from lg_avc.core.resonance import Extremum
-from lg_avc.core.validation import ParameterError
+from lg_avc.core.validation import (
+    ParameterError,
+    checked,
+    choice,
+    instance,
+    optional,
+    reject,
+    sequence,
+    text,
+)
 from lg_avc.studies.case_study.features import (
+    TABLES,
     FEATURES,
     check_feature,
     check_table,
@@ -53,6 +63,9 @@ from lg_avc.studies.case_study.features import (
 __all__ = ['FeatureValues', 'feature_values', 'parse_cell_key', 'CellComparison', 'sibling_frequency', 'compare_cell', 'comparisons',
            'paired_comparisons', 'printed_points', 'GridPoint', 'grid_points', 'grid_consistency',
            'fit_damping_matrix', 'COUPLING_VARIANTS', 'coupling_variant_misses']
+
+#: Printed values (a sequence of PrintedValue).
+_VALUES = sequence(instance(PrintedValue), nonempty=False)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -93,6 +106,13 @@ def _exact(table: str, case: AVCParameters, feature: str, hypothesis: ModelHypot
     return exact_feature(lg_system(table, case, hypothesis), table, feature)
 
 
+@checked(
+    table=choice(TABLES),
+    case=CASE_RULE,
+    feature=text(),
+    hypothesis=instance(ModelHypothesis),
+    grid=optional(instance(LogspaceGrid)),
+)
 def feature_values(table: str, case: AVCParameters | str, feature: str,
                    hypothesis: ModelHypothesis = AS_PRINTED,
                    grid: LogspaceGrid | None = None) -> FeatureValues:
@@ -113,6 +133,7 @@ def feature_values(table: str, case: AVCParameters | str, feature: str,
                            matlab_grid() if grid is None else grid)
 
 
+@checked(key=text())
 def parse_cell_key(key: str) -> tuple[str, str, str, str]:
     """``table_6_2.3bm.lg_zero_magnitude`` -> ("6.2", "3BM", "lg_zero", "magnitude")."""
     try:
@@ -124,7 +145,8 @@ def parse_cell_key(key: str) -> tuple[str, str, str, str]:
         if case not in CASES or quantity not in ("frequency", "magnitude"):
             raise ValueError
     except (ValueError, KeyError, ParameterError):
-        raise ParameterError(f"not a Table 6.1/6.2 cell key: {key!r}") from None
+        reject("parse_cell_key", "key", "a Table 6.1/6.2 cell key such as "
+               "'table_6_2.3bm.lg_zero_magnitude'", key)
     return table, case, feature, quantity
 
 
@@ -172,10 +194,12 @@ class CellComparison:
     tolerance: float
 
 
+@checked(key=text())
 def sibling_frequency(key: str) -> float:
     return printed_value(key.rsplit("_", 1)[0] + "_frequency").value
 
 
+@checked(pv=instance(PrintedValue))
 def compare_cell(pv: PrintedValue) -> CellComparison:
     """Recompute one printed cell (a), (b), (c), on the grid and under the hypotheses."""
     table, case, feature, quantity = parse_cell_key(pv.key)
@@ -198,12 +222,14 @@ def compare_cell(pv: PrintedValue) -> CellComparison:
                           table_tolerance(pv.value))
 
 
+@checked(table=choice(TABLES), values=_VALUES)
 def comparisons(table: str, values=PRINTED_VALUES) -> tuple[CellComparison, ...]:
     """:func:`compare_cell` for every printed cell of one table, in printed order."""
     check_table(table)
     return tuple(compare_cell(pv) for pv in printed_values(TABLE_PREFIX[table], values))
 
 
+@checked(table=choice(TABLES), values=_VALUES)
 def paired_comparisons(table: str, values=PRINTED_VALUES
                        ) -> list[tuple[CellComparison, CellComparison]]:
     """``(frequency cell, magnitude cell)`` of every printed pole or zero of a table."""
@@ -212,6 +238,7 @@ def paired_comparisons(table: str, values=PRINTED_VALUES
     return [(freq[(m.case, m.feature)], m) for m in cells if m.quantity == "magnitude"]
 
 
+@checked(table=choice(TABLES), values=_VALUES)
 def printed_points(table: str, values=PRINTED_VALUES) -> dict[str, list[tuple[str, float, float]]]:
     """The printed (frequency, magnitude) pairs of a table, per case: ``(feature, rad/s, dB)``."""
     check_table(table)
@@ -256,6 +283,7 @@ class GridPoint:
         return bool(abs(self.difference) <= self.tolerance * (1 + 1e-9))
 
 
+@checked(grid=optional(instance(LogspaceGrid)), values=_VALUES)
 def grid_points(grid: LogspaceGrid | None = None, values=PRINTED_VALUES) -> list[GridPoint]:
     """Each distinct printed frequency against the nearest point of ``grid`` (default
     :func:`matlab_grid`)."""
@@ -267,6 +295,7 @@ def grid_points(grid: LogspaceGrid | None = None, values=PRINTED_VALUES) -> list
     return out
 
 
+@checked(grid=instance(LogspaceGrid), values=_VALUES)
 def grid_consistency(grid: LogspaceGrid, values=PRINTED_VALUES) -> int:
     """How many printed frequency cells equal the model's sampled extremum on ``grid``.
 
@@ -287,6 +316,7 @@ def _printed_6_2(case: str, values=PRINTED_VALUES) -> np.ndarray:
                      for f in FEATURES["6.2"]])
 
 
+@checked(case=choice(CASES), hypothesis=instance(ModelHypothesis), values=_VALUES)
 def fit_damping_matrix(case: str, hypothesis: ModelHypothesis = HYPOTHESES[0],
                        values=PRINTED_VALUES) -> tuple[np.ndarray, np.ndarray]:
     """Least-squares symmetric damping matrix that reproduces a case's Table 6.2 magnitudes.
@@ -333,6 +363,7 @@ COUPLING_VARIANTS = {
 }
 
 
+@checked(values=_VALUES)
 def coupling_variant_misses(values=PRINTED_VALUES) -> dict[str, dict[str, float]]:
     """Largest |sampled - printed| (dB) of the Table 6.2 magnitudes, per damping variant.
 

@@ -14,6 +14,7 @@ from lg_avc.assumptions import TABLE_TOLERANCE
 from lg_avc.audit.printed import PRINTED_VALUES, PrintedValue, printed_values
 from lg_avc.core.logspace import LogspaceFit, LogspaceGrid, fit_logspace
 from lg_avc.core.precision import significant_half_unit
+from lg_avc.core.validation import FINITE, checked, instance, sequence
 
 __all__ = ["TABLE_DIGITS", "GRID_SEARCH", "table_tolerance", "printed_table_frequencies",
     "grid_fit", "matlab_grid", "TABLE_PREFIX"]
@@ -33,6 +34,7 @@ GRID_SEARCH = {"a_values": range(-3, 2), "b_values": range(0, 5), "n_values": ra
 TABLE_PREFIX = {"6.1": "table_6_1.", "6.2": "table_6_2."}
 
 
+@checked(printed=FINITE)
 def table_tolerance(printed: float) -> float:
     """Half a unit in the fourth significant digit of a printed cell.
 
@@ -42,6 +44,7 @@ def table_tolerance(printed: float) -> float:
     return significant_half_unit(printed, TABLE_DIGITS)
 
 
+@checked(values=sequence(instance(PrintedValue), nonempty=False))
 def printed_table_frequencies(values=PRINTED_VALUES) -> tuple[PrintedValue, ...]:
     """Every frequency cell (rad/s) of Tables 6.1 and 6.2."""
     return tuple(v for prefix in TABLE_PREFIX.values() for v in printed_values(prefix, values)

@@ -19,16 +19,20 @@ from lg_avc.core.avc import (
     avc_state_space,
     before_avc_state_space,
 )
-from lg_avc.core.parameters import AVCParameters, get_case
+from lg_avc.core.parameters import CASE_RULE, AVCParameters, get_case
 from lg_avc.core.precision import round_significant
 from lg_avc.core.validation import (
+    POSITIVE,
     ParameterSet,
+    checked,
     choice,
     flag,
+    instance,
+    integer,
     param,
     text,
 )
-from lg_avc.studies.case_study.features import check_table
+from lg_avc.studies.case_study.features import TABLES, check_table
 from lg_avc.studies.methodology.rule import rule_damping_rate
 
 __all__ = ["damping_rule", "ModelHypothesis", "AS_PRINTED", "HYPOTHESES",
@@ -38,6 +42,7 @@ __all__ = ["damping_rule", "ModelHypothesis", "AS_PRINTED", "HYPOTHESES",
 #: Damping ratio of the parameter rule (Table 4.1 footnote: "zeta = 2 %").
 
 
+@checked(p=CASE_RULE, zeta=POSITIVE, digits=integer(ge=1, le=17))
 def damping_rule(p: AVCParameters | str, zeta: float = DAMPING_RATIO.value, digits: int = 3) -> float:
     """``c = 2 zeta sqrt(k2 M2)`` rounded to ``digits`` significant digits, N s/m.
 
@@ -83,6 +88,7 @@ class ModelHypothesis(ParameterSet):
     dropped_coupling: str | None = param(choice(_COUPLINGS), None)
     c_rule: bool = param(flag(), False)
 
+    @checked(p=CASE_RULE)
     def parameters(self, p: AVCParameters | str) -> AVCParameters:
         """Table 4.1 parameters as the hypothesis reads them."""
         p = get_case(p)
@@ -92,6 +98,7 @@ class ModelHypothesis(ParameterSet):
             p = p.replace(c=damping_rule(p))
         return p
 
+    @checked(p=CASE_RULE)
     def damping_matrix(self, p: AVCParameters | str) -> np.ndarray:
         """The damping matrix the hypothesis simulates (eq. 4.5 with a term dropped)."""
         p = self.parameters(p)
@@ -102,11 +109,13 @@ class ModelHypothesis(ParameterSet):
             C[0, 1] = 0.0
         return C
 
+    @checked(p=CASE_RULE)
     def after_avc(self, p: AVCParameters | str) -> ct.StateSpace:
         """State space of eq. 4.13-4.17 under the hypothesis (thesis input scaling)."""
         p = self.parameters(p)
         return avc_state_space(p, damping=self.damping_matrix(p))
 
+    @checked(p=CASE_RULE)
     def summary(self, p: AVCParameters | str) -> str:
         """The hypothesis applied to one case, in a few words with its numbers."""
         q = self.parameters(p)
@@ -121,6 +130,7 @@ class ModelHypothesis(ParameterSet):
             parts.append(f"c = {q.c:g} N s/m (2({DAMPING_RATIO.value:g})sqrt(k2 M2), 3 digits)")
         return ", ".join(parts) if parts else self.description
 
+    @checked(p=CASE_RULE)
     def before_avc(self, p: AVCParameters | str) -> ct.StateSpace:
         """Appendix A state space (eq. A.6, A.7) under the hypothesis."""
         return before_avc_state_space(self.parameters(p))
@@ -140,6 +150,7 @@ HYPOTHESES: tuple[ModelHypothesis, ...] = (
 )
 
 
+@checked(table=choice(TABLES), case=CASE_RULE, hypothesis=instance(ModelHypothesis))
 def lg_system(table: str, case: AVCParameters | str,
               hypothesis: ModelHypothesis = AS_PRINTED) -> ct.StateSpace:
     """The LG response of a table as a SISO system, thesis input scaling.

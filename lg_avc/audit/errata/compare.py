@@ -10,6 +10,8 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
+from lg_avc.core.validation import NONNEGATIVE, anything, checked
+
 __all__ = ["differs", "latex", "shown_latex", "shown_text", "plain_text"]
 
 
@@ -54,6 +56,12 @@ def _is_zero(expr) -> bool:
     return sp.simplify(num) == 0
 
 
+@checked(
+    printed=anything('a number or a sympy object'),
+    derived=anything('a number or a sympy object'),
+    rel_tol=NONNEGATIVE,
+    abs_tol=NONNEGATIVE,
+)
 def differs(printed: Any, derived: Any, rel_tol: float = 1e-9, abs_tol: float = 0.0) -> bool:
     """True if the printed form differs from the derived one.
 
@@ -86,6 +94,7 @@ def differs(printed: Any, derived: Any, rel_tol: float = 1e-9, abs_tol: float = 
     return not _is_zero(p - d)
 
 
+@checked(value=anything('a number or a sympy object'))
 def latex(value) -> str:
 
     if isinstance(value, (float, np.floating)):
@@ -102,6 +111,7 @@ _MAX_LATEX = 2500
 _MAX_TEXT = 1200
 
 
+@checked(value=anything('a number or a sympy object'))
 def shown_latex(value) -> str:
     out = latex(value)
     if len(out) > _MAX_LATEX:
@@ -109,6 +119,7 @@ def shown_latex(value) -> str:
     return out
 
 
+@checked(value=anything('a number or a sympy object'))
 def shown_text(value) -> str:
     out = plain_text(value)
     if len(out) > _MAX_TEXT:
@@ -116,6 +127,7 @@ def shown_text(value) -> str:
     return out
 
 
+@checked(value=anything('a number or a sympy object'))
 def plain_text(value) -> str:
 
     if isinstance(value, (float, np.floating)):

@@ -30,8 +30,17 @@ from lg_avc.core.avc import (
 )
 from lg_avc.core.frequency import frequency_response, magnitude_db
 from lg_avc.core.modal import modal_state_space, undamped_modes
-from lg_avc.core.parameters import CASES, AVCParameters, get_case
-from lg_avc.core.validation import ParameterError
+from lg_avc.core.parameters import CASES, CASE_RULE, AVCParameters, get_case
+from lg_avc.core.validation import (
+    NONNEGATIVE,
+    POSITIVE,
+    ParameterError,
+    array,
+    checked,
+    flag,
+    reject,
+    sequence,
+)
 
 __all__ = ["parameter_values", "printed_polynomials", "rhp_pole_count", "pole_comparison",
     "rhp_verdict", "printed_z22", "printed_modal_state_space", "derived_modal_z22",
@@ -39,6 +48,7 @@ __all__ = ["parameter_values", "printed_polynomials", "rhp_pole_count", "pole_co
     "input_scaling_shift_db"]
 
 
+@checked(p=CASE_RULE)
 def parameter_values(p: AVCParameters | str) -> dict[str, float]:
     """Symbol name -> value for substituting a parameter set into printed forms.
 
@@ -53,6 +63,7 @@ def _subs(expr, values: dict[str, float]):
     return expr.subs({f: values[f.name] for f in expr.free_symbols if f.name in values})
 
 
+@checked(p=CASE_RULE)
 def printed_polynomials(p: AVCParameters | str) -> dict[str, np.ndarray]:
     """Characteristic polynomial coefficients (highest power first).
 
@@ -69,6 +80,7 @@ def printed_polynomials(p: AVCParameters | str) -> dict[str, np.ndarray]:
     }
 
 
+@checked(coefficients=array(ndim=1), real_only=flag(), rel_tol=NONNEGATIVE)
 def rhp_pole_count(coefficients, real_only: bool = False, rel_tol: float = 1e-9) -> int:
     """Number of roots with ``Re > rel_tol * max|root|`` (optionally only real ones).
 
@@ -79,10 +91,10 @@ def rhp_pole_count(coefficients, real_only: bool = False, rel_tol: float = 1e-9)
     real_only : bool
         Count only real roots (``|Im| <= rel_tol * max|root|``).
     """
-    a = np.asarray(coefficients, dtype=float)
-    if a.ndim != 1 or a.size < 2 or not np.all(np.isfinite(a)) or a[0] == 0:
-        raise ParameterError("coefficients must be a finite 1-D array with a non-zero leading "
-                             f"coefficient; got {coefficients!r}")
+    a = coefficients
+    if a.size < 2 or a[0] == 0:
+        reject("rhp_pole_count", "coefficients", "a finite 1-D array of polynomial coefficients "
+               "with a non-zero leading one", coefficients)
     roots = np.roots(a)
     scale = max(np.max(np.abs(roots)), 1.0)
     rhp = roots.real > rel_tol * scale
@@ -91,11 +103,13 @@ def rhp_pole_count(coefficients, real_only: bool = False, rel_tol: float = 1e-9)
     return int(np.count_nonzero(rhp))
 
 
+@checked(p=CASE_RULE)
 def pole_comparison(p: AVCParameters | str) -> dict[str, np.ndarray]:
     """Roots of each polynomial of :func:`printed_polynomials`, sorted by real part."""
     return {name: np.sort_complex(np.roots(a))[::-1] for name, a in printed_polynomials(p).items()}
 
 
+@checked(cases=sequence(CASE_RULE))
 def rhp_verdict(cases=CASES) -> list[dict]:
     """Right-half-plane pole counts per case: derived model and printed eq. 4.8.
 
@@ -126,6 +140,7 @@ def rhp_verdict(cases=CASES) -> list[dict]:
     return rows
 
 
+@checked(p=CASE_RULE)
 def printed_z22(p: AVCParameters | str) -> ct.TransferFunction:
     """The printed eq. 4.9d (``c4 = c``) over the derived denominator, input in N.
 
@@ -146,6 +161,7 @@ def _modal_values(p: AVCParameters, zeta: float) -> tuple[np.ndarray, np.ndarray
     return modes.frequencies, modes.shapes, Fp
 
 
+@checked(p=CASE_RULE, zeta=NONNEGATIVE)
 def printed_modal_state_space(p: AVCParameters | str, zeta: float = DAMPING_RATIO.value) -> ct.StateSpace:
     """The printed eq. 4.44 at the model's parameters, back-transformed to ``z1, z2``.
 
@@ -168,12 +184,14 @@ def printed_modal_state_space(p: AVCParameters | str, zeta: float = DAMPING_RATI
                  states=["xp1", "xp1_dot", "xp2", "xp2_dot"], name="printed_modal")
 
 
+@checked(p=CASE_RULE, zeta=NONNEGATIVE)
 def derived_modal_z22(p: AVCParameters | str, zeta: float = DAMPING_RATIO.value) -> ct.StateSpace:
     """The derived modal model (two elastic modes) in the same form as :func:`printed_modal_state_space`."""
 
     return modal_state_space(get_case(p), zeta, "newton")
 
 
+@checked(p=CASE_RULE, zeta=NONNEGATIVE)
 def before_avc_modal_poles(p: AVCParameters | str, zeta: float = 0.0) -> dict[str, np.ndarray]:
     """Eigenvalues of the printed eq. A.11 and of the derived before-AVC modal model."""
 
@@ -186,6 +204,7 @@ def before_avc_modal_poles(p: AVCParameters | str, zeta: float = 0.0) -> dict[st
             "derived": np.sort_complex(np.linalg.eigvals(derived))}
 
 
+@checked(m=POSITIVE, k=POSITIVE)
 def eq_4_40_state_eigenvalues(m: float = 1.0, k: float = 1.0) -> np.ndarray:
     """Eigenvalues of the undamped state matrix of the printed eq. 4.40, 1/s.
 
@@ -202,6 +221,7 @@ def eq_4_40_state_eigenvalues(m: float = 1.0, k: float = 1.0) -> np.ndarray:
     return np.sort_complex(np.linalg.eigvals(A))
 
 
+@checked(poles=array(dtype=complex))
 def mode_poles(poles) -> np.ndarray:
     """One pole per mode: the upper-half-plane member of each pair, by ascending ``|p|``.
 
@@ -210,11 +230,12 @@ def mode_poles(poles) -> np.ndarray:
     """
     poles = np.asarray(poles, dtype=complex).ravel()
     if poles.size % 2:
-        raise ParameterError("mode_poles needs an even number of poles (two per mode)")
+        reject("mode_poles", "poles", "an even number of poles (two per mode)", poles)
     order = np.lexsort((-poles.imag, np.round(np.abs(poles), 9)))
     return poles[order][::2]
 
 
+@checked(p=CASE_RULE, omega=POSITIVE)
 def input_scaling_shift_db(p: AVCParameters | str, omega: float = 1.0) -> float:
     """dB difference of the before-AVC ``z2/F2`` between the thesis and newton input scalings.
 

@@ -14,6 +14,7 @@ from lg_avc.audit.printed import printed_value
 from lg_avc.audit.symbolic import avc as symbolic
 from lg_avc.core.parameters import TABLE_4_1
 from lg_avc.core.precision import printed_resolution
+from lg_avc.core.validation import checked, choice, flag, integer, sequence, text
 from lg_avc.studies.methodology.rule import THESIS_RULE, table_4_1_rule
 
 __all__ = ["printed_forms", "sympy_integer", "avc_sympy_symbols", "printed_eq_4_7",
@@ -29,6 +30,7 @@ __all__ = ["printed_forms", "sympy_integer", "avc_sympy_symbols", "printed_eq_4_
     "derived_40"]
 
 
+@checked(n=integer())
 def sympy_integer(n: int):
     return sp.Integer(n)
 
@@ -141,15 +143,18 @@ def derived_constant_term():
     return symbolic.symbolic_characteristic_polynomial().subs(avc_sympy_symbols()["s"], 0)
 
 
+@checked(powers=sequence(integer(ge=0, le=4)))
 def derived_coefficients(powers=(4, 3, 2, 1, 0)):
     poly = sp.Poly(symbolic.symbolic_characteristic_polynomial(), avc_sympy_symbols()["s"])
     return [sp.factor(poly.coeff_monomial(avc_sympy_symbols()["s"] ** k)) for k in powers]
 
 
+@checked(i=integer(ge=0, le=1), j=integer(ge=0, le=1))
 def derived_numerator(i: int, j: int):
     return symbolic.transfer_numerators()[i, j]
 
 
+@checked(i=integer(ge=0, le=1), j=integer(ge=0, le=1))
 def printed_numerator(i: int, j: int):
     return printed_eq_4_9()[i, j]
 
@@ -214,6 +219,7 @@ def derived_rhp_count():
     return sp.Integer(symbolic.routh_sign_changes(symbolic.symbolic_characteristic_polynomial()))
 
 
+@checked(key=text())
 def printed_count(key: str):
     return sp.Integer(int(round(printed_value(key).value)))
 
@@ -227,6 +233,7 @@ def printed_spring_slope():
     return sp.Symbol("k", positive=True)
 
 
+@checked(printed=flag())
 def stiffness_unit(printed: bool):
 
     if printed:
@@ -237,17 +244,20 @@ def stiffness_unit(printed: bool):
     return unit
 
 
+@checked(case=choice(tuple(TABLE_4_1)), name=choice(('k1', 'k2', 'k3', 'c')))
 def rule_value(case: str, name: str) -> float:
 
     p = TABLE_4_1[case]
     return getattr(table_4_1_rule(p.cycle_time, p.M2), name)
 
 
+@checked(key=text())
 def printed_resolution_of(key: str) -> float:
 
     return printed_resolution(printed_value(key).value)
 
 
+@checked(printed=flag())
 def phase_forms(printed: bool):
     w, t, phi = sp.symbols("omega t phi", real=True)
     if printed:

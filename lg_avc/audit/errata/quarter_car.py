@@ -10,10 +10,12 @@ import sympy as sp
 
 from lg_avc.audit.errata.base import Erratum
 from lg_avc.audit.symbolic.quarter_car import derived_matrices, printed_matrices
+from lg_avc.core.validation import checked, text
 
 __all__ = ["PrintedMatrix", "MATRIX_AUDIT", "ERRATA"]
 
 
+@checked(location=text(), model=text(), name=text())
 @dataclasses.dataclass(frozen=True)
 class PrintedMatrix:
     """One printed Chapter V matrix with its derived counterpart."""

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from lg_avc.audit.errata import avc_model, quarter_car
 from lg_avc.audit.errata.base import Confirmation, Erratum
+from lg_avc.core.validation import UnknownNameError, checked, reject, text
 
 __all__ = ["ERRATA_SOURCES", "all_errata", "all_confirmed", "erratum"]
 
@@ -21,6 +22,7 @@ def all_confirmed() -> tuple[Confirmation, ...]:
     return tuple(e for module in ERRATA_SOURCES for e in getattr(module, "CONFIRMED", ()))
 
 
+@checked(id=text())
 def erratum(id: str) -> Erratum:
     """The entry of :func:`all_errata` or :func:`all_confirmed` with this id.
 
@@ -33,4 +35,5 @@ def erratum(id: str) -> Erratum:
     for e in entries:
         if e.id == id:
             return e
-    raise KeyError(f"no erratum {id!r}; known: {', '.join(e.id for e in entries)}")
+    reject("erratum", "id", f"one of the known errata ({', '.join(e.id for e in entries)})", id,
+           UnknownNameError)

@@ -10,6 +10,7 @@ from lg_avc.audit.case_study.grid import TABLE_PREFIX, matlab_grid
 from lg_avc.audit.case_study.hypotheses import HYPOTHESES
 from lg_avc.audit.printed import PrintedValue, printed_values
 from lg_avc.audit.reproduction import Explanation, Reproduction
+from lg_avc.core.validation import checked, instance
 
 __all__ = ["reproduce_table_cell", "REPRODUCERS"]
 
@@ -18,6 +19,7 @@ def _fmt_db(x: float) -> str:
     return "unbounded" if math.isinf(x) else f"{x:.4f} dB"
 
 
+@checked(pv=instance(PrintedValue))
 def reproduce_table_cell(pv: PrintedValue) -> Reproduction:
     """Ledger reproducer for one cell of Table 6.1 or 6.2.
 

@@ -25,7 +25,18 @@ from __future__ import annotations
 
 import sympy as sp
 
-from lg_avc.core.validation import ParameterError
+from lg_avc.core.validation import (
+    ParameterError,
+    anything,
+    checked,
+    choice,
+    instance,
+    integer,
+    mapping,
+    optional,
+    reject,
+    sequence,
+)
 
 __all__ = ["avc_symbols", "avc_eom", "matrices_from_eom", "avc_matrices", "dynamic_stiffness",
     "symbolic_characteristic_polynomial", "polynomial_coefficients", "transfer_matrix",
@@ -34,6 +45,9 @@ __all__ = ["avc_symbols", "avc_eom", "matrices_from_eom", "avc_matrices", "dynam
     "symbolic_before_avc_transfer_function", "before_avc_modal_state_matrices", "hurwitz_determinants",
     "routh_sign_changes", "conjugate_pair_motion", "air_spring_symbols", "symbolic_air_spring_force",
     "air_spring_slope"]
+
+#: A matrix argument: a sympy matrix or anything sympy.Matrix accepts.
+_MATRIX = anything("a sympy matrix or a nested list of expressions")
 
 
 def avc_symbols() -> dict[str, sp.Symbol]:
@@ -79,6 +93,11 @@ def avc_eom() -> list[sp.Eq]:
     ]
 
 
+@checked(
+    equations=sequence(instance(sp.Equality, 'a sympy equation')),
+    n=integer(ge=1),
+    forces=sequence(instance(sp.Symbol, 'a sympy symbol')),
+)
 def matrices_from_eom(equations, n: int, forces) -> tuple[sp.Matrix, ...]:
     """``M, C, K, Bf`` of linear equations of motion, as Jacobians.
 
@@ -107,7 +126,8 @@ def matrices_from_eom(equations, n: int, forces) -> tuple[sp.Matrix, ...]:
     for r in residual:
         poly = sp.Poly(r, *variables)
         if poly.total_degree() > 1 or poly.coeff_monomial(1) != 0:
-            raise ValueError(f"equation of motion is not linear and homogeneous: {r}")
+            reject("matrices_from_eom", "equations", "equations of motion linear and homogeneous "
+                   "in the coordinates and forces (this one is not linear and homogeneous)", str(r))
     M = residual.jacobian(a)
     C = residual.jacobian(v)
     K = residual.jacobian(q)
@@ -133,6 +153,7 @@ def symbolic_characteristic_polynomial() -> sp.Expr:
     return sp.expand(dynamic_stiffness().det())
 
 
+@checked(expr=instance(sp.Expr, 'a sympy expression'), values=optional(mapping()))
 def polynomial_coefficients(expr: sp.Expr, values: dict | None = None) -> list:
     """Coefficients of ``expr`` in ``s``, highest power first.
 
@@ -172,6 +193,7 @@ def transfer_matrix() -> sp.Matrix:
     return out
 
 
+@checked(den=optional(instance(sp.Expr, 'a sympy expression')))
 def transfer_numerators(den: sp.Symbol | None = None) -> sp.Matrix:
     """Numerators of eq. 4.9 over the common denominator ``Den``.
 
@@ -192,6 +214,7 @@ def transfer_numerators(den: sp.Symbol | None = None) -> sp.Matrix:
     return out
 
 
+@checked(M=_MATRIX, C=_MATRIX, K=_MATRIX, Bf=_MATRIX)
 def first_order_form(M, C, K, Bf) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix, sp.Matrix]:
     """State matrices of ``M q'' + C q' + K q = Bf u`` (eq. 4.10-4.17).
 
@@ -221,6 +244,7 @@ def first_order_form(M, C, K, Bf) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix, sp.M
     return A, B, C_out, sp.zeros(n, m)
 
 
+@checked(input_scaling=choice(('thesis', 'newton')))
 def avc_state_matrices(input_scaling: str = "thesis") -> tuple[sp.Matrix, ...]:
     """``A, B, C, D`` of eq. 4.13-4.17 from eq. 4.1-4.2.
 
@@ -321,6 +345,10 @@ def before_avc_modal_state_matrices() -> tuple[sp.Matrix, ...]:
                             sp.Matrix([[omega2]]), sp.Matrix([[force]]))
 
 
+@checked(
+    poly=instance(sp.Expr, 'a sympy expression'),
+    s=optional(instance(sp.Symbol, 'a sympy symbol')),
+)
 def hurwitz_determinants(poly: sp.Expr, s: sp.Symbol | None = None) -> list[sp.Expr]:
     """Leading principal minors of the Hurwitz matrix of ``poly`` (in ``s``).
 
@@ -341,6 +369,10 @@ def hurwitz_determinants(poly: sp.Expr, s: sp.Symbol | None = None) -> list[sp.E
     return [sp.factor(d) for d in minors]
 
 
+@checked(
+    poly=instance(sp.Expr, 'a sympy expression'),
+    s=optional(instance(sp.Symbol, 'a sympy symbol')),
+)
 def routh_sign_changes(poly: sp.Expr, s: sp.Symbol | None = None) -> int:
     """Number of right-half-plane roots of ``poly`` for all positive symbols.
 
@@ -358,8 +390,9 @@ def routh_sign_changes(poly: sp.Expr, s: sp.Symbol | None = None) -> int:
     lead = sp.Poly(sp.expand(poly), s).LC()
     D = hurwitz_determinants(poly, s)
     if any(d == 0 for d in D):
-        raise ValueError("a Hurwitz determinant is identically zero (a zero in the first column "
-                         "of the Routh array); this degenerate case is not handled")
+        reject("routh_sign_changes", "poly", "a polynomial whose Hurwitz determinants are not "
+               "identically zero (a zero in the first column of the Routh array is not handled)",
+               str(poly))
     column = [lead, D[0]] + [sp.factor(D[k] / D[k - 1]) for k in range(1, len(D))]
     signs = []
     for entry in column:
@@ -368,7 +401,8 @@ def routh_sign_changes(poly: sp.Expr, s: sp.Symbol | None = None) -> int:
         elif entry.is_negative or entry.is_nonpositive:
             signs.append(-1)
         else:
-            raise ValueError(f"sign of the Routh entry {entry} is not decided")
+            reject("routh_sign_changes", "poly", "a polynomial whose Routh entries have a decided "
+                   f"sign (the sign of the Routh entry {entry} is not decided)", str(poly))
     return sum(1 for x, y in zip(signs, signs[1:]) if x != y)
 
 

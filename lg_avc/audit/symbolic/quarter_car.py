@@ -17,7 +17,7 @@ import control as ct
 import numpy as np
 import sympy as sp
 
-from lg_avc.core.validation import ParameterError
+from lg_avc.core.validation import ParameterError, anything, checked, choice, reject
 from lg_avc.studies.quarter_car.model_44 import STATES_44
 from lg_avc.studies.quarter_car.model_45 import STATES_45
 from lg_avc.studies.quarter_car.parameters import TABLE_5_1, TABLE_5_2
@@ -124,6 +124,7 @@ def _derive_46() -> dict:
 _MODELS = ("[44] passive", "[44] semi-active", "[44] smart", "[45]", "[46]")
 
 
+@checked(model=choice(_MODELS))
 def derived_matrices(model: str) -> dict:
     """State-space matrices derived with sympy from the equations of motion.
 
@@ -153,6 +154,7 @@ def _derived_cached(model: str) -> tuple:
     return tuple((k, sp.ImmutableMatrix(v)) for k, v in out.items())
 
 
+@checked(model=choice(_MODELS))
 def printed_matrices(model: str) -> dict:
     """The matrices as printed in Chapter V, transcribed (the only typed part)."""
     if model not in _MODELS:
@@ -184,6 +186,10 @@ def printed_matrices(model: str) -> dict:
             "D": M([-1 / ms, 0])}                                                   # 5.23
 
 
+@checked(
+    matrix=anything('a sympy matrix or a nested list'),
+    p=anything('a quarter-car parameter table'),
+)
 def numeric_matrix(matrix, p, **extra) -> np.ndarray:
     """Evaluate a sympy matrix of this module at the values of a parameter table.
 
@@ -202,10 +208,12 @@ def numeric_matrix(matrix, p, **extra) -> np.ndarray:
     values.update({s[k]: v for k, v in extra.items()})
     out = sp.Matrix(matrix).subs(values)
     if out.free_symbols:
-        raise ParameterError(f"no value for {sorted(map(str, out.free_symbols))}")
+        reject("numeric_matrix", "extra", "values for every symbol the parameters do not give "
+               f"(no value for {sorted(map(str, out.free_symbols))})", extra)
     return np.array(out.tolist(), dtype=float)
 
 
+@checked(model=choice(_MODELS), p=anything('None or a quarter-car parameter table'))
 def printed_state_space(model: str, p=None) -> ct.StateSpace:
     """The model built from the matrices *as printed* (for showing what an erratum does).
 
@@ -228,5 +236,6 @@ def printed_state_space(model: str, p=None) -> ct.StateSpace:
         return ct.ss(numeric_matrix(printed["A"], p), B, C, np.zeros((5, 2)),
                      inputs=["Fu", "zt"], outputs=list(STATES_45) + ["travel"],
                      states=list(STATES_45), name="printed45")
-    raise ParameterError(f"model must be '[44] passive' or '[45]'; got {model!r}")
+    reject("printed_state_space", "model", "'[44] passive' or '[45]' (the printed models "
+           "with a complete state space)", model)
 

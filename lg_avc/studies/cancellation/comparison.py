@@ -11,8 +11,10 @@ import numpy as np
 
 from lg_avc.assumptions import MODEL_ERROR
 from lg_avc.core.frequency import db_ratio, frequency_response
-from lg_avc.core.parameters import AVCParameters, get_case
+from lg_avc.core.parameters import OPERATING_CASE_RULE, AVCParameters, get_case
+from lg_avc.core.validation import checked, instance, optional, real
 from lg_avc.studies.cancellation.feedforward import STRATEGY_LABELS, operating_point
+from lg_avc.studies.cancellation.fxlms_analysis import FXLMSComparison
 from lg_avc.studies.cancellation.harmonic import (
     HarmonicResponse,
     closed_loop_harmonic_response,
@@ -84,6 +86,15 @@ def _summary(key: str, name: str, base: HarmonicResponse, r: HarmonicResponse, w
         r.peak(force), r.peak("z1"), worst, note)
 
 
+@checked(
+    p=OPERATING_CASE_RULE,
+    profile=instance(ImpactProfile),
+    fxlms=optional(instance(FXLMSComparison)),
+    lqr=optional(instance(CancellationLQRDesign)),
+    lqr_im=optional(instance(CancellationLQRDesign)),
+    hinf=optional(instance(HinfDesign)),
+    fraction=real(gt=0, lt=1),
+)
 def compare_strategies(p: AVCParameters | str, profile: ImpactProfile, *, fxlms=None,
                        lqr: CancellationLQRDesign | None = None, lqr_im: CancellationLQRDesign | None = None,
                        hinf: HinfDesign | None = None, fraction: float = MODEL_ERROR.value

@@ -8,8 +8,16 @@ from __future__ import annotations
 import numpy as np
 
 from lg_avc.core.frequency import frequency_response
-from lg_avc.core.parameters import AVCParameters, get_case
-from lg_avc.core.validation import ParameterError
+from lg_avc.core.parameters import CASE_RULE, AVCParameters, get_case
+from lg_avc.core.validation import (
+    ParameterError,
+    any_of,
+    checked,
+    choice,
+    instance,
+    integers,
+    reject,
+)
 from lg_avc.studies.cancellation.harmonic import (
     HarmonicResponse,
     channel,
@@ -23,16 +31,20 @@ __all__ = ["cancelling_counter_force", "STRATEGY_LABELS", "operating_point"]
 
 def _select_orders(profile: ImpactProfile, orders) -> np.ndarray:
     if isinstance(orders, str):
-        if orders != "all":
-            raise ParameterError("orders must be 'all' or a sequence of harmonic orders; "
-                                 f"got {orders!r}")
         return np.ones(profile.max_order, dtype=bool)
-    orders = np.atleast_1d(np.asarray(orders))
-    if orders.size == 0 or not np.all(np.isin(orders, profile.orders)):
-        raise ParameterError(f"orders must be within 1..{profile.max_order}; got {orders.tolist()}")
+    if max(orders) > profile.max_order:
+        reject("cancelling_counter_force", "orders", f"'all' or harmonic orders within the "
+               f"profile's 1..{profile.max_order}", orders)
     return np.isin(profile.orders, orders)
 
 
+@checked(
+    p=CASE_RULE,
+    profile=instance(ImpactProfile),
+    target=choice(('z2', 'FT')),
+    orders=any_of(choice(('all',)), integers(ge=1)),
+    path=choice(('lm', 'collocated')),
+)
 def cancelling_counter_force(p: AVCParameters | str, profile: ImpactProfile, *,
                              target: str = "z2", orders=(1,), path: str = "lm") -> np.ndarray:
     """Counter-force phasors that null ``target`` at the chosen harmonics.
@@ -81,6 +93,7 @@ STRATEGY_LABELS: dict[str, str] = {
 }
 
 
+@checked(p=CASE_RULE, profile=instance(ImpactProfile))
 def operating_point(p: AVCParameters | str, profile: ImpactProfile) -> dict[str, HarmonicResponse]:
     """Steady state at the cycle rate for every feedforward strategy.
 

@@ -40,7 +40,6 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import numbers
 
 import control as ct
 import numpy as np
@@ -48,25 +47,34 @@ import scipy.linalg
 import scipy.signal
 
 from lg_avc.assumptions import FXLMS_SETTINGS
+from lg_avc.core.arguments import STATE_SPACE_RULE
 from lg_avc.core.frequency import db_ratio, frequency_response
-from lg_avc.core.parameters import AVCParameters, get_case
+from lg_avc.core.parameters import CASE_RULE, OPERATING_CASE_RULE, AVCParameters, get_case
 from lg_avc.core.validation import (
     FINITE,
     NONNEGATIVE,
     POSITIVE,
     ParameterError,
     ParameterSet,
+    Rule,
+    array,
+    checked,
     choice,
+    instance,
     integer,
     integers,
+    optional,
     param,
     real,
+    reject,
+    sequence,
 )
 from lg_avc.studies.cancellation.harmonic import HarmonicResponse, harmonic_response
 from lg_avc.studies.cancellation.impact import ImpactProfile, harmonic_content
 from lg_avc.studies.cancellation.plants import LOOP_OUTPUTS, avc_plant
 
-__all__ = ["ERROR_SIGNALS", "FXLMSSettings", "damped_plant", "error_filter", "secondary_path", "FXLMSResult", "simulate_fxlms_batch", "simulate_fxlms",
+__all__ = ["ERROR_SIGNALS", "FXLMSSettings", "damped_plant", "error_filter", "secondary_path",
+    "equivalent_controller", "fxlms_step_bound", "FXLMSResult", "simulate_fxlms_batch", "simulate_fxlms",
     "discrete_paths", "model_response"]
 
 
@@ -115,10 +123,11 @@ class FXLMSSettings(ParameterSet):
 
     def _check(self) -> None:
         if 2 * max(self.orders) >= self.samples_per_cycle:
-            raise ParameterError("FXLMSSettings.samples_per_cycle must exceed twice the highest "
-                                 f"reference order {max(self.orders)} (Nyquist)")
+            self._fail("samples_per_cycle", f"an integer > twice the highest reference order "
+                       f"{max(self.orders)} (Nyquist)")
 
 
+@checked(p=CASE_RULE, damping_gain=NONNEGATIVE)
 def damped_plant(p: AVCParameters | str, damping_gain: float) -> ct.StateSpace:
     """The AVC plant with the LM velocity loop ``F1 = u + g z1'`` closed.
 
@@ -133,9 +142,6 @@ def damped_plant(p: AVCParameters | str, damping_gain: float) -> ct.StateSpace:
         ``FT`` and ``F1`` (total LM force, N).
     """
     p = get_case(p)
-    if not (isinstance(damping_gain, numbers.Real) and math.isfinite(damping_gain)
-            and damping_gain >= 0):
-        raise ParameterError(f"damping_gain must be a finite number >= 0 (N s/m); got {damping_gain!r}")
     velocity = ct.ss([], [], [], [[float(damping_gain)]], inputs=["z1_dot"], outputs=["Fv"],
                      name="velocity_loop")
     junction = ct.summing_junction(inputs=["u", "Fv"], output="F1", name="lm_force")
@@ -150,8 +156,12 @@ def _dt(p: AVCParameters, settings: FXLMSSettings) -> float:
         2 * math.pi / p.operating_frequency / settings.samples_per_cycle
 
 
+@checked(settings=instance(FXLMSSettings), omega=POSITIVE, dt=POSITIVE)
 def error_filter(settings: FXLMSSettings, omega: float, dt: float) -> ct.StateSpace:
     """Discrete Butterworth high-pass on the error (``scipy.signal.butter``), unity if order 0."""
+    if settings.highpass_fraction * omega * dt >= math.pi:
+        reject("error_filter", "dt", f"a sampling interval < {math.pi / (settings.highpass_fraction * omega):.4g}"
+               " s (the high-pass cut-off must lie below the Nyquist frequency)", dt)
     if settings.highpass_order == 0:
         return ct.ss([], [], [], [[1.0]], dt, inputs=["e"], outputs=["ef"], name="error_filter")
     z, p, k = scipy.signal.butter(settings.highpass_order,
@@ -161,6 +171,7 @@ def error_filter(settings: FXLMSSettings, omega: float, dt: float) -> ct.StateSp
     return ct.ss(A, B, C, D, dt, inputs=["e"], outputs=["ef"], name="error_filter")
 
 
+@checked(p=OPERATING_CASE_RULE, settings=instance(FXLMSSettings))
 def discrete_paths(p: AVCParameters, settings: FXLMSSettings):
     """(damped plant, its discretised LM-command path, error filter) for one plant."""
     plant = damped_plant(p, settings.damping_gain)
@@ -171,14 +182,26 @@ def discrete_paths(p: AVCParameters, settings: FXLMSSettings):
     return plant, S, error_filter(settings, p.operating_frequency, S.dt)
 
 
+@checked(S=STATE_SPACE_RULE, Fe=STATE_SPACE_RULE, settings=instance(FXLMSSettings), omega=POSITIVE)
 def model_response(S: ct.StateSpace, Fe: ct.StateSpace, settings: FXLMSSettings,
                     omega: float) -> np.ndarray:
+    """The canceller's model ``S^_h`` of the filtered secondary path at the reference orders.
+
+    ``F_e(z) S_d(z)`` at ``z = e^{j h omega dt}`` for the error signal of
+    ``settings``, times ``model_gain e^{j model_phase_deg}``.
+    """
+    for name, sys in (("S", S), ("Fe", Fe)):
+        if not sys.dt:
+            reject("model_response", name, "a discrete-time StateSpace (from discrete_paths)", sys)
+    if settings.error not in S.output_labels:
+        reject("model_response", "S", f"a path with the output {settings.error!r}", S.output_labels)
     z = np.exp(1j * omega * S.dt * np.asarray(settings.orders, dtype=float))
     Sz = np.asarray(S(z, squeeze=False))[S.output_index[settings.error], 0]
     Fz = np.asarray(Fe(z, squeeze=False))[0, 0]
     return Sz * Fz * settings.model_gain * np.exp(1j * math.radians(settings.model_phase_deg))
 
 
+@checked(p=OPERATING_CASE_RULE, settings=instance(FXLMSSettings))
 def secondary_path(p: AVCParameters | str, settings: FXLMSSettings) -> ct.StateSpace:
     """ZOH discretisation (``control.c2d``) of the damped plant's LM-command path.
 
@@ -188,6 +211,96 @@ def secondary_path(p: AVCParameters | str, settings: FXLMSSettings) -> ct.StateS
         Input ``u``; outputs ``z1``, ``z2``, ``FT``, ``F1``.
     """
     return discrete_paths(get_case(p), settings)[1]
+
+
+@checked(Shat=array(dtype=complex), settings=instance(FXLMSSettings), omega=POSITIVE, dt=POSITIVE)
+def equivalent_controller(Shat: np.ndarray, settings: FXLMSSettings, omega: float,
+                          dt: float) -> ct.StateSpace:
+    """The LTI controller equivalent to the LMS recursion, ``u = C(z) e_f``.
+
+    With ``V_h = W_h e^{j h theta_k}`` the update becomes
+    ``V_h[k+1] = e^{j Omega_h} (V_h[k] - mu_h conj(S^_h) e_f[k])`` and
+    ``u = sum_h Re V_h``: a bank of resonators at ``h omega_0``
+    (``Omega_h = h omega_0 dt``), two real states each (Elliott's equivalent
+    feedback controller of narrow-band adaptive cancellation).
+    """
+    blocks = []
+    for h, S in zip(settings.orders, np.atleast_1d(Shat)):
+        Om = h * omega * dt
+        mu = 2.0 * settings.step / (settings.samples_per_cycle * abs(S) ** 2)
+        a = np.conj(S) * np.exp(1j * Om)
+        A = np.array([[math.cos(Om), -math.sin(Om)], [math.sin(Om), math.cos(Om)]])
+        blocks.append(ct.ss(A, -mu * np.array([[a.real], [a.imag]]), [[1.0, 0.0]], [[0.0]], dt))
+    C = blocks[0]
+    for block in blocks[1:]:
+        C = ct.parallel(C, block)
+    return ct.ss(C.A, C.B, C.C, C.D, dt, inputs=["ef"], outputs=["u"], name="lms_equivalent")
+
+
+def _equivalent_loop(S: ct.StateSpace, Fe: ct.StateSpace, Shat: np.ndarray,
+                     settings: FXLMSSettings, omega: float) -> ct.StateSpace:
+    i = S.output_index[settings.error]
+    Se = ct.ss(S.A, S.B, S.C[[i]], S.D[[i]], S.dt, inputs=["u"], outputs=["e"], name="path")
+    C = equivalent_controller(Shat, settings, omega, S.dt)
+    return ct.feedback(Se, ct.series(Fe, C), sign=1)
+
+
+#: Steps scanned by :func:`fxlms_step_bound` before the crossing is refined: the averaged
+#: recursion (one update per cycle, an exact model) converges for ``0 < alpha < 2``.
+_STEP_SCAN = np.linspace(0.0, 2.0, 81)[1:]
+
+
+def _step_bound(S: ct.StateSpace, Fe: ct.StateSpace, settings: FXLMSSettings,
+                omega: float) -> float:
+    """:func:`fxlms_step_bound` for a discretised path ``S`` and error filter ``Fe``."""
+    exact = model_response(S, Fe, settings.replace(model_phase_deg=0.0, model_gain=1.0), omega)
+    # The loop's state matrix is affine in the step (mu_h is proportional to it).
+    one = _equivalent_loop(S, Fe, exact, settings.replace(step=1.0), omega).A
+    two = _equivalent_loop(S, Fe, exact, settings.replace(step=2.0), omega).A
+    slope, base = two - one, 2.0 * one - two
+
+    def radius(steps):
+        return np.max(np.abs(np.linalg.eigvals(base[None] + np.asarray(steps)[:, None, None]
+                                               * slope[None])), axis=1)
+
+    unstable = np.flatnonzero(radius(_STEP_SCAN) >= 1.0)
+    if unstable.size == 0:
+        return 2.0
+    hi = float(_STEP_SCAN[unstable[0]])
+    lo = float(_STEP_SCAN[unstable[0] - 1]) if unstable[0] else 0.0
+    while hi - lo > 1e-4 * hi:
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if radius([mid])[0] < 1.0 else (lo, mid)
+    return lo
+
+
+@checked(p=OPERATING_CASE_RULE, settings=instance(FXLMSSettings))
+def fxlms_step_bound(p: AVCParameters | str, settings: FXLMSSettings = FXLMSSettings()) -> float:
+    """Largest normalised step ``alpha`` for which the canceller converges on plant ``p``.
+
+    With an exact secondary-path model the averaged recursion removes a
+    fraction ``alpha`` of the error per cycle and converges for
+    ``0 < alpha < 2``; sample by sample, the lag of the secondary path within
+    a cycle (the ZOH path ``S_d`` and the error filter ``F_e``) lowers the
+    bound. It is computed from the secondary path: the LMS recursion is the LTI
+    loop of :func:`lg_avc.studies.cancellation.equivalent_loop`, whose state
+    matrix is affine in the step, ``A(alpha) = A0 + alpha A1``; the bound is
+    the smallest step at which a pole of that loop reaches the unit circle
+    (scanned over ``(0, 2]`` in steps of 0.025, then bisected to a relative
+    1e-4). For Table 4.1 and the default settings it is about 0.68.
+    :func:`simulate_fxlms` refuses a step at or above it (the run would
+    diverge whatever the model); a wrong model (``model_phase_deg``,
+    ``model_gain``, another ``model`` plant) moves the limit, and such runs
+    are simulated as asked (that is how the 90-degree limit is shown).
+
+    Returns
+    -------
+    float
+        The bound (dimensionless, per cycle); 2 if no pole reaches the unit
+        circle below 2.
+    """
+    _, S, Fe = discrete_paths(p, settings)
+    return _step_bound(S, Fe, settings, p.operating_frequency)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -233,6 +346,7 @@ class FXLMSResult:
         """``angle(S^_h / (F_e S_d)_h)`` per reference order, degrees."""
         return np.degrees(np.angle(self.model_path / self.true_path))
 
+    @checked(name=choice(LOOP_OUTPUTS), order=integer(ge=1))
     def attenuation_db(self, name: str = "z2", order: int = 1) -> np.ndarray:
         """Per-cycle attenuation of ``name`` at ``order`` against the uncontrolled plant, dB."""
         i = order - 1
@@ -252,6 +366,19 @@ def _error_path(S: ct.StateSpace, Fe: ct.StateSpace, error: str) -> ct.StateSpac
                            check_unused=False)
 
 
+def _run(value) -> tuple:
+    plant, model, phase, gain = value
+    return (OPERATING_CASE_RULE.test(plant),
+            None if model is None else OPERATING_CASE_RULE.test(model),
+            FINITE.test(phase), POSITIVE.test(gain))
+
+
+#: One run of :func:`simulate_fxlms_batch`.
+_RUN = Rule("a run (plant, model or None, model_phase_deg, model_gain): Table 4.1 case names or "
+            "AVCParameters with a cycle_time, a finite phase (deg) and a gain > 0", _run)
+
+
+@checked(runs=sequence(_RUN), profile=instance(ImpactProfile), settings=instance(FXLMSSettings))
 def simulate_fxlms_batch(runs, profile: ImpactProfile,
                          settings: FXLMSSettings = FXLMSSettings()) -> list[FXLMSResult]:
     """Simulate several cancellers side by side, sample by sample.
@@ -275,10 +402,13 @@ def simulate_fxlms_batch(runs, profile: ImpactProfile,
     -------
     list of FXLMSResult
     """
-    if not isinstance(settings, FXLMSSettings):
-        raise ParameterError(f"settings must be FXLMSSettings; got {type(settings).__name__}")
+    return _simulate(runs, profile, settings, "simulate_fxlms_batch")
+
+
+def _simulate(runs, profile: ImpactProfile, settings: FXLMSSettings, owner: str) -> list:
     if max(settings.orders) > profile.max_order:
-        raise ParameterError(f"FXLMSSettings.orders must be within the profile's 1..{profile.max_order}")
+        reject(owner, "settings", f"FXLMSSettings whose orders are within the profile's "
+               f"1..{profile.max_order}", settings.orders)
     N, cycles, w0 = settings.samples_per_cycle, settings.cycles, profile.omega
     k = np.arange(cycles * N)
     orders = np.asarray(settings.orders, dtype=float)
@@ -292,12 +422,21 @@ def simulate_fxlms_batch(runs, profile: ImpactProfile,
             built[q] = (plant, S, Fe, _error_path(S, Fe, settings.error))
         return built[q]
 
+    for q in {plant_p for plant_p, _, _, _ in runs}:
+        _, S, Fe, _ = paths(q)
+        bound = _step_bound(S, Fe, settings, q.operating_frequency)
+        if settings.step >= bound:
+            reject(owner, "settings", f"FXLMSSettings with step < {bound:.4g}, the bound above which "
+                   "the canceller diverges on this plant even with an exact model "
+                   "(fxlms_step_bound)", settings.step)
+
     prepared = []
     for plant_p, model_p, phase, gain in runs:
         p = get_case(plant_p)
         q = p if model_p is None else get_case(model_p)
         if not np.isclose(profile.omega, p.operating_frequency, rtol=1e-12):
-            raise ParameterError("profile.cycle_time must equal the plant's cycle_time")
+            reject(owner, "profile", f"an ImpactProfile with the plant's cycle_time "
+                   f"{p.cycle_time:g} s", profile.cycle_time)
         run_settings = settings.replace(model_phase_deg=phase, model_gain=gain)
         plant, S, Fe, path = paths(p)
         # Primary: periodic steady state of the damped plant under the PRA force.
@@ -318,7 +457,8 @@ def simulate_fxlms_batch(runs, profile: ImpactProfile,
         prepared.append((p, S, path, primary_phasors, ie, s0, Shat, exact))
     dims = {item[2].nstates for item in prepared}
     if len(dims) != 1:
-        raise ParameterError("every run of a batch must have the same number of states")
+        reject(owner, "runs", "runs whose plants have the same number of states (the same "
+               "settings and model structure)", sorted(dims))
     dt = prepared[0][1].dt
     t = k * dt
     R = len(prepared)
@@ -368,6 +508,12 @@ def simulate_fxlms_batch(runs, profile: ImpactProfile,
     return results
 
 
+@checked(
+    p=OPERATING_CASE_RULE,
+    profile=instance(ImpactProfile),
+    settings=instance(FXLMSSettings),
+    model=optional(OPERATING_CASE_RULE),
+)
 def simulate_fxlms(p: AVCParameters | str, profile: ImpactProfile,
                    settings: FXLMSSettings = FXLMSSettings(),
                    model: AVCParameters | str | None = None) -> FXLMSResult:
@@ -388,6 +534,6 @@ def simulate_fxlms(p: AVCParameters | str, profile: ImpactProfile,
     -------
     FXLMSResult
     """
-    return simulate_fxlms_batch([(p, model, settings.model_phase_deg, settings.model_gain)],
-                                profile, settings)[0]
+    return _simulate([(p, model, settings.model_phase_deg, settings.model_gain)], profile, settings,
+                     "simulate_fxlms")[0]
 

@@ -12,9 +12,21 @@ import control as ct
 import numpy as np
 
 from lg_avc.assumptions import MODEL_ERROR
-from lg_avc.core.parameters import AVCParameters, get_case
-from lg_avc.core.validation import ParameterError
+from lg_avc.core.parameters import OPERATING_CASE_RULE, AVCParameters, get_case
+from lg_avc.core.validation import (
+    NONNEGATIVE,
+    POSITIVE,
+    ParameterError,
+    array,
+    checked,
+    instance,
+    optional,
+    real,
+    reject,
+    sequence,
+)
 from lg_avc.studies.cancellation.fxlms import (
+    _equivalent_loop,
     FXLMSResult,
     FXLMSSettings,
     damped_plant,
@@ -26,41 +38,15 @@ from lg_avc.studies.cancellation.harmonic import HarmonicResponse
 from lg_avc.studies.cancellation.impact import ImpactProfile
 from lg_avc.studies.cancellation.sensitivity import perturbed_parameters
 
-__all__ = ["equivalent_controller", "equivalent_loop", "loop_radius", "loop_radius_over_phase",
+__all__ = ["equivalent_loop", "loop_radius", "loop_radius_over_phase",
     "velocity_loop_damping", "FXLMSComparison", "perturbed_runs", "fxlms_comparison"]
 
 
-def equivalent_controller(Shat: np.ndarray, settings: FXLMSSettings, omega: float,
-                          dt: float) -> ct.StateSpace:
-    """The LTI controller equivalent to the LMS recursion, ``u = C(z) e_f``.
-
-    With ``V_h = W_h e^{j h theta_k}`` the update becomes
-    ``V_h[k+1] = e^{j Omega_h} (V_h[k] - mu_h conj(S^_h) e_f[k])`` and
-    ``u = sum_h Re V_h``: a bank of resonators at ``h omega_0``
-    (``Omega_h = h omega_0 dt``), two real states each (Elliott's equivalent
-    feedback controller of narrow-band adaptive cancellation).
-    """
-    blocks = []
-    for h, S in zip(settings.orders, np.atleast_1d(Shat)):
-        Om = h * omega * dt
-        mu = 2.0 * settings.step / (settings.samples_per_cycle * abs(S) ** 2)
-        a = np.conj(S) * np.exp(1j * Om)
-        A = np.array([[math.cos(Om), -math.sin(Om)], [math.sin(Om), math.cos(Om)]])
-        blocks.append(ct.ss(A, -mu * np.array([[a.real], [a.imag]]), [[1.0, 0.0]], [[0.0]], dt))
-    C = blocks[0]
-    for block in blocks[1:]:
-        C = ct.parallel(C, block)
-    return ct.ss(C.A, C.B, C.C, C.D, dt, inputs=["ef"], outputs=["u"], name="lms_equivalent")
-
-
-def _equivalent_loop(S: ct.StateSpace, Fe: ct.StateSpace, Shat: np.ndarray,
-                     settings: FXLMSSettings, omega: float) -> ct.StateSpace:
-    i = S.output_index[settings.error]
-    Se = ct.ss(S.A, S.B, S.C[[i]], S.D[[i]], S.dt, inputs=["u"], outputs=["e"], name="path")
-    C = equivalent_controller(Shat, settings, omega, S.dt)
-    return ct.feedback(Se, ct.series(Fe, C), sign=1)
-
-
+@checked(
+    p=OPERATING_CASE_RULE,
+    settings=instance(FXLMSSettings),
+    model=optional(OPERATING_CASE_RULE),
+)
 def equivalent_loop(p: AVCParameters | str, settings: FXLMSSettings = FXLMSSettings(),
                     model: AVCParameters | str | None = None) -> ct.StateSpace:
     """Closed loop of the secondary path, the error filter and the equivalent controller.
@@ -77,12 +63,18 @@ def equivalent_loop(p: AVCParameters | str, settings: FXLMSSettings = FXLMSSetti
     return _equivalent_loop(S, Fe, Shat, settings, p.operating_frequency)
 
 
+@checked(
+    p=OPERATING_CASE_RULE,
+    settings=instance(FXLMSSettings),
+    model=optional(OPERATING_CASE_RULE),
+)
 def loop_radius(p: AVCParameters | str, settings: FXLMSSettings = FXLMSSettings(),
                 model: AVCParameters | str | None = None) -> float:
     """Largest pole modulus of :func:`equivalent_loop` (< 1: the canceller converges)."""
     return float(np.max(np.abs(np.linalg.eigvals(equivalent_loop(p, settings, model).A))))
 
 
+@checked(p=OPERATING_CASE_RULE, phases_deg=array(), settings=instance(FXLMSSettings))
 def loop_radius_over_phase(p: AVCParameters | str, phases_deg,
                            settings: FXLMSSettings = FXLMSSettings()) -> np.ndarray:
     """:func:`loop_radius` for each model phase error in ``phases_deg`` (deg).
@@ -103,6 +95,7 @@ def loop_radius_over_phase(p: AVCParameters | str, phases_deg,
     return out
 
 
+@checked(p=OPERATING_CASE_RULE, gains=array(ge=0))
 def velocity_loop_damping(p: AVCParameters | str, gains) -> np.ndarray:
     """Smallest modal damping ratio of :func:`damped_plant` for each gain (N s/m).
 
@@ -144,6 +137,7 @@ class FXLMSComparison:
     note: str
 
 
+@checked(p=OPERATING_CASE_RULE, settings=instance(FXLMSSettings), fraction=real(gt=0, lt=1))
 def perturbed_runs(p: AVCParameters | str, settings: FXLMSSettings = FXLMSSettings(),
                    fraction: float = MODEL_ERROR.value) -> list[tuple]:
     """Run specifications for :func:`simulate_fxlms_batch`: every one-at-a-time
@@ -153,6 +147,14 @@ def perturbed_runs(p: AVCParameters | str, settings: FXLMSSettings = FXLMSSettin
             for _, q in perturbed_parameters(p, fraction)]
 
 
+@checked(
+    p=OPERATING_CASE_RULE,
+    profile=instance(ImpactProfile),
+    settings=instance(FXLMSSettings),
+    fraction=real(gt=0, lt=1),
+    nominal=optional(instance(FXLMSResult)),
+    perturbed=optional(sequence(instance(FXLMSResult))),
+)
 def fxlms_comparison(p: AVCParameters | str, profile: ImpactProfile,
                      settings: FXLMSSettings = FXLMSSettings(),
                      fraction: float = MODEL_ERROR.value,

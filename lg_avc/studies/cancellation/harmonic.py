@@ -15,9 +15,21 @@ from collections.abc import Mapping
 import control as ct
 import numpy as np
 
+from lg_avc.core.arguments import STATE_SPACE_RULE, SYSTEM_RULE
 from lg_avc.core.frequency import frequency_response
-from lg_avc.core.parameters import AVCParameters, get_case
-from lg_avc.core.validation import ParameterError
+from lg_avc.core.parameters import CASE_RULE, AVCParameters, get_case
+from lg_avc.core.validation import (
+    FINITE,
+    ParameterError,
+    array,
+    checked,
+    instance,
+    integer,
+    optional,
+    UnknownNameError,
+    reject,
+    text,
+)
 from lg_avc.studies.cancellation.impact import ImpactProfile, harmonic_signal
 from lg_avc.studies.cancellation.plants import LOOP_OUTPUTS, avc_plant, collocated_plant
 
@@ -25,6 +37,7 @@ __all__ = ["relative_phase_deg", "HarmonicResponse", "harmonic_response",
     "closed_loop_harmonic_response", "channel"]
 
 
+@checked(x=array(dtype=complex, ndim=0), reference=array(dtype=complex, ndim=0))
 def relative_phase_deg(x, reference) -> float:
     """Phase of ``x`` relative to ``reference``, degrees, wrapped to (-180, 180].
 
@@ -54,40 +67,79 @@ class HarmonicResponse:
     omega: float
     signals: Mapping[str, np.ndarray]
 
+    @checked(name=text(), order=integer(ge=1))
     def amplitude(self, name: str, order: int = 1) -> float:
         """``|X_h|`` of one signal at one harmonic order."""
+        index = self._index("amplitude", name, order)
+        return float(np.abs(self.signals[name][index]))
+
+    def _index(self, method: str, name: str, order: int, reference: str | None = None) -> int:
+        """Index of ``order``; :class:`ParameterError` for an unknown signal or order."""
+        owner = f"HarmonicResponse.{method}"
+        for argument, signal in (("name", name), ("reference", reference)):
+            if signal is not None and signal not in self.signals:
+                reject(owner, argument, f"one of the signals {tuple(self.signals)}", signal,
+                       UnknownNameError)
         index = np.flatnonzero(self.orders == order)
         if index.size == 0:
-            raise ParameterError(f"order must be one of {self.orders.tolist()}; got {order!r}")
-        return float(np.abs(self.signals[name][index[0]]))
+            reject(owner, "order", f"one of the orders {self.orders.tolist()}", order)
+        return int(index[0])
 
+    @checked(name=text(), reference=text(), order=integer(ge=1), sign=FINITE)
     def phase_deg(self, name: str, reference: str = "F2", order: int = 1,
                   sign: float = 1.0) -> float:
         """Phase of ``sign * name`` relative to ``reference`` at one order, degrees in (-180, 180].
 
         ``sign=-1`` gives the push of the LM input on the LM mass (``-F1``, eq. 4.1).
         """
-        i = int(np.flatnonzero(self.orders == order)[0])
+        i = self._index("phase_deg", name, order, reference)
         return relative_phase_deg(sign * self.signals[name][i], self.signals[reference][i])
 
+    @checked(name=text())
     def rms(self, name: str) -> float:
         """RMS over the cycle of the harmonic sum, ``sqrt(sum |X_h|^2 / 2)``."""
+        self._index("rms", name, int(self.orders[0]))
         return float(np.sqrt(0.5 * np.sum(np.abs(self.signals[name]) ** 2)))
 
+    @checked(name=text(), t=array())
     def waveform(self, name: str, t) -> np.ndarray:
         """Time series of one signal (the truncated harmonic sum)."""
+        self._index("waveform", name, int(self.orders[0]))
         return harmonic_signal(self.signals[name], self.orders, self.omega, t)
 
+    @checked(name=text(), points_per_cycle=integer(ge=2))
     def peak(self, name: str, points_per_cycle: int = 2048) -> float:
         """``max |x(t)|`` over one cycle, on a grid of ``points_per_cycle`` points."""
+        self._index("peak", name, int(self.orders[0]))
         t = np.arange(points_per_cycle) * (2.0 * math.pi / self.omega) / points_per_cycle
         return float(np.max(np.abs(self.waveform(name, t))))
 
 
+@checked(
+    H=array(dtype=complex, finite=False),
+    sys=SYSTEM_RULE,
+    output=text(),
+    input=text(),
+)
 def channel(H: np.ndarray, sys, output: str, input: str) -> np.ndarray:
+    """The ``output <- input`` entries of a response ``H`` of ``sys`` (first two axes)."""
+    for argument, name, labels in (("output", output, sys.output_labels),
+                                   ("input", input, sys.input_labels)):
+        if name not in labels:
+            reject("channel", argument, f"one of the {argument}s of {sys.name!r}: {tuple(labels)}",
+                   name, UnknownNameError)
+    if H.ndim < 2 or H.shape[:2] != (sys.noutputs, sys.ninputs):
+        reject("channel", "H", f"a response of {sys.name!r}, of shape ({sys.noutputs}, "
+               f"{sys.ninputs}, ...)", H)
     return H[sys.output_index[output], sys.input_index[input]]
 
 
+@checked(
+    p=CASE_RULE,
+    profile=instance(ImpactProfile),
+    F1=optional(array(dtype=complex, ndim=1)),
+    Fc=optional(array(dtype=complex, ndim=1)),
+)
 def harmonic_response(p: AVCParameters | str, profile: ImpactProfile, *,
                       F1=None, Fc=None) -> HarmonicResponse:
     """Steady state under the impact force plus given counter-force phasors.
@@ -107,11 +159,12 @@ def harmonic_response(p: AVCParameters | str, profile: ImpactProfile, *,
     w = profile.frequencies
     F2 = profile.phasors()
     zeros = np.zeros_like(F2)
-    F1 = zeros if F1 is None else np.asarray(F1, dtype=complex)
-    Fc = zeros if Fc is None else np.asarray(Fc, dtype=complex)
-    if F1.shape != F2.shape or Fc.shape != F2.shape:
-        raise ParameterError(f"counter-force phasors must have shape {F2.shape} "
-                             f"(one per harmonic order 1..{profile.max_order})")
+    F1 = zeros if F1 is None else F1
+    Fc = zeros if Fc is None else Fc
+    for name, value in (("F1", F1), ("Fc", Fc)):
+        if value.shape != F2.shape:
+            reject("harmonic_response", name, f"{F2.size} counter-force phasors (N), one per "
+                   f"harmonic order 1..{profile.max_order}", value)
     plant = avc_plant(p)
     H = frequency_response(plant, w)
     out = {name: channel(H, plant, name, "F1") * F1 + channel(H, plant, name, "F2") * F2
@@ -125,6 +178,7 @@ def harmonic_response(p: AVCParameters | str, profile: ImpactProfile, *,
                             {"F2": F2, "F1": F1, "Fc": Fc, **out})
 
 
+@checked(closed_loop=STATE_SPACE_RULE, profile=instance(ImpactProfile))
 def closed_loop_harmonic_response(closed_loop: ct.StateSpace,
                                   profile: ImpactProfile) -> HarmonicResponse:
     """Steady state of a closed loop driven by the impact force.
@@ -135,6 +189,10 @@ def closed_loop_harmonic_response(closed_loop: ct.StateSpace,
         Input ``F2``; outputs ``z1``, ``z2``, ``FT`` and ``F1`` (for example
         ``CancellationLQRDesign.closed_loop()``).
     """
+    missing = [n for n in LOOP_OUTPUTS if n not in closed_loop.output_labels]
+    if "F2" not in closed_loop.input_labels or missing:
+        reject("closed_loop_harmonic_response", "closed_loop", f"a closed loop with input 'F2' and "
+               f"outputs {LOOP_OUTPUTS}", closed_loop.name)
     w = profile.frequencies
     F2 = profile.phasors()
     H = frequency_response(closed_loop, w)

@@ -11,8 +11,17 @@ import numpy as np
 
 from lg_avc.assumptions import HINF_WEIGHTS
 from lg_avc.core.frequency import frequency_response
-from lg_avc.core.parameters import AVCParameters, get_case
-from lg_avc.core.validation import POSITIVE, ParameterError, ParameterSet, param, real
+from lg_avc.core.parameters import CASE_RULE, OPERATING_CASE_RULE, AVCParameters, get_case
+from lg_avc.core.validation import (
+    POSITIVE,
+    ParameterError,
+    ParameterSet,
+    checked,
+    instance,
+    optional,
+    param,
+    real,
+)
 from lg_avc.studies.cancellation.harmonic import channel
 from lg_avc.studies.cancellation.plants import LOOP_OUTPUTS, avc_plant
 
@@ -98,6 +107,7 @@ class HinfDesign:
                                inplist=["w", "n"], outlist=["e_p", "e_u"],
                                inputs=["w", "n"], outputs=["e_p", "e_u"], name="hinf_cl")
 
+    @checked(p=optional(CASE_RULE))
     def closed_loop(self, p: AVCParameters | str | None = None) -> ct.StateSpace:
         """Closed loop ``F2 -> (z1, z2, FT, F1)`` on plant ``p`` (default nominal)."""
         p = self.p if p is None else get_case(p)
@@ -119,6 +129,7 @@ def _weight(tf: ct.TransferFunction, inp: str, out: str, name: str) -> ct.StateS
     return ct.ss(sys.A, sys.B, sys.C, sys.D, inputs=[inp], outputs=[out], name=name)
 
 
+@checked(p=CASE_RULE, weights=instance(HinfWeights), omega=optional(POSITIVE))
 def hinf_design(p: AVCParameters | str, weights: HinfWeights = HinfWeights(),
                 omega: float | None = None) -> HinfDesign:
     """H-infinity design with the LM force as control and the PRA force as disturbance.

@@ -11,15 +11,20 @@ import math
 import numpy as np
 
 from lg_avc.assumptions import IMPACT_PROFILE
-from lg_avc.core.parameters import AVCParameters, get_case
+from lg_avc.core.parameters import OPERATING_CASE_RULE, AVCParameters, get_case
 from lg_avc.core.validation import (
     POSITIVE,
     ParameterError,
     ParameterSet,
+    array,
     check_integer,
+    checked,
+    instance,
     integer,
     param,
     real,
+    reject,
+    sequence,
 )
 
 __all__ = ["ImpactProfile", "impact_profile", "harmonic_signal", "harmonic_content"]
@@ -105,6 +110,7 @@ class ImpactProfile(ParameterSet):
         P = self.amplitude * tau * (2.0 / math.pi) * ratio * np.exp(-0.5j * w * tau)
         return np.where(self.orders % 2 == 1, 4.0 * P / self.cycle_time, 0.0)
 
+    @checked(t=array())
     def force(self, t) -> np.ndarray:
         """The exact pulse train ``f(t)``, N (not truncated)."""
         t = np.asarray(t, dtype=float)
@@ -116,6 +122,7 @@ class ImpactProfile(ParameterSet):
         return first + second
 
 
+@checked(p=OPERATING_CASE_RULE, impact_width=real(gt=0, le=0.5), max_order=integer(ge=1))
 def impact_profile(p: AVCParameters | str, impact_width: float = IMPACT_PROFILE["impact_width"],
                    max_order: int = IMPACT_PROFILE["max_order"]) -> ImpactProfile:
     """The :class:`ImpactProfile` of a Table 4.1 case: peak ``F2``, cycle ``T``.
@@ -133,6 +140,7 @@ def impact_profile(p: AVCParameters | str, impact_width: float = IMPACT_PROFILE[
                          impact_width=impact_width, max_order=max_order)
 
 
+@checked(phasors=array(dtype=complex), orders=sequence(integer(ge=0)), omega=POSITIVE, t=array())
 def harmonic_signal(phasors, orders, omega: float, t) -> np.ndarray:
     """``x(t) = sum_h Re(X_h e^{j h omega t})`` for phasors ``X_h``.
 
@@ -149,11 +157,15 @@ def harmonic_signal(phasors, orders, omega: float, t) -> np.ndarray:
     -------
     ndarray, shape (..., len(t))
     """
-    t = np.atleast_1d(np.asarray(t, dtype=float))
+    t = np.atleast_1d(t)
+    if phasors.shape[-1:] != (len(orders),):
+        reject("harmonic_signal", "phasors", f"an array whose last axis has one phasor per order "
+               f"({len(orders)})", phasors)
     E = np.exp(1j * omega * np.outer(np.asarray(orders, dtype=float), t))
     return np.real(np.asarray(phasors) @ E)
 
 
+@checked(samples=array(), orders=sequence(integer(ge=0)), samples_per_cycle=integer(ge=2))
 def harmonic_content(samples, orders, samples_per_cycle: int) -> np.ndarray:
     """Phasors of sampled periodic data by a DFT over whole cycles.
 
@@ -172,12 +184,11 @@ def harmonic_content(samples, orders, samples_per_cycle: int) -> np.ndarray:
     ParameterError
         If ``N`` is not a positive multiple of ``samples_per_cycle``.
     """
-    x = np.asarray(samples, dtype=float)
-    n = x.shape[-1]
-    samples_per_cycle = check_integer("harmonic_content", "samples_per_cycle", samples_per_cycle, 2)
+    x = samples
+    n = x.shape[-1] if x.ndim else 0
     if n == 0 or n % samples_per_cycle:
-        raise ParameterError(f"harmonic_content needs a whole number of cycles of "
-                             f"{samples_per_cycle} samples; got {n} samples")
+        reject("harmonic_content", "samples", f"a whole number of cycles of {samples_per_cycle} "
+               "samples along the last axis", x)
     k = np.arange(n)
     E = np.exp(-2j * np.pi * np.outer(k, np.asarray(orders, dtype=float)) / samples_per_cycle)
     return (2.0 / n) * (x @ E)

@@ -13,12 +13,14 @@ import scipy.linalg
 
 from lg_avc.assumptions import LQR_WEIGHTS_AVC
 from lg_avc.core.avc import AVC_STATES
-from lg_avc.core.parameters import AVCParameters, get_case
+from lg_avc.core.parameters import CASE_RULE, AVCParameters, get_case
 from lg_avc.core.riccati import riccati_residual as are_residual
 from lg_avc.core.validation import (
     POSITIVE,
     ParameterError,
     ParameterSet,
+    checked,
+    instance,
     integers,
     optional,
     param,
@@ -116,6 +118,7 @@ class CancellationLQRDesign:
                             name="lqr_gain"))
         return blocks
 
+    @checked(p=optional(CASE_RULE))
     def closed_loop(self, p: AVCParameters | str | None = None) -> ct.StateSpace:
         """Closed loop ``F2 -> (z1, z2, FT, F1)`` on plant ``p`` (default nominal)."""
         p = self.p if p is None else get_case(p)
@@ -145,6 +148,7 @@ def _design_model(p: AVCParameters, omega: float, weights: CancellationLQRWeight
     return sys
 
 
+@checked(p=CASE_RULE, weights=instance(CancellationLQRWeights), omega=optional(POSITIVE))
 def lqr_design(p: AVCParameters | str, weights: CancellationLQRWeights = CancellationLQRWeights(),
                omega: float | None = None) -> CancellationLQRDesign:
     """LQR with the LM force as control input (section 7.4, "optimal control law").
@@ -183,6 +187,7 @@ def lqr_design(p: AVCParameters | str, weights: CancellationLQRWeights = Cancell
                      np.asarray(E), list(model.output_labels))
 
 
+@checked(design=instance(CancellationLQRDesign))
 def lqr_residuals(design: CancellationLQRDesign) -> tuple[float, float]:
     """Relative residuals of the LQR solution.
 

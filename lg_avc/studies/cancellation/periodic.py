@@ -12,9 +12,26 @@ import control as ct
 import numpy as np
 import scipy.linalg
 
-from lg_avc.core.validation import ParameterError, check_integer
+from lg_avc.core.arguments import STATE_SPACE_RULE
+from lg_avc.core.validation import (
+    POSITIVE,
+    ParameterError,
+    array,
+    check_integer,
+    checked,
+    integer,
+    integers,
+    mapping,
+    reject,
+    text,
+)
 
-__all__ = ["PeriodicSimulation", "simulate_periodic"]
+__all__ = ["STABILITY_MARGIN", "PeriodicSimulation", "simulate_periodic"]
+
+#: Smallest relative decay rate ``-Re(p) / |p|`` (the least damping ratio) of a pole that
+#: :func:`simulate_periodic` accepts. The least damped mode of the AVC model has about 1.4e-4;
+#: a mode with no damping has ``Re(p)`` at rounding level, some 1e-16 |p|.
+STABILITY_MARGIN = 1e-9
 
 
 @dataclasses.dataclass(frozen=True)
@@ -56,6 +73,14 @@ def _exosystem(omega: float, orders: np.ndarray,
                  outputs=list(phasors), states=names, name="exosystem")
 
 
+@checked(
+    plant=STATE_SPACE_RULE,
+    omega=POSITIVE,
+    orders=integers(ge=1),
+    input_phasors=mapping(keys=text(), values=array(dtype=complex, ndim=1)),
+    samples_per_cycle=integer(ge=4),
+    cycles=integer(ge=1),
+)
 def simulate_periodic(plant: ct.StateSpace, omega: float, orders, input_phasors: Mapping,
                       *, samples_per_cycle: int = 64, cycles: int = 2) -> PeriodicSimulation:
     """Simulate the periodic steady state of ``plant`` under harmonic inputs.
@@ -85,17 +110,26 @@ def simulate_periodic(plant: ct.StateSpace, omega: float, orders, input_phasors:
     -------
     PeriodicSimulation
     """
-    orders = np.atleast_1d(np.asarray(orders, dtype=int))
-    samples_per_cycle = check_integer("simulate_periodic", "samples_per_cycle", samples_per_cycle, 4)
-    cycles = check_integer("simulate_periodic", "cycles", cycles, 1)
+    owner = "simulate_periodic"
+    orders = np.asarray(orders, dtype=int)
     missing = [name for name in plant.input_labels if name not in input_phasors]
     if missing:
-        raise ParameterError(f"input_phasors must give every plant input; missing {missing}")
-    phasors = {name: np.asarray(input_phasors[name], dtype=complex) for name in plant.input_labels}
+        reject(owner, "input_phasors", f"phasors for every plant input ({plant.input_labels}; "
+               f"missing {missing})", sorted(input_phasors))
+    phasors = {name: input_phasors[name] for name in plant.input_labels}
     if any(X.shape != orders.shape for X in phasors.values()):
-        raise ParameterError("each input's phasors must have one entry per order")
-    if np.max(np.linalg.eigvals(plant.A).real) >= 0:
-        raise ParameterError("simulate_periodic needs an asymptotically stable plant")
+        reject(owner, "input_phasors", f"one phasor per order ({orders.size}) for every input",
+               {name: X.shape for name, X in phasors.items()})
+    if 2 * orders.max() >= samples_per_cycle:
+        reject(owner, "samples_per_cycle", f"an integer > 2 x the highest order {orders.max()} "
+               "(Nyquist)", samples_per_cycle)
+    poles = np.linalg.eigvals(plant.A)
+    # A periodic steady state needs every pole strictly inside the left half plane; an undamped
+    # mode (c = 0) has poles on the imaginary axis up to rounding, so "< 0" alone would pass it.
+    if poles.size and np.max(poles.real) >= -STABILITY_MARGIN * max(np.max(np.abs(poles)), 1.0):
+        reject(owner, "plant", "an asymptotically stable plant (every pole with Re < "
+               f"-{STABILITY_MARGIN:g} |pole|: an undamped model such as c = 0 has no periodic "
+               "steady state)", float(np.max(poles.real)))
     exo = _exosystem(omega, orders, phasors)
     system = ct.interconnect([plant, exo], inplist=[],
                              outlist=list(plant.output_labels) + list(phasors),

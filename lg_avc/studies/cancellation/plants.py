@@ -16,7 +16,8 @@ from lg_avc.core.avc import (
     stiffness_matrix,
 )
 from lg_avc.core.mechanics import mechanical_state_space
-from lg_avc.core.parameters import AVCParameters, get_case
+from lg_avc.core.parameters import CASE_RULE, AVCParameters, get_case
+from lg_avc.core.validation import array, checked, optional, reject
 
 __all__ = ["PLANT_OUTPUTS", "LOOP_OUTPUTS", "avc_plant", "collocated_plant", "transmitted_force"]
 
@@ -33,6 +34,7 @@ def _mount_block(p: AVCParameters, name: str = "mount") -> ct.StateSpace:
     return ct.ss([], [], [], [[p.k1, p.k3]], inputs=["z1", "z2"], outputs=["FT"], name=name)
 
 
+@checked(p=CASE_RULE)
 def avc_plant(p: AVCParameters | str) -> ct.StateSpace:
     """The AVC model (eq. 4.1-4.5) with forces in N and the transmitted force.
 
@@ -57,6 +59,7 @@ def avc_plant(p: AVCParameters | str) -> ct.StateSpace:
                            outputs=list(PLANT_OUTPUTS), name="avc_plant")
 
 
+@checked(p=CASE_RULE)
 def collocated_plant(p: AVCParameters | str) -> ct.StateSpace:
     """The same masses, springs and damper with the counter-force on the engine block.
 
@@ -80,6 +83,12 @@ def collocated_plant(p: AVCParameters | str) -> ct.StateSpace:
                            outputs=["z1", "z2", "FT"], name="collocated_plant")
 
 
+@checked(
+    p=CASE_RULE,
+    z1=array(dtype=complex),
+    z2=array(dtype=complex),
+    actuator_reaction=optional(array(dtype=complex)),
+)
 def transmitted_force(p: AVCParameters | str, z1, z2, actuator_reaction=None):
     """Force the AVC model exerts on its base, N.
 
@@ -92,6 +101,9 @@ def transmitted_force(p: AVCParameters | str, z1, z2, actuator_reaction=None):
     base as well: pass it as ``actuator_reaction`` to include it.
     """
     p = get_case(p)
-    ft = p.k1 * np.asarray(z1) + p.k3 * np.asarray(z2)
+    for name, value in (("z2", z2), ("actuator_reaction", actuator_reaction)):
+        if value is not None and value.shape != z1.shape:
+            reject("transmitted_force", name, f"an array of the shape of z1 {z1.shape}", value)
+    ft = p.k1 * z1 + p.k3 * z2
     return ft if actuator_reaction is None else ft + np.asarray(actuator_reaction)
 

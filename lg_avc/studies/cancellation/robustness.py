@@ -6,14 +6,27 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import numbers
 
 import control as ct
 import numpy as np
 
 from lg_avc.assumptions import MODEL_ERROR
+from lg_avc.core.arguments import GRID_RULE, SYSTEM_RULE
 from lg_avc.core.frequency import db_ratio, frequency_response, log_grid
-from lg_avc.core.validation import ParameterError
+from lg_avc.core.validation import (
+    POSITIVE,
+    ParameterError,
+    array,
+    checked,
+    choice,
+    instance,
+    integer,
+    optional,
+    real,
+    reject,
+)
+from lg_avc.studies.cancellation.hinf import HinfDesign
+from lg_avc.studies.cancellation.lqr import CancellationLQRDesign
 from lg_avc.studies.cancellation.plants import avc_plant
 from lg_avc.studies.cancellation.sensitivity import (
     PERTURBED_FIELDS,
@@ -25,6 +38,10 @@ from lg_avc.studies.cancellation.sensitivity import (
 __all__ = ["LoopMargins", "loop_margins", "frequency_log_grid", "RobustnessRow",
     "closed_loop_sensitivity", "closed_loop_robustness"]
 
+
+
+#: A feedback design whose nominal controller is put on the perturbed plants.
+_DESIGN = instance((CancellationLQRDesign, HinfDesign), "a CancellationLQRDesign or a HinfDesign")
 
 @dataclasses.dataclass(frozen=True)
 class LoopMargins:
@@ -51,6 +68,7 @@ class LoopMargins:
     modulus_frequency: float
 
 
+@checked(loop=SYSTEM_RULE, omega=optional(GRID_RULE))
 def loop_margins(loop: ct.StateSpace, omega=None) -> LoopMargins:
     """Classical and modulus margins of ``loop``.
 
@@ -76,6 +94,7 @@ def loop_margins(loop: ct.StateSpace, omega=None) -> LoopMargins:
         float(np.abs(1.0 + L[i])), float(omega[i]))
 
 
+@checked(w_min=POSITIVE, w_max=POSITIVE, points_per_decade=integer(ge=1))
 def frequency_log_grid(w_min: float = 1e-2, w_max: float = 1e4, points_per_decade: int = 400):
     """The default grid of the margin and norm checks, rad/s."""
     return log_grid(w_min, w_max, points_per_decade)
@@ -104,6 +123,7 @@ class RobustnessRow:
         return self.max_real_pole < 0.0
 
 
+@checked(design=_DESIGN, field=choice(PERTURBED_FIELDS), factors=array(gt=0))
 def closed_loop_sensitivity(design, field: str, factors) -> tuple[np.ndarray, np.ndarray]:
     """The nominal controller of ``design`` on plants with ``field`` scaled by ``factors``.
 
@@ -130,6 +150,7 @@ def closed_loop_sensitivity(design, field: str, factors) -> tuple[np.ndarray, np
     return db_ratio(Ho, Hc), np.max(poles.real, axis=1)
 
 
+@checked(design=_DESIGN, fraction=real(gt=0, lt=1))
 def closed_loop_robustness(design, fraction: float = MODEL_ERROR.value) -> list[RobustnessRow]:
     """The nominal controller of ``design`` on the one-at-a-time perturbed plants.
 
@@ -144,8 +165,6 @@ def closed_loop_robustness(design, fraction: float = MODEL_ERROR.value) -> list[
     list of RobustnessRow
         The nominal plant first, then ``field -/+ fraction`` for each field.
     """
-    if not (isinstance(fraction, numbers.Real) and 0 < fraction < 1):
-        raise ParameterError(f"fraction must be in (0, 1); got {fraction!r}")
     factors = np.array([1.0, 1.0 - fraction, 1.0 + fraction])
     rows = []
     for field in PERTURBED_FIELDS:

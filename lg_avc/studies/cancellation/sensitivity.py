@@ -6,16 +6,29 @@ stiffness or damping rate, evaluated for many errors at once.
 from __future__ import annotations
 
 import math
-import numbers
 from collections.abc import Callable, Sequence
 
 import control as ct
 import numpy as np
 
 from lg_avc.assumptions import MODEL_ERROR
+from lg_avc.core.arguments import FREQUENCIES_RULE, STATE_SPACE_RULE
 from lg_avc.core.frequency import db_ratio
-from lg_avc.core.parameters import AVCParameters, get_case
-from lg_avc.core.validation import ParameterError
+from lg_avc.core.parameters import CASE_RULE, AVCParameters, get_case
+from lg_avc.core.validation import (
+    POSITIVE,
+    ParameterError,
+    array,
+    checked,
+    choice,
+    function,
+    instance,
+    optional,
+    pair,
+    real,
+    reject,
+    sequence,
+)
 from lg_avc.studies.cancellation.feedforward import cancelling_counter_force
 from lg_avc.studies.cancellation.impact import ImpactProfile
 from lg_avc.studies.cancellation.plants import avc_plant
@@ -25,6 +38,7 @@ __all__ = ["tracking_residual_db", "tracking_tolerance", "PERTURBED_FIELDS",
     "feedforward_model_error", "check_factors", "affine_response"]
 
 
+@checked(amplitude_error=array(nonempty=False), phase_error_deg=array(nonempty=False))
 def tracking_residual_db(amplitude_error, phase_error_deg) -> np.ndarray:
     """Residual of a cancellation whose counter-force is off in amplitude and phase.
 
@@ -41,12 +55,18 @@ def tracking_residual_db(amplitude_error, phase_error_deg) -> np.ndarray:
     phase_error_deg : array_like
         Phase error ``phi``, degrees.
     """
-    e = np.asarray(amplitude_error, dtype=float)
-    phi = np.radians(np.asarray(phase_error_deg, dtype=float))
+    try:
+        np.broadcast_shapes(amplitude_error.shape, phase_error_deg.shape)
+    except ValueError:
+        reject("tracking_residual_db", "phase_error_deg", f"an array broadcastable with "
+               f"amplitude_error of shape {amplitude_error.shape}", phase_error_deg)
+    e = amplitude_error
+    phi = np.radians(phase_error_deg)
     with np.errstate(divide="ignore"):
         return 20.0 * np.log10(np.abs(1.0 - (1.0 + e) * np.exp(1j * phi)))
 
 
+@checked(attenuation_db=POSITIVE, omega=optional(POSITIVE))
 def tracking_tolerance(attenuation_db: float, omega: float | None = None) -> dict[str, float]:
     """How precisely the counter-force must be delivered for a given attenuation.
 
@@ -61,10 +81,6 @@ def tracking_tolerance(attenuation_db: float, omega: float | None = None) -> dic
         ``"amplitude"`` (relative), ``"phase_deg"`` (deg) and, if ``omega`` is
         given, ``"timing_s"`` (s).
     """
-    if not (isinstance(attenuation_db, numbers.Real) and math.isfinite(attenuation_db)
-            and attenuation_db > 0):
-        raise ParameterError("attenuation_db must be a finite number > 0 dB; "
-                             f"got {attenuation_db!r}")
     r = 10.0 ** (-attenuation_db / 20.0)
     phase = 2.0 * math.degrees(math.asin(min(r / 2.0, 1.0)))
     out = {"amplitude": r, "phase_deg": phase}
@@ -77,6 +93,11 @@ def tracking_tolerance(attenuation_db: float, omega: float | None = None) -> dic
 PERTURBED_FIELDS: tuple[str, ...] = ("k1", "k2", "k3", "c")
 
 
+@checked(
+    p=CASE_RULE,
+    fraction=real(gt=0, lt=1),
+    fields=sequence(choice(PERTURBED_FIELDS), unique=True),
+)
 def perturbed_parameters(p: AVCParameters | str, fraction: float = MODEL_ERROR.value,
                          fields: Sequence[str] = PERTURBED_FIELDS
                          ) -> list[tuple[str, AVCParameters]]:
@@ -88,8 +109,6 @@ def perturbed_parameters(p: AVCParameters | str, fraction: float = MODEL_ERROR.v
         Labels such as ``"k2 -20%"``.
     """
     p = get_case(p)
-    if not (isinstance(fraction, numbers.Real) and 0 < fraction < 1):
-        raise ParameterError(f"fraction must be in (0, 1); got {fraction!r}")
     out = []
     for field in fields:
         _field_value(p, field)
@@ -105,6 +124,12 @@ def _field_value(p: AVCParameters, field: str) -> float:
     return getattr(p, field)
 
 
+@checked(
+    builder=function(),
+    p=CASE_RULE,
+    field=choice(PERTURBED_FIELDS),
+    nominal=optional(STATE_SPACE_RULE),
+)
 def affine_family(builder: Callable[[AVCParameters], ct.StateSpace], p: AVCParameters | str,
                   field: str, nominal: ct.StateSpace | None = None):
     """A state-space model as an affine function of one stiffness or damping rate.
@@ -130,6 +155,7 @@ def affine_family(builder: Callable[[AVCParameters], ct.StateSpace], p: AVCParam
     return tuple((getattr(a, n), getattr(b, n) - getattr(a, n)) for n in ("A", "B", "C", "D"))
 
 
+@checked(factors=array(gt=0))
 def check_factors(factors) -> np.ndarray:
     f = np.atleast_1d(np.asarray(factors, dtype=float))
     if f.ndim != 1 or not np.all(np.isfinite(f)) or np.any(f <= 0):
@@ -137,6 +163,14 @@ def check_factors(factors) -> np.ndarray:
     return f
 
 
+@checked(
+    builder=function(),
+    p=CASE_RULE,
+    field=choice(PERTURBED_FIELDS),
+    factors=array(gt=0),
+    omega=FREQUENCIES_RULE,
+    nominal=optional(STATE_SPACE_RULE),
+)
 def perturbed_frequency_response(builder, p, field: str, factors, omega,
                                  nominal: ct.StateSpace | None = None) -> np.ndarray:
     """Frequency response for every factor on ``field``, vectorised.
@@ -152,6 +186,11 @@ def perturbed_frequency_response(builder, p, field: str, factors, omega,
     return affine_response(affine_family(builder, p, field, nominal), factors, omega)
 
 
+@checked(
+    family=sequence(pair(array(), increasing=False)),
+    factors=array(gt=0),
+    omega=FREQUENCIES_RULE,
+)
 def affine_response(family, factors, omega) -> np.ndarray:
     (A, dA), (B, dB), (C, dC), (D, dD) = family
     f = check_factors(factors) - 1.0
@@ -166,6 +205,13 @@ def affine_response(family, factors, omega) -> np.ndarray:
     return np.einsum("fij,fwjk->fikw", Cf, X) + Df[..., None]
 
 
+@checked(
+    p=CASE_RULE,
+    profile=instance(ImpactProfile),
+    field=choice(PERTURBED_FIELDS),
+    factors=array(gt=0),
+    target=choice(('z2', 'FT')),
+)
 def feedforward_model_error(p: AVCParameters | str, profile: ImpactProfile, field: str,
                             factors, target: str = "z2") -> np.ndarray:
     """Attenuation at the fundamental when the counter-force comes from a wrong model.

@@ -7,13 +7,14 @@ import math
 
 import control as ct
 
-from lg_avc.core.avc import force_matrix
-from lg_avc.core.parameters import AVCParameters, get_case
-from lg_avc.core.validation import ParameterError
+from lg_avc.core.avc import INPUT_SCALINGS, force_matrix
+from lg_avc.core.parameters import CASE_RULE, AVCParameters, get_case
+from lg_avc.core.validation import NONNEGATIVE, ParameterError, checked, choice
 
 __all__ = ["before_avc_modal_state_space"]
 
 
+@checked(p=CASE_RULE, zeta=NONNEGATIVE, input_scaling=choice(INPUT_SCALINGS))
 def before_avc_modal_state_space(p: AVCParameters | str, zeta: float = 0.0,
                                  input_scaling: str = "thesis") -> ct.StateSpace:
     """Modal state space of eq. A.1, built the way section 4.4 builds it.

@@ -17,6 +17,7 @@ import math
 import control as ct
 import numpy as np
 
+from lg_avc.core.arguments import GRID_RULE, SYSTEM_RULE
 from lg_avc.core.frequency import frequency_response
 from lg_avc.core.resonance import (
     Extremum,
@@ -27,7 +28,7 @@ from lg_avc.core.resonance import (
     resonance_frequencies,
     sampled_extremum,
 )
-from lg_avc.core.validation import ParameterError, choice
+from lg_avc.core.validation import ParameterError, checked, choice, reject, text
 
 __all__ = ["FEATURES", "TABLES", "check_table", "check_feature", "feature_bands",
            "ExactFeature", "exact_feature", "sampled_feature"]
@@ -46,16 +47,19 @@ FEATURES = {
 TABLES = tuple(FEATURES)
 
 
+@checked(table=choice(TABLES))
 def check_table(table: str) -> str:
     """``table`` if it is "6.1" or "6.2", else :class:`ParameterError`."""
     return choice(TABLES)("case_study", "table", table)
 
 
+@checked(table=choice(TABLES), feature=text())
 def check_feature(table: str, feature: str) -> str:
     """``feature`` if it is a feature of ``table``, else :class:`ParameterError`."""
-    return choice(tuple(FEATURES[check_table(table)]))(f"Table {table}", "feature", feature)
+    return choice(tuple(FEATURES[table]))(f"Table {table}", "feature", feature)
 
 
+@checked(sys=SYSTEM_RULE, table=choice(TABLES))
 def feature_bands(sys: ct.LTI, table: str) -> dict[str, tuple[float, float]]:
     """Frequency band (rad/s) that isolates each feature of a table.
 
@@ -65,11 +69,16 @@ def feature_bands(sys: ct.LTI, table: str) -> dict[str, tuple[float, float]]:
     """
     check_table(table)
     poles = resonance_frequencies(sys)
+    zeros = antiresonance_frequencies(sys)
+    if (table == "6.1" and poles.size != 1) or (table == "6.2" and (poles.size, zeros.size) != (2, 1)):
+        reject("feature_bands", "sys", "the LG response of Table " + table + (
+            " (one oscillatory pole pair)" if table == "6.1" else
+            " (two oscillatory pole pairs and one zero pair)"), sys.name)
     if table == "6.1":
         (w,) = poles
         return {"pole": (w / 4.0, 4.0 * w)}
     w1, w2 = poles
-    (wz,) = antiresonance_frequencies(sys)
+    (wz,) = zeros
     s1, s2 = math.sqrt(w1 * wz), math.sqrt(wz * w2)
     return {"lm_pole": (w1 / 4.0, s1), "lg_zero": (s1, s2), "lg_pole": (s2, 4.0 * w2)}
 
@@ -96,6 +105,7 @@ class ExactFeature:
     band: tuple[float, float]
 
 
+@checked(sys=SYSTEM_RULE, table=choice(TABLES), feature=text())
 def exact_feature(sys: ct.LTI, table: str, feature: str) -> ExactFeature:
     """Exact frequency and damping ratio from the roots, and the true extremum.
 
@@ -111,6 +121,7 @@ def exact_feature(sys: ct.LTI, table: str, feature: str) -> ExactFeature:
                         float(damping_ratios(roots)[order]), peak_search(sys, band, kind), band)
 
 
+@checked(sys=SYSTEM_RULE, table=choice(TABLES), feature=text(), omega=GRID_RULE)
 def sampled_feature(sys: ct.LTI, table: str, feature: str, omega) -> Extremum:
     """The extremum a plot on the grid ``omega`` (rad/s) shows in the feature's band.
 
@@ -118,11 +129,10 @@ def sampled_feature(sys: ct.LTI, table: str, feature: str, omega) -> Extremum:
     """
     kind = FEATURES[check_table(table)][check_feature(table, feature)][0]
     band = feature_bands(sys, table)[feature]
-    omega = np.asarray(omega, dtype=float)
     inside = np.flatnonzero((omega >= band[0]) & (omega <= band[1]))
     if inside.size == 0:
-        raise ParameterError(f"the grid has no point in the band of {feature} "
-                             f"({band[0]:.4g}, {band[1]:.4g}) rad/s")
+        reject("sampled_feature", "omega", f"a grid with a point in the band of {feature} "
+               f"({band[0]:.4g}, {band[1]:.4g}) rad/s", omega)
     local = sampled_extremum(omega[inside], frequency_response(sys, omega[inside], 0, 0),
                              None, kind)
     return Extremum(local.frequency, local.magnitude, int(inside[local.index]))

@@ -10,13 +10,22 @@ import control as ct
 import numpy as np
 
 from lg_avc.assumptions import RANKING_TIE
-from lg_avc.core.avc import avc_state_space, before_avc_state_space
+from lg_avc.core.avc import INPUT_SCALINGS, avc_state_space, before_avc_state_space
 from lg_avc.core.frequency import frequency_response, magnitude_db
-from lg_avc.core.parameters import CASES, AVCParameters, get_case
+from lg_avc.core.parameters import CASES, CASE_RULE, AVCParameters, get_case
 from lg_avc.core.resonance import (
     antiresonance_frequencies,
     peak_search,
     resonance_frequencies,
+)
+from lg_avc.core.validation import (
+    NONNEGATIVE,
+    checked,
+    choice,
+    optional,
+    sequence,
+    text,
+    unchanged,
 )
 from lg_avc.studies.case_study.features import feature_bands
 
@@ -81,6 +90,7 @@ class CaseResponse:
         return self.operating_frequency / self.lg_resonance
 
 
+@checked(case=unchanged(CASE_RULE), input_scaling=choice(INPUT_SCALINGS), name=optional(text()))
 def case_response(case: AVCParameters | str, input_scaling: str = "thesis",
                   name: str | None = None) -> CaseResponse:
     """Resonances, peaks, RMS and operating-point response of ``z22`` for one case.
@@ -126,6 +136,9 @@ RANKING_METRICS = {
 }
 
 
+_METRIC = choice(tuple(RANKING_METRICS))
+
+
 @dataclasses.dataclass(frozen=True)
 class Ranking:
     """Driven forces ordered by each criterion of :data:`RANKING_METRICS`.
@@ -144,15 +157,23 @@ class Ranking:
     orders: dict[str, tuple[tuple[str, ...], ...]]
     input_scaling: str
 
+    @checked(metric=_METRIC)
     def best(self, metric: str) -> tuple[str, ...]:
         """The case(s) ranked first by ``metric``."""
         return self.orders[metric][0]
 
+    @checked(metric=_METRIC)
     def order_text(self, metric: str) -> str:
         """E.g. ``"5BM > 3BM = 3BC"``."""
         return " > ".join(" = ".join(group) for group in self.orders[metric])
 
 
+@checked(
+    cases=sequence(unchanged(CASE_RULE)),
+    input_scaling=choice(INPUT_SCALINGS),
+    tie_db=NONNEGATIVE,
+    tie_rel=NONNEGATIVE,
+)
 def rank_driven_forces(cases=CASES, input_scaling: str = "thesis", tie_db: float = RANKING_TIE.value,
                        tie_rel: float = 1e-6) -> Ranking:
     """Rank the driven forces by the LG response after AVC (section 6.2).

@@ -7,14 +7,16 @@ from __future__ import annotations
 
 import numpy as np
 
+from lg_avc.core.arguments import FREQUENCIES_RULE
 from lg_avc.core.avc import avc_state_space
 from lg_avc.core.frequency import frequency_response
-from lg_avc.core.parameters import AVCParameters, get_case
-from lg_avc.core.validation import ParameterError
+from lg_avc.core.parameters import OPERATING_CASE_RULE, AVCParameters, get_case
+from lg_avc.core.validation import ParameterError, checked
 
 __all__ = ["scaling_invariants", "time_scaled_response"]
 
 
+@checked(case=OPERATING_CASE_RULE)
 def scaling_invariants(case: AVCParameters | str) -> dict[str, float]:
     """Products that the Table 4.1 parameter rule keeps (nearly) equal across cases.
 
@@ -31,6 +33,7 @@ def scaling_invariants(case: AVCParameters | str) -> dict[str, float]:
             "c T": p.c * T, "F2 T^2": p.F2 * T**2}
 
 
+@checked(case=OPERATING_CASE_RULE, nu=FREQUENCIES_RULE)
 def time_scaled_response(case: AVCParameters | str, nu) -> np.ndarray:
     """``|z22(j nu / T)| / (F2 T^2)`` (1/kg) against the normalised frequency ``nu = omega T``.
 

@@ -10,7 +10,18 @@ import math
 import numpy as np
 
 from lg_avc.assumptions import POLYTROPIC_INDEX, TRAPPED_LENGTH, TRAPPED_PRESSURE
-from lg_avc.core.validation import POSITIVE, ParameterError, ParameterSet, param, real
+from lg_avc.core.validation import (
+    FINITE,
+    POSITIVE,
+    ParameterError,
+    ParameterSet,
+    array,
+    checked,
+    instance,
+    param,
+    real,
+    reject,
+)
 from lg_avc.studies.methodology.impact import THESIS_STROKE, OperatingStroke
 
 __all__ = ["AirSpring", "TABLE_A_1_AIR_SPRING", "air_spring_force", "air_spring_stiffness",
@@ -91,17 +102,15 @@ class AirSpring(ParameterSet):
 TABLE_A_1_AIR_SPRING = AirSpring()
 
 
-def _positions(x, spring: AirSpring) -> np.ndarray:
-    if not isinstance(spring, AirSpring):
-        raise ParameterError(f"spring must be an AirSpring; got {type(spring).__name__}")
+def _positions(x, spring: AirSpring, owner: str, name: str = "x") -> np.ndarray:
     x = np.asarray(x, dtype=float)
-    if not np.all(np.isfinite(x)) or np.any(x < 0) or np.any(x > spring.trapped_length):
-        raise ParameterError(
-            f"x (distance from TDC, m) must be finite and within 0 .. {spring.trapped_length:g} "
-            "(the charge is trapped only between TDC and the exhaust port)")
+    if np.any(x < 0) or np.any(x > spring.trapped_length):
+        reject(owner, name, f"a distance from TDC within 0..{spring.trapped_length:g} m (the "
+               "charge is trapped only between TDC and the exhaust port)", x)
     return x
 
 
+@checked(x=array(), spring=instance(AirSpring))
 def air_spring_force(x, spring: AirSpring = TABLE_A_1_AIR_SPRING) -> np.ndarray:
     """Compression force of eq. 3.2, ``K1 (K2 / (x + l))^n``, N.
 
@@ -110,20 +119,22 @@ def air_spring_force(x, spring: AirSpring = TABLE_A_1_AIR_SPRING) -> np.ndarray:
     x : float or array_like
         Piston distance from TDC, m, between 0 and ``spring.trapped_length``.
     """
-    x = _positions(x, spring)
+    x = _positions(x, spring, "air_spring_force")
     return spring.K1 * (spring.K2 / (x + spring.crevice_length)) ** spring.polytropic_index
 
 
+@checked(x=array(), spring=instance(AirSpring))
 def air_spring_stiffness(x, spring: AirSpring = TABLE_A_1_AIR_SPRING) -> np.ndarray:
     """Linearised (tangent) air-spring stiffness ``-dF/dx = n F / (x + l)``, N/m.
 
     This is the ``k`` of eq. 3.4 for small motions about ``x`` (with the
     sign of a restoring spring, ``dF = -k dx``).
     """
-    x = _positions(x, spring)
+    x = _positions(x, spring, "air_spring_stiffness")
     return spring.polytropic_index * air_spring_force(x, spring) / (x + spring.crevice_length)
 
 
+@checked(x_inner=FINITE, spring=instance(AirSpring))
 def air_spring_secant_stiffness(x_inner: float, spring: AirSpring = TABLE_A_1_AIR_SPRING) -> float:
     """Secant stiffness between ``x_inner`` and the port, N/m.
 
@@ -131,18 +142,21 @@ def air_spring_secant_stiffness(x_inner: float, spring: AirSpring = TABLE_A_1_AI
     linear spring of eq. 3.4 that gives the same force rise over the
     compression from port closing to ``x_inner``.
     """
-    x_inner = float(_positions(x_inner, spring))
+    x_inner = float(_positions(x_inner, spring, "air_spring_secant_stiffness", "x_inner"))
     if x_inner >= spring.trapped_length:
-        raise ParameterError("x_inner must be < the trapped length (m)")
+        reject("air_spring_secant_stiffness", "x_inner", f"a distance from TDC < the trapped "
+               f"length {spring.trapped_length:g} m", x_inner)
     rise = air_spring_force(x_inner, spring) - air_spring_force(spring.trapped_length, spring)
     return float(rise / (spring.trapped_length - x_inner))
 
 
+@checked(stroke=instance(OperatingStroke), spring=instance(AirSpring))
 def turnaround_distance(stroke: OperatingStroke = THESIS_STROKE,
                         spring: AirSpring = TABLE_A_1_AIR_SPRING) -> float:
     """Distance from TDC at which a centred PRA travel turns, m: ``(stroke - travel)/2``."""
     gap = 0.5 * (spring.stroke - stroke.pra_travel)
     if gap < 0:
-        raise ParameterError("OperatingStroke.pra_travel must not exceed AirSpring.stroke")
+        reject("turnaround_distance", "stroke", f"an OperatingStroke whose pra_travel does not "
+               f"exceed the AirSpring stroke {spring.stroke:g} m", stroke.pra_travel)
     return gap
 

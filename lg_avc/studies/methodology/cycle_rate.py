@@ -17,8 +17,8 @@ import numpy as np
 from lg_avc.core.avc import avc_transfer_matrix, mass_matrix, stiffness_matrix
 from lg_avc.core.frequency import frequency_response
 from lg_avc.core.modal import modal_damping_ratios, undamped_modes
-from lg_avc.core.parameters import AVCParameters, get_case
-from lg_avc.core.validation import ParameterError
+from lg_avc.core.parameters import CASE_RULE, OPERATING_CASE_RULE, AVCParameters, get_case
+from lg_avc.core.validation import ParameterError, array, checked, optional, text, unchanged
 
 __all__ = ["FrequencyPicture", "frequency_picture", "locked_frequency", "cycle_rate_response"]
 
@@ -56,6 +56,7 @@ class FrequencyPicture:
     coupling: float
 
 
+@checked(case=unchanged(OPERATING_CASE_RULE), name=optional(text()))
 def frequency_picture(case: str | AVCParameters, name: str | None = None) -> FrequencyPicture:
     """Natural frequencies vs ``2 pi / T`` and modal damping vs the design value."""
     p = get_case(case)
@@ -67,6 +68,7 @@ def frequency_picture(case: str | AVCParameters, name: str | None = None) -> Fre
                             p.c / (2.0 * math.sqrt(p.k2 * p.M2)), float(coupling))
 
 
+@checked(case=CASE_RULE)
 def locked_frequency(case: str | AVCParameters) -> float:
     """Frequency of the two masses moving together, ``sqrt((k1 + k3)/(M1 + M2))``, rad/s.
 
@@ -80,6 +82,7 @@ def locked_frequency(case: str | AVCParameters) -> float:
     return float(np.sqrt(u @ stiffness_matrix(p) @ u / (u @ mass_matrix(p) @ u)))
 
 
+@checked(case=OPERATING_CASE_RULE, ratio=array(ndim=1, gt=0))
 def cycle_rate_response(case: str | AVCParameters, ratio: np.ndarray) -> np.ndarray:
     """Dimensionless LG dynamic compliance ``k3 z22(j omega)`` at ``omega = ratio * 2 pi/T``.
 

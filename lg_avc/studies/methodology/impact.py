@@ -7,13 +7,14 @@ from __future__ import annotations
 import dataclasses
 
 from lg_avc.assumptions import PRA_TRAVEL
-from lg_avc.core.parameters import AVCParameters, get_case
-from lg_avc.core.validation import POSITIVE, ParameterSet, param
+from lg_avc.core.parameters import OPERATING_CASE_RULE, AVCParameters, get_case
+from lg_avc.core.validation import POSITIVE, ParameterSet, checked, instance, param
 from lg_avc.studies.methodology.rule import THESIS_RULE, ParameterRule
 
 __all__ = ["pra_mass", "OperatingStroke", "THESIS_STROKE", "harmonic_impact_force"]
 
 
+@checked(M2=POSITIVE, lg_block_over_pra=POSITIVE)
 def pra_mass(M2: float = 25.0, lg_block_over_pra: float = THESIS_RULE.lg_block_over_pra) -> float:
     """PRA mass, kg, if ``M2`` is PRA plus block with block/PRA = ``lg_block_over_pra``.
 
@@ -53,6 +54,7 @@ class OperatingStroke(ParameterSet):
 THESIS_STROKE = OperatingStroke()
 
 
+@checked(case=OPERATING_CASE_RULE, stroke=instance(OperatingStroke), rule=instance(ParameterRule))
 def harmonic_impact_force(case: str | AVCParameters, stroke: OperatingStroke = THESIS_STROKE,
                           rule: ParameterRule = THESIS_RULE) -> float:
     """Peak PRA inertia force of eq. 3.6, N, for a harmonic motion.

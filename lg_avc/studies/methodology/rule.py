@@ -28,14 +28,9 @@ import numpy as np
 from lg_avc.assumptions import DAMPING_RATIO, MASS_SPLIT, TABLE_4_1_RULE
 from lg_avc.core.avc import avc_transfer_matrix
 from lg_avc.core.modal import undamped_modes
-from lg_avc.core.parameters import AVCParameters, get_case
+from lg_avc.core.parameters import CASE_RULE, OPERATING_CASE_RULE, AVCParameters, get_case
 from lg_avc.core.resonance import oscillatory_roots
-from lg_avc.core.validation import (
-    POSITIVE,
-    ParameterError,
-    ParameterSet,
-    param,
-)
+from lg_avc.core.validation import POSITIVE, ParameterError, ParameterSet, checked, instance, param
 
 __all__ = ["ParameterRule", "THESIS_RULE", "RuleValues", "rule_damping_rate", "table_4_1_rule",
     "rule_parameters", "rule_consequences", "RULE_FIELDS"]
@@ -88,6 +83,7 @@ class RuleValues:
     c: float
 
 
+@checked(k2=POSITIVE, M2=POSITIVE, zeta=POSITIVE)
 def rule_damping_rate(k2: float, M2: float, zeta: float = DAMPING_RATIO.value) -> float:
     """The damping part of the rule, ``c = 2 zeta sqrt(k2 M2)``, N s/m.
 
@@ -98,6 +94,7 @@ def rule_damping_rate(k2: float, M2: float, zeta: float = DAMPING_RATIO.value) -
                                                   * POSITIVE(owner, "M2", M2))
 
 
+@checked(cycle_time=POSITIVE, M2=POSITIVE, rule=instance(ParameterRule))
 def table_4_1_rule(cycle_time: float, M2: float = 25.0,
                    rule: ParameterRule = THESIS_RULE) -> RuleValues:
     """Table 4.1's ``k1, k2, k3, c`` for a cycle time (the rule of the module docstring).
@@ -130,6 +127,7 @@ def table_4_1_rule(cycle_time: float, M2: float = 25.0,
     return RuleValues(T, k1, k2, k3, rule_damping_rate(k2, M2, rule.zeta))
 
 
+@checked(case=OPERATING_CASE_RULE, rule=instance(ParameterRule))
 def rule_parameters(case: str | AVCParameters, rule: ParameterRule = THESIS_RULE) -> AVCParameters:
     """A Table 4.1 case with ``k1, k2, k3, c`` replaced by the unrounded rule values."""
     p = get_case(case)
@@ -139,6 +137,7 @@ def rule_parameters(case: str | AVCParameters, rule: ParameterRule = THESIS_RULE
     return p.replace(k1=v.k1, k2=v.k2, k3=v.k3, c=v.c)
 
 
+@checked(case=OPERATING_CASE_RULE)
 def rule_consequences(case: str) -> dict[str, dict[str, np.ndarray]]:
     """What the printed values that break the rule change in the model.
 

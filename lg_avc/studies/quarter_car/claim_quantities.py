@@ -6,17 +6,28 @@ from __future__ import annotations
 
 import numpy as np
 
-from lg_avc.core.validation import ParameterError
+from lg_avc.core.validation import (
+    FINITE,
+    ParameterError,
+    checked,
+    choice,
+    mapping,
+    optional,
+    reject,
+    text,
+)
 from lg_avc.studies.quarter_car.model_44 import passive_44
 from lg_avc.studies.quarter_car.model_45 import closed_loop_45, passive_45
 from lg_avc.studies.quarter_car.model_46 import closed_loop_46, h2_design_46, passive_46
 from lg_avc.studies.quarter_car.parameters import (
     DEFAULT_H2_WEIGHTS,
+    LQR_WEIGHTS,
     TABLE_5_1,
     TABLE_5_3,
 )
 from lg_avc.studies.quarter_car.responses import (
     CLAIM_GRID,
+    ROADS,
     resonance_band,
     resonance_peaks,
     road_frequency_response,
@@ -31,6 +42,11 @@ __all__ = ["claim_band", "settling_ratio_44", "step_range_45", "resonance_45", "
 CLAIM_T = np.linspace(0.0, 20.0, 10001)
 
 
+@checked(
+    model=choice(('[44] passive', '[46] passive', '[46] active')),
+    unit=choice(('Hz', 'rad/s')),
+    road=choice(ROADS),
+)
 def claim_band(model: str, unit: str = "Hz", road: str = "velocity", **changes) -> tuple[float, float]:
     """Resonance band of the suspension travel for a claim of section 5.1.5 / 5.3.1.
 
@@ -55,12 +71,18 @@ def claim_band(model: str, unit: str = "Hz", road: str = "velocity", **changes) 
     return resonance_band(sys, "travel", road, unit)
 
 
+@checked(numerator=mapping(keys=text()), denominator=mapping(keys=text()))
 def settling_ratio_44(numerator: dict, denominator: dict) -> float:
     """Ratio of 2 % settling times of the [44] passive suspension deflection.
 
     Each argument is ``{"road": "velocity"|"displacement", **parameter
     changes}``, a unit road step of that kind.
     """
+    for name, spec in (("numerator", numerator), ("denominator", denominator)):
+        if spec.get("road") not in ROADS:
+            reject("settling_ratio_44", name, f"a mapping with a 'road' entry in {ROADS} and "
+                   "Table 5.1 field changes", spec)
+
     def t_s(spec):
         spec = dict(spec)
         road = spec.pop("road")
@@ -69,6 +91,7 @@ def settling_ratio_44(numerator: dict, denominator: dict) -> float:
     return t_s(numerator) / t_s(denominator)
 
 
+@checked(design=optional(choice(tuple(LQR_WEIGHTS))), output=text(), amplitude=FINITE)
 def step_range_45(design: str | None = None, output: str = "travel",
                   amplitude: float = 1.0) -> tuple[float, float]:
     """Minimum and maximum of an output of [45] under a road-displacement step.
@@ -80,6 +103,7 @@ def step_range_45(design: str | None = None, output: str = "travel",
     return float(np.min(r.y)), float(np.max(r.y))
 
 
+@checked(design=optional(choice(tuple(LQR_WEIGHTS))), output=text())
 def resonance_45(design: str | None = "C", output: str = "travel") -> float:
     """Frequency (rad/s) of the highest resonance peak of ``output / zt`` of [45]."""
     sys = passive_45() if design is None else closed_loop_45(design)

@@ -17,8 +17,19 @@ from collections.abc import Sequence
 import control as ct
 import numpy as np
 
+from lg_avc.core.arguments import GRID_RULE
 from lg_avc.core.frequency import log_grid, magnitude_db
-from lg_avc.core.validation import ParameterError
+from lg_avc.core.validation import (
+    NONNEGATIVE,
+    ParameterError,
+    array,
+    checked,
+    choice,
+    instance,
+    optional,
+    sequence,
+    text,
+)
 from lg_avc.studies.quarter_car.parameters import (
     REPRESENTATIVE_ELEMENTS,
     TABLE_5_1,
@@ -42,6 +53,10 @@ SUSPENSIONS_44 = ("passive", "semi-active", "smart")
 STATES_44 = ("travel", "zs_dot", "tyre_defl", "zu_dot")
 
 
+@checked(
+    p=instance(SmartSuspensionParameters),
+    forces=sequence(text(), nonempty=False, unique=True),
+)
 def plant_44(p: SmartSuspensionParameters = TABLE_5_1, forces: Sequence[str] = ()) -> ct.StateSpace:
     """[44] quarter car in the states of eq. 5.3-5.6, with optional force inputs.
 
@@ -66,11 +81,13 @@ def plant_44(p: SmartSuspensionParameters = TABLE_5_1, forces: Sequence[str] = (
                  name="plant44")
 
 
+@checked(p=instance(SmartSuspensionParameters))
 def passive_44(p: SmartSuspensionParameters = TABLE_5_1) -> ct.StateSpace:
     """[44] passive suspension, eq. 5.7: input ``zr_dot``, outputs the states."""
     return plant_44(p)[list(STATES_44), ["zr_dot"]]
 
 
+@checked(p=instance(SmartSuspensionParameters), v=NONNEGATIVE)
 def semi_active_44(p: SmartSuspensionParameters = TABLE_5_1,
                    v: float = REPRESENTATIVE_ELEMENTS.v) -> ct.StateSpace:
     """[44] semi-active suspension, eq. 5.8-5.9, with constant damping ``v`` (N s/m).
@@ -86,6 +103,7 @@ def semi_active_44(p: SmartSuspensionParameters = TABLE_5_1,
                            outputs=list(STATES_44) + ["fs"], name="semi_active44")
 
 
+@checked(p=instance(SmartSuspensionParameters), v1=NONNEGATIVE, v2=NONNEGATIVE)
 def smart_44(p: SmartSuspensionParameters = TABLE_5_1, v1: float = REPRESENTATIVE_ELEMENTS.v1,
              v2: float = REPRESENTATIVE_ELEMENTS.v2) -> ct.StateSpace:
     """[44] smart suspension, eq. 5.10-5.12, with constant ``v1`` (N s/m), ``v2`` (N/m).
@@ -102,6 +120,11 @@ def smart_44(p: SmartSuspensionParameters = TABLE_5_1, v1: float = REPRESENTATIV
                            outputs=list(STATES_44) + ["u1", "u2"], name="smart44")
 
 
+@checked(
+    kind=choice(SUSPENSIONS_44),
+    p=instance(SmartSuspensionParameters),
+    elements=instance(VariableElements),
+)
 def suspension_44(kind: str, p: SmartSuspensionParameters = TABLE_5_1,
                   elements: VariableElements = REPRESENTATIVE_ELEMENTS) -> ct.StateSpace:
     """One of :data:`SUSPENSIONS_44` by name.
@@ -121,6 +144,7 @@ def suspension_44(kind: str, p: SmartSuspensionParameters = TABLE_5_1,
     raise ParameterError(f"kind must be one of {SUSPENSIONS_44}; got {kind!r}")
 
 
+@checked(p=instance(SmartSuspensionParameters), damping=array(ge=0), stiffness=array(ge=0))
 def state_matrix_grid_44(p: SmartSuspensionParameters, damping, stiffness) -> np.ndarray:
     """Closed-loop ``A`` of [44] for every extra damping and stiffness value.
 
@@ -144,6 +168,12 @@ def state_matrix_grid_44(p: SmartSuspensionParameters, damping, stiffness) -> np
             + stiffness[None, :, None, None] * dAk)
 
 
+@checked(
+    p=instance(SmartSuspensionParameters),
+    damping=array(ge=0),
+    stiffness=array(ge=0),
+    omega=optional(GRID_RULE),
+)
 def sweep_44(p: SmartSuspensionParameters, damping, stiffness, omega=None) -> dict:
     """Resonance and settling figures of [44] over a grid of ``v1`` and ``v2``.
 

@@ -13,6 +13,7 @@ import dataclasses
 import control as ct
 import numpy as np
 
+from lg_avc.core.validation import any_of, checked, choice, instance
 from lg_avc.studies.quarter_car.parameters import (
     LQR_WEIGHTS,
     TABLE_5_2,
@@ -31,6 +32,7 @@ STATES_45 = ("zs_dot", "zs", "zu_dot", "zu")
 _OUTPUTS_45 = STATES_45 + ("travel", "tyre_defl", "zs_ddot")
 
 
+@checked(p=instance(LQRSuspensionParameters))
 def plant_45(p: LQRSuspensionParameters = TABLE_5_2) -> ct.StateSpace:
     """[45] active quarter car, eq. 5.13-5.17, derived from ``M``, ``C``, ``K``.
 
@@ -57,6 +59,7 @@ def plant_45(p: LQRSuspensionParameters = TABLE_5_2) -> ct.StateSpace:
                  states=list(STATES_45), name="plant45")
 
 
+@checked(p=instance(LQRSuspensionParameters))
 def passive_45(p: LQRSuspensionParameters = TABLE_5_2) -> ct.StateSpace:
     """[45] with ``Fu = 0``: the plant of eq. 5.17 driven by the road alone.
 
@@ -92,6 +95,10 @@ class SuspensionLQRDesign:
     poles: np.ndarray
 
 
+@checked(
+    weights=any_of(choice(tuple(LQR_WEIGHTS)), instance(SuspensionLQRWeights)),
+    p=instance(LQRSuspensionParameters),
+)
 def lqr_design_45(weights: str | SuspensionLQRWeights = "C",
                   p: LQRSuspensionParameters = TABLE_5_2) -> SuspensionLQRDesign:
     """LQR A-E of section 5.2.2 (or any :class:`SuspensionLQRWeights`), via :func:`control.lqr`.
@@ -115,6 +122,10 @@ def lqr_design_45(weights: str | SuspensionLQRWeights = "C",
                      np.asarray(S), np.asarray(E))
 
 
+@checked(
+    design=any_of(choice(tuple(LQR_WEIGHTS)), instance(SuspensionLQRDesign)),
+    p=instance(LQRSuspensionParameters),
+)
 def closed_loop_45(design: SuspensionLQRDesign | str = "C",
                    p: LQRSuspensionParameters = TABLE_5_2) -> ct.StateSpace:
     """[45] closed loop ``Fu = -K x`` built with :func:`control.interconnect`.

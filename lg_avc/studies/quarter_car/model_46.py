@@ -11,6 +11,7 @@ import math
 import control as ct
 import numpy as np
 
+from lg_avc.core.validation import checked, instance, optional
 from lg_avc.studies.quarter_car.model_45 import SuspensionLQRDesign
 from lg_avc.studies.quarter_car.parameters import (
     DEFAULT_H2_WEIGHTS,
@@ -35,6 +36,7 @@ _STATES_46 = ("travel", "tyre_defl", "zs_dot", "zu_dot")
 _OUTPUTS_46 = ("zs_ddot", "travel", "tyre_defl", "zs_dot", "zu_dot")
 
 
+@checked(p=instance(TurkayAkcayParameters))
 def plant_46(p: TurkayAkcayParameters = TABLE_5_3) -> ct.StateSpace:
     """[46] quarter car, eq. 5.18-5.23, derived from ``M``, ``C``, ``K``.
 
@@ -54,6 +56,7 @@ def plant_46(p: TurkayAkcayParameters = TABLE_5_3) -> ct.StateSpace:
                  states=list(_STATES_46), name="plant46")
 
 
+@checked(p=instance(TurkayAkcayParameters))
 def passive_46(p: TurkayAkcayParameters = TABLE_5_3) -> ct.StateSpace:
     """[46] with ``u = 0``: input ``w_dot``, outputs as :func:`plant_46`."""
     return plant_46(p)[list(_OUTPUTS_46), ["w_dot"]]
@@ -64,6 +67,7 @@ class H2Design(SuspensionLQRDesign):
     """An H2 (LQR with cross weight) design for [46]; see :class:`H2Weights`."""
 
 
+@checked(weights=instance(H2Weights), p=instance(TurkayAkcayParameters))
 def h2_design_46(weights: H2Weights = DEFAULT_H2_WEIGHTS,
                  p: TurkayAkcayParameters = TABLE_5_3) -> H2Design:
     """Full-state H2 design for [46]: :func:`control.lqr` with ``N``.
@@ -82,6 +86,7 @@ def h2_design_46(weights: H2Weights = DEFAULT_H2_WEIGHTS,
     return H2Design("H2", Q, R, N, np.asarray(K), np.asarray(S), np.asarray(E))
 
 
+@checked(design=optional(instance(H2Design)), p=instance(TurkayAkcayParameters))
 def closed_loop_46(design: H2Design | None = None,
                    p: TurkayAkcayParameters = TABLE_5_3) -> ct.StateSpace:
     """[46] closed loop ``u = -K x`` built with :func:`control.interconnect`."""
@@ -93,6 +98,7 @@ def closed_loop_46(design: H2Design | None = None,
                            outputs=outs, name="h2_46")
 
 
+@checked(p=instance(TurkayAkcayParameters))
 def invariant_frequencies_46(p: TurkayAkcayParameters = TABLE_5_3) -> dict[str, float]:
     """Frequencies (rad/s) where no suspension force changes the response.
 

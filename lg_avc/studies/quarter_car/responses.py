@@ -16,8 +16,21 @@ import control as ct
 import numpy as np
 
 from lg_avc.assumptions import SETTLING_BAND
+from lg_avc.core.arguments import FREQUENCIES_RULE, GRID_RULE, STATE_SPACE_RULE, TIMES_RULE
 from lg_avc.core.frequency import frequency_response, log_grid, magnitude_db
-from lg_avc.core.validation import ParameterError
+from lg_avc.core.validation import (
+    FINITE,
+    ParameterError,
+    Rule,
+    array,
+    checked,
+    choice,
+    instance,
+    optional,
+    real,
+    reject,
+    text,
+)
 
 __all__ = ["channel_response", "road_frequency_response", "RoadResponse",
     "channel_time_response", "road_step_response", "settling_time", "resonance_peaks",
@@ -31,11 +44,12 @@ _ROAD_INPUTS = {"zr_dot": "velocity", "w_dot": "velocity", "zt": "displacement"}
 ROADS = ("velocity", "displacement")
 
 
-def _road_input(sys: ct.StateSpace) -> tuple[str, str]:
+def _road_input(sys: ct.StateSpace, owner: str = "road_frequency_response") -> tuple[str, str]:
     for name in sys.input_labels:
         if name in _ROAD_INPUTS:
             return name, _ROAD_INPUTS[name]
-    raise ParameterError(f"system {sys.name!r} has no road input ({', '.join(_ROAD_INPUTS)})")
+    reject(owner, "sys", f"a quarter-car model with a road input ({', '.join(_ROAD_INPUTS)})",
+           sys.name)
 
 
 def _check_road(road: str) -> None:
@@ -43,14 +57,27 @@ def _check_road(road: str) -> None:
         raise ParameterError(f"road must be one of {ROADS}; got {road!r}")
 
 
-def _channel(sys: ct.StateSpace, output: str, input_: str):
+def _channel(sys: ct.StateSpace, output: str, input_: str, owner: str = "channel_response"):
     """``(A, b, c, d)`` of one input-output channel, by signal name."""
-    try:
-        i, j = sys.output_index[output], sys.input_index[input_]
-    except KeyError:
-        raise ParameterError(f"system {sys.name!r} has outputs {sys.output_labels} and "
-                             f"inputs {sys.input_labels}; got {output!r}, {input_!r}") from None
+    if output not in sys.output_index:
+        reject(owner, "output", f"one of the outputs of {sys.name!r}: {tuple(sys.output_labels)}", output)
+    if input_ not in sys.input_index:
+        reject(owner, "input_", f"one of the inputs of {sys.name!r}: {tuple(sys.input_labels)}", input_)
+    i, j = sys.output_index[output], sys.input_index[input_]
     return sys.A, sys.B[:, j], sys.C[i], float(sys.D[i, j])
+
+
+def _positive_frequencies(value) -> np.ndarray:
+    a = _POSITIVE_ARRAY.test(value)
+    if a.ndim > 1:
+        raise ValueError
+    return np.atleast_1d(a)
+
+
+_POSITIVE_ARRAY = array(gt=0)
+#: Frequencies of a road response: > 0 (the conversions divide by ``j omega``).
+_ROAD_FREQUENCIES = Rule("a frequency or a 1-D array of finite frequencies > 0 (rad/s; "
+                         "the road conversions divide by j omega)", _positive_frequencies)
 
 
 def _modal_gains(A, b, c):
@@ -62,6 +89,7 @@ def _modal_gains(A, b, c):
     return lam, (c @ V) * np.linalg.solve(V, b.astype(complex))
 
 
+@checked(sys=STATE_SPACE_RULE, omega=FREQUENCIES_RULE, output=text(), input_=text())
 def channel_response(sys: ct.StateSpace, omega, output: str, input_: str) -> np.ndarray:
     """``c (jw I - A)^-1 b + d`` for one named channel (see
     :func:`lg_avc.core.frequency.frequency_response`), with this module's error
@@ -70,6 +98,7 @@ def channel_response(sys: ct.StateSpace, omega, output: str, input_: str) -> np.
     return frequency_response(sys, omega, output, input_)
 
 
+@checked(sys=STATE_SPACE_RULE, omega=_ROAD_FREQUENCIES, output=text(), road=choice(ROADS))
 def road_frequency_response(sys: ct.StateSpace, omega, output: str,
                             road: str = "velocity") -> np.ndarray:
     """Complex response of ``output`` per unit road velocity or displacement.
@@ -117,6 +146,13 @@ class RoadResponse:
     final: float
 
 
+@checked(
+    sys=STATE_SPACE_RULE,
+    t=TIMES_RULE,
+    output=text(),
+    input_=text(),
+    kind=choice(('step', 'impulse')),
+)
 def channel_time_response(sys: ct.StateSpace, t, output: str, input_: str,
                           kind: str = "step") -> np.ndarray:
     """Exact step or impulse response of one channel from the eigen-decomposition.
@@ -127,10 +163,11 @@ def channel_time_response(sys: ct.StateSpace, t, output: str, input_: str,
     (true for every model here; checked); the tests compare it with
     :func:`control.step_response`.
     """
-    A, b, c, d = _channel(sys, output, input_)
+    A, b, c, d = _channel(sys, output, input_, "channel_time_response")
     modal = _modal_gains(A, b, c)
     if modal is None or np.min(np.abs(modal[0])) < 1e-9 * np.max(np.abs(modal[0])):
-        raise ParameterError("state matrix is defective or singular; use control.step_response")
+        reject("channel_time_response", "sys", "a model with a diagonalisable, invertible state "
+               "matrix (otherwise use control.step_response)", sys.name)
     lam, gains = modal
     E = np.exp(np.outer(np.asarray(t, dtype=float), lam))
     if kind == "step":
@@ -140,6 +177,7 @@ def channel_time_response(sys: ct.StateSpace, t, output: str, input_: str,
     raise ParameterError(f"kind must be 'step' or 'impulse'; got {kind!r}")
 
 
+@checked(sys=STATE_SPACE_RULE, t=TIMES_RULE, output=text(), road=choice(ROADS), amplitude=FINITE)
 def road_step_response(sys: ct.StateSpace, t, output: str, road: str = "velocity",
                        amplitude: float = 1.0) -> RoadResponse:
     """Response of ``output`` to a step of road velocity or road displacement.
@@ -155,13 +193,8 @@ def road_step_response(sys: ct.StateSpace, t, output: str, road: str = "velocity
         For an unknown ``road``, a non-finite amplitude, or a velocity step on
         the displacement-driven model of [45] (a ramp; not offered).
     """
-    _check_road(road)
-    if isinstance(amplitude, bool) or not isinstance(amplitude, (int, float)) \
-            or not math.isfinite(amplitude):
-        raise ParameterError(f"amplitude must be a finite real number; got {amplitude!r}")
-    name, native = _road_input(sys)
-    t = np.asarray(t, dtype=float)
-    A, b, c, d = _channel(sys, output, name)
+    name, native = _road_input(sys, "road_step_response")
+    A, b, c, d = _channel(sys, output, name, "road_step_response")
     if native == road:
         y = channel_time_response(sys, t, output, name, "step")
         final = float(d - c @ np.linalg.solve(A, b))
@@ -169,11 +202,12 @@ def road_step_response(sys: ct.StateSpace, t, output: str, road: str = "velocity
         y = channel_time_response(sys, t, output, name, "impulse")
         final = 0.0
     else:
-        raise ParameterError("a road-velocity step on a road-displacement model is a ramp; "
-                             "use road='displacement'")
+        reject("road_step_response", "road", "'displacement' for a model driven by the road "
+               "displacement (a road-velocity step would be a ramp)", road)
     return RoadResponse(t, y * amplitude, final * amplitude)
 
 
+@checked(response=instance(RoadResponse), fraction=real(gt=0, lt=1))
 def settling_time(response: RoadResponse, fraction: float = SETTLING_BAND.value) -> float:
     """Time after which the output stays within ``fraction`` of its peak |y|
     around the final value (s).
@@ -192,22 +226,28 @@ def settling_time(response: RoadResponse, fraction: float = SETTLING_BAND.value)
     if outside.size == 0:
         return float(t[0])
     if outside[-1] >= len(t) - 1:
-        raise ParameterError("the response has not settled within the time vector; "
-                             "lengthen t")
+        reject("settling_time", "response", "a response that has settled within its time vector "
+               f"(this one has not settled: it is outside the {fraction:g} band at the last "
+               "sample; lengthen t)", response.t[-1])
     return float(t[outside[-1] + 1])
 
 
+@checked(omega=GRID_RULE, H=array(dtype=complex, ndim=1))
 def resonance_peaks(omega, H) -> tuple[np.ndarray, np.ndarray]:
     """Frequencies and magnitudes (dB) of the local maxima of ``|H|``.
 
     Interior grid points only; the frequency unit is that of ``omega``.
     """
+    if np.shape(H) != np.shape(omega):
+        reject("resonance_peaks", "H", f"a 1-D array of {np.size(omega)} responses (one per point "
+               "of omega)", H)
     omega = np.asarray(omega, dtype=float)
     mag = np.abs(np.asarray(H))
     k = np.nonzero((mag[1:-1] > mag[:-2]) & (mag[1:-1] >= mag[2:]))[0] + 1
     return omega[k], magnitude_db(mag[k])
 
 
+@checked(frequencies=array(gt=0, nonempty=False))
 def decade_band(frequencies) -> tuple[float, float]:
     """The smallest interval between powers of ten holding all ``frequencies``.
 
@@ -220,6 +260,13 @@ def decade_band(frequencies) -> tuple[float, float]:
     return (float(10.0 ** np.floor(lo)), float(10.0 ** np.ceil(hi)))
 
 
+@checked(
+    sys=STATE_SPACE_RULE,
+    output=text(),
+    road=choice(ROADS),
+    unit=choice(('Hz', 'rad/s')),
+    omega=optional(GRID_RULE),
+)
 def resonance_band(sys: ct.StateSpace, output: str, road: str = "velocity",
                    unit: str = "Hz", omega=None) -> tuple[float, float]:
     """Decade band that holds every resonance peak of ``output`` per road input.
@@ -239,14 +286,19 @@ def resonance_band(sys: ct.StateSpace, output: str, road: str = "velocity",
     return decade_band(resonance_peaks(axis, H)[0])
 
 
+@checked(sys=STATE_SPACE_RULE, input_=text())
 def steady_state(sys: ct.StateSpace, input_: str) -> dict[str, float]:
     """Steady-state value of every output for a unit step of ``input_``
     (``D - C A^-1 B``; needs an invertible ``A``)."""
+    if input_ not in sys.input_index:
+        reject("steady_state", "input_", f"an input of {sys.name!r}: one of "
+               f"{tuple(sys.input_labels)}", input_)
     j = sys.input_index[input_]
     g = sys.D[:, j] - sys.C @ np.linalg.solve(sys.A, sys.B[:, j])
     return {name: float(g[i]) for i, name in enumerate(sys.output_labels)}
 
 
+@checked(sys=STATE_SPACE_RULE, output=text(), road=choice(ROADS), omega=optional(GRID_RULE))
 def highest_peak(sys: ct.StateSpace, output: str, road: str = "velocity",
                  omega=None) -> tuple[float, float]:
     """Frequency (rad/s) and magnitude (dB) of the highest resonance peak of

@@ -13,13 +13,27 @@ from collections.abc import Sequence
 import control as ct
 import numpy as np
 
+from lg_avc.core.arguments import STATE_SPACE_RULE
 from lg_avc.core.mechanics import mechanical_state_space
-from lg_avc.core.validation import ParameterError
+from lg_avc.core.validation import (
+    NONNEGATIVE,
+    POSITIVE,
+    Rule,
+    ParameterError,
+    anything,
+    array,
+    checked,
+    choice,
+    instance,
+    sequence,
+    text,
+)
 
 __all__ = ["BodyWheelModes", "body_wheel_modes", "check_type", "absolute_model",
     "relative_coordinates", "gain_block"]
 
 
+@checked(value=anything('any value (checked against cls)'), cls=instance((type, tuple), 'a class'))
 def check_type(value, cls) -> None:
     if not isinstance(value, cls):
         raise ParameterError(f"expected {cls.__name__}; got {value!r} of type "
@@ -34,6 +48,16 @@ def _two_mass_matrices(ms, mu, ks, cs, kt, ct_):
     return M, C, K
 
 
+@checked(
+    ms=POSITIVE,
+    mu=POSITIVE,
+    ks=POSITIVE,
+    cs=NONNEGATIVE,
+    kt=POSITIVE,
+    ct_=NONNEGATIVE,
+    force_sign=choice((1.0, -1.0)),
+    name=text(),
+)
 def absolute_model(ms, mu, ks, cs, kt, ct_, force_sign: float, name: str) -> ct.StateSpace:
     """Quarter car in absolute coordinates from ``M q'' + C q' + K q = Bf u``.
 
@@ -59,6 +83,7 @@ _REL_ROWS = {
 }
 
 
+@checked(sys=STATE_SPACE_RULE, order=sequence(choice(tuple(_REL_ROWS)), unique=True))
 def relative_coordinates(sys: ct.StateSpace, order: Sequence[str]):
     """Rewrite an absolute model in deflection coordinates ``x = T xi + e zr``.
 
@@ -108,6 +133,16 @@ class BodyWheelModes:
         return self.wheel / (2.0 * math.pi)
 
 
+_SUSPENSION = Rule("a quarter-car parameter table (Table 5.1, 5.2 or 5.3: ms, mu, ks, kt)",
+                   lambda p: p if all(isinstance(getattr(p, n, None), float)
+                                      for n in ("ms", "mu", "ks", "kt")) else _refuse())
+
+
+def _refuse():
+    raise TypeError
+
+
+@checked(p=_SUSPENSION)
 def body_wheel_modes(p) -> BodyWheelModes:
     """Body-bounce and wheel-hop frequencies of any of the three tables.
 
@@ -122,6 +157,7 @@ def body_wheel_modes(p) -> BodyWheelModes:
     return BodyWheelModes(float(w[0]), float(w[1]), shapes[:, 0], shapes[:, 1])
 
 
+@checked(D=array(), inputs=sequence(text()), outputs=sequence(text()), name=text())
 def gain_block(D, inputs, outputs, name) -> ct.StateSpace:
     """A static gain ``y = D u`` as a state-space block for interconnection."""
     D = np.atleast_2d(np.asarray(D, dtype=float))

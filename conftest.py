@@ -1,0 +1,96 @@
+"""Test configuration of the whole project (loaded for every pytest run inside it).
+
+* **The kernels' environment** is pinned (:mod:`tools.kernel_environment`:
+  ``MPLBACKEND``, ``MATPLOTLIBRC``, ``PYTHONHASHSEED``, the kernel spec, ...),
+  so a user's shell cannot change what nbval's kernels print or draw.
+  matplotlib is switched to Agg inside the test process only.
+* **Figures go to a temporary folder**: ``LG_AVC_FIGURES`` points
+  ``save_figure`` (in nbval's kernels too) at a folder outside the checkout.
+  nbval compares the PNG outputs too (``image/png``, normally skipped), and
+  ``tests/test_committed_figures.py`` checks that every committed
+  ``figures/*.png`` is byte-for-byte the image its notebook's stored output
+  shows; together a committed PNG that differs from what its notebook draws
+  fails.
+* **Nothing under the checkout changes**: the controller takes a snapshot of
+  the files (sizes and modification times, caches and ``.venv`` excluded)
+  when the session starts and fails the run if it differs at the end.
+* **The whole suite runs from any directory**: ``pytest`` with no paths run
+  inside ``tests/`` or ``notebooks/`` collects the ``testpaths`` of the
+  project, not the subset below the working directory.
+"""
+
+from __future__ import annotations
+
+import atexit
+import os
+import shutil
+import sys
+import tempfile
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent
+sys.path.insert(0, str(ROOT / "tools"))
+from kernel_environment import pin  # noqa: E402  (tools/ is not a package)
+
+pin()
+os.environ["LG_AVC_FIGURE_LINT"] = "1"   # save_figure checks every figure (nbval kernels inherit this)
+if not os.environ.get("PYTEST_XDIST_WORKER"):
+    _FIGURES = tempfile.mkdtemp(prefix="lg-avc-figures-")
+    atexit.register(shutil.rmtree, _FIGURES, True)
+    os.environ["LG_AVC_FIGURES"] = _FIGURES   # the xdist workers inherit it
+
+import matplotlib  # noqa: E402
+
+matplotlib.use("Agg")
+
+#: Not part of the snapshot: environments, caches, version control.
+_SKIPPED = {".git", ".venv", "__pycache__", ".pytest_cache", ".ipynb_checkpoints"}
+
+
+def _snapshot(root: Path) -> dict[str, tuple[int, int]]:
+    out = {}
+    for folder, dirs, files in os.walk(root):
+        dirs[:] = [d for d in dirs if d not in _SKIPPED and not d.startswith(".venv")]
+        for name in files:
+            path = Path(folder) / name
+            try:
+                stat = path.stat()
+            except FileNotFoundError:
+                continue
+            out[path.relative_to(root).as_posix()] = (stat.st_size, stat.st_mtime_ns)
+    return out
+
+
+def pytest_configure(config):
+    if config.args_source == pytest.Config.ArgsSource.INVOCATION_DIR \
+            and config.invocation_params.dir != config.rootpath:
+        config.args[:] = [str(config.rootpath / p) for p in config.getini("testpaths")]
+    if not hasattr(config, "workerinput"):
+        config.stash[_BEFORE] = _snapshot(config.rootpath)
+
+
+_BEFORE = pytest.StashKey[dict]()
+
+
+def pytest_collection_modifyitems(session, config, items):
+    # nbval skips image outputs unless told otherwise: compare the PNGs too.
+    for item in items:
+        parent = item.parent
+        skip = getattr(parent, "skip_compare", None)
+        if skip is not None and "image/png" in skip:
+            parent.skip_compare = tuple(k for k in skip if k != "image/png")
+
+
+def pytest_sessionfinish(session, exitstatus):
+    config = session.config
+    if hasattr(config, "workerinput") or _BEFORE not in config.stash:
+        return
+    before, after = config.stash[_BEFORE], _snapshot(config.rootpath)
+    changed = sorted(p for p in before.keys() | after.keys() if before.get(p) != after.get(p))
+    if changed:
+        shown = ", ".join(changed[:10]) + (f" and {len(changed) - 10} more" if len(changed) > 10 else "")
+        session.config.get_terminal_writer().line(
+            f"ERROR: the test run changed files under the checkout: {shown}", red=True)
+        session.exitstatus = pytest.ExitCode.TESTS_FAILED

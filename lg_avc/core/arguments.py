@@ -1,0 +1,76 @@
+"""The argument rules shared by the public functions besides the case
+(:data:`lg_avc.core.parameters.CASE_RULE`): a python-control system,
+frequencies and frequency grids, a frequency band, a signal of a system,
+sample times.
+
+They are :class:`lg_avc.core.validation.Rule` objects, used with
+:func:`lg_avc.core.validation.checked` (``@checked(sys=SYSTEM_RULE,
+omega=GRID_RULE)``) like the rules of the parameter tables.
+"""
+
+from __future__ import annotations
+
+import control as ct
+import numpy as np
+
+from lg_avc.core.validation import (
+    POSITIVE,
+    Rule,
+    any_of,
+    array,
+    instance,
+    integer,
+    optional,
+    pair,
+    text,
+)
+
+__all__ = ["SYSTEM_RULE", "STATE_SPACE_RULE", "FREQUENCIES_RULE", "GRID_RULE",
+           "BAND_RULE", "SIGNAL_RULE", "ROOTS_RULE", "TIMES_RULE"]
+
+
+#: A python-control system.
+SYSTEM_RULE = instance((ct.StateSpace, ct.TransferFunction),
+                       "a python-control system (StateSpace or TransferFunction)")
+
+#: A python-control state space.
+STATE_SPACE_RULE = instance(ct.StateSpace, "a python-control StateSpace")
+
+_NONNEGATIVE_ARRAY = array(ge=0)
+
+
+def _frequencies(value) -> np.ndarray:
+    a = _NONNEGATIVE_ARRAY.test(value)
+    if a.ndim > 1:
+        raise ValueError
+    return np.atleast_1d(a)
+
+
+#: Frequencies at which to evaluate a response: a number or a 1-D array, rad/s, >= 0.
+FREQUENCIES_RULE = Rule("a frequency or a 1-D array of finite frequencies >= 0 (rad/s)",
+                        _frequencies)
+
+#: A frequency grid for peaks, bands and plots: 1-D, strictly increasing, every point > 0 rad/s
+#: (a point at 0 would put the static response, or an integrator's infinity, on a log axis).
+GRID_RULE = array(ndim=1, gt=0, increasing=True)
+
+#: A frequency band ``(w_lo, w_hi)`` in rad/s with ``0 < w_lo < w_hi``.
+BAND_RULE = pair(POSITIVE)
+
+#: One input or output of a system: its name or its index (checked against the system later).
+SIGNAL_RULE = optional(any_of(text(), integer(ge=0)))
+
+def _roots(value) -> np.ndarray:
+    a = _COMPLEX_ARRAY.test(value)
+    if a.ndim > 1:
+        raise ValueError
+    return np.atleast_1d(a)
+
+
+_COMPLEX_ARRAY = array(dtype=complex, nonempty=False)
+
+#: Roots of a polynomial (poles or zeros): a number or a 1-D array of finite complex numbers.
+ROOTS_RULE = Rule("a 1-D array of finite complex numbers (poles or zeros)", _roots)
+
+#: Sample times of a simulation: 1-D, strictly increasing, from t >= 0 (s).
+TIMES_RULE = array(ndim=1, ge=0, increasing=True)
