@@ -1,6 +1,9 @@
 """requirements.txt and environment.yml pin the same versions; the package installs."""
 
+import ast
 import re
+import sys
+import tomllib
 from importlib import metadata
 from pathlib import Path
 
@@ -65,3 +68,20 @@ def test_slycot_is_available_to_python_control():
     import control
 
     assert control.slycot_check()
+
+
+def test_pyproject_declares_every_package_lg_avc_imports():
+    """``pip install .`` alone must give lg_avc what it imports (ipywidgets for the explorer)."""
+    declared = {re.split(r"[<>=!~ \[]", d)[0].lower().replace("_", "-")
+                for d in tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["dependencies"]}
+    imported = set()
+    for path in (ROOT / "lg_avc").rglob("*.py"):
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if isinstance(node, ast.Import):
+                imported |= {a.name.split(".")[0] for a in node.names}
+            elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
+                imported.add(node.module.split(".")[0])
+    third_party = {m for m in imported if m != "lg_avc" and m not in sys.stdlib_module_names}
+    missing = sorted(m.replace("_", "-") for m in third_party
+                     if m.replace("_", "-") not in declared)
+    assert not missing, f"imported by lg_avc but not in pyproject.toml's dependencies: {missing}"

@@ -40,6 +40,7 @@ from __future__ import annotations
 
 import argparse
 import asyncio
+import atexit
 import json
 import os
 import subprocess
@@ -49,16 +50,24 @@ import threading
 import time
 from pathlib import Path
 
-import nbformat
+#: Exit status after Ctrl-C (128 + SIGINT), as a shell reports it.
+INTERRUPTED = 130
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from kernel_environment import pin  # noqa: E402  (tools/ is not a package)
+try:
+    import nbformat
+
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+    from kernel_environment import pin  # noqa: E402  (tools/ is not a package)
+except KeyboardInterrupt:  # Ctrl-C while starting up: nothing has run yet
+    print("interrupted before any notebook ran", file=sys.stderr)
+    sys.exit(INTERRUPTED)
 
 ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOKS = ROOT / "notebooks"
 REPORTS = ROOT / "reports"
 FIGURES = ROOT / "figures"
-TIMINGS = REPORTS / "timings.json"
+#: Wall times of the last build (in the reports folder), for the schedule of the next.
+TIMINGS = "timings.json"
 
 METADATA = {
     "kernelspec": {"display_name": "Python 3 (ipykernel)", "language": "python", "name": "python3"},
@@ -66,11 +75,25 @@ METADATA = {
 }
 RANDOM_MIME = ("application/vnd.jupyter.widget-view+json",)
 
-#: Exit status after Ctrl-C (128 + SIGINT), as a shell reports it.
-INTERRUPTED = 130
-
 #: Estimated wall time (s) of rendering the derived files, for the schedule.
 ARTIFACTS_ESTIMATE = 6.0
+
+
+#: Kernel managers of this build (their kernels are killed if the build is interrupted).
+_MANAGERS: list = []
+
+
+def _kill_kernels() -> None:
+    """Kill the kernel processes still running (each has a session, hence a group, of its own)."""
+    import signal
+
+    for km in _MANAGERS:
+        process = getattr(getattr(km, "provisioner", None), "process", None)
+        if process is not None and process.poll() is None:
+            try:
+                os.killpg(process.pid, signal.SIGKILL)
+            except (ProcessLookupError, PermissionError):
+                process.kill()
 
 
 class NotebookFailed(RuntimeError):
@@ -156,22 +179,41 @@ async def execute(path: Path, nb, reports: Path, timeout: int = 600) -> float:
     # CurveZMQ between client and kernel where available (ipykernel >= 7.3 warns otherwise).
     km = AsyncKernelManager(kernel_name="python3",
                             transport_encryption="auto" if zmq.has("curve") else "disabled")
+    _MANAGERS.append(km)
     client = NotebookClient(nb, km=km, kernel_name="python3", timeout=timeout,
                             allow_errors=False, record_timing=False,
                             resources={"metadata": {"path": str(path.parent)}})
+    # The kernel's own log (warnings, a crash) goes to a file beside the HTML copies (or to a
+    # temporary file, removed if the notebook runs through).
+    if reports is None:
+        log = tempfile.NamedTemporaryFile(prefix=f"{path.stem}.", suffix=".kernel.log",
+                                          delete=False)
+    else:
+        reports.mkdir(parents=True, exist_ok=True)
+        log = open(reports / f"{path.stem}.kernel.log", "wb")  # noqa: SIM115 - closed below
     start = time.perf_counter()
+    now = False
     try:
-        await client.async_execute()
+        await client.async_execute(stdout=log, stderr=log)
     except CellExecutionError:
         raise NotebookFailed(f"{shown(path)}: {_failed_cell(nb)}") from None
-    except (asyncio.CancelledError, NotebookFailed):
+    except asyncio.CancelledError:
+        now = True  # interrupted: stop the kernel at once
+        raise
+    except NotebookFailed:
         raise
     except Exception as exc:  # noqa: BLE001 - a dead kernel, a timeout: name the notebook
-        raise NotebookFailed(f"{shown(path)}: {type(exc).__name__}: {one_line(exc)}") from None
+        raise NotebookFailed(f"{shown(path)}: {type(exc).__name__}: {one_line(exc)} "
+                             f"(kernel log: {shown(Path(log.name))})") from None
     finally:
+        # nbclient registers an exit handler per client and may leave it when cancelled.
+        atexit.unregister(client._cleanup_kernel)
         if km.has_kernel:  # the client does not own a kernel manager it was given
-            await asyncio.shield(km.shutdown_kernel(now=False))
+            await asyncio.shield(km.shutdown_kernel(now=now))
+        log.close()
     elapsed = time.perf_counter() - start
+    if reports is None:
+        Path(log.name).unlink(missing_ok=True)
 
     def store():
         from html_export import export_html
@@ -179,7 +221,8 @@ async def execute(path: Path, nb, reports: Path, timeout: int = 600) -> float:
         normalise(nb)
         text = nbformat.writes(nb)
         write_atomically(path, (text if text.endswith("\n") else text + "\n").encode("utf-8"))
-        export_html(nb, path, reports)
+        if reports is not None:
+            export_html(nb, path, reports)
 
     try:
         await asyncio.to_thread(store)
@@ -201,14 +244,24 @@ json.dump(render(read), sys.stdout)
 
 
 async def render_artifacts() -> dict[str, str]:
-    """The new text of every derived file, rendered in a separate process (path -> text)."""
-    out = await asyncio.to_thread(subprocess.run, [sys.executable, "-c", _RENDER, str(ROOT)],
-                                  capture_output=True, text=True, encoding="utf-8")
-    if out.returncode:
-        lines = [line for line in out.stderr.splitlines() if line.strip()]
+    """The new text of every derived file, rendered in a separate process (path -> text).
+
+    The process has a session of its own (a Ctrl-C reaches the builder only, which stops it).
+    """
+    proc = await asyncio.create_subprocess_exec(
+        sys.executable, "-c", _RENDER, str(ROOT), stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+        start_new_session=True)
+    try:
+        stdout, stderr = await proc.communicate()
+    except asyncio.CancelledError:
+        proc.kill()
+        await proc.wait()
+        raise
+    if proc.returncode:
+        lines = [line for line in stderr.decode("utf-8", "replace").splitlines() if line.strip()]
         raise NotebookFailed(f"derived files (lg_avc.presentation.artifacts): "
-                             f"{lines[-1] if lines else f'exit status {out.returncode}'}")
-    return json.loads(out.stdout)
+                             f"{lines[-1] if lines else f'exit status {proc.returncode}'}")
+    return json.loads(stdout.decode("utf-8"))
 
 
 def write_artifacts(texts: dict[str, str]) -> list[str]:
@@ -218,11 +271,15 @@ def write_artifacts(texts: dict[str, str]) -> list[str]:
     return list(texts)
 
 
-def _estimates(paths: list[Path]) -> dict[str, float]:
+def _timings(reports: Path | None) -> dict[str, float]:
     try:
-        known = json.loads(TIMINGS.read_text(encoding="utf-8"))
-    except (OSError, ValueError):
-        known = {}
+        return json.loads((reports / TIMINGS).read_text(encoding="utf-8"))
+    except (OSError, ValueError, TypeError):
+        return {}
+
+
+def _estimates(paths: list[Path], reports: Path | None) -> dict[str, float]:
+    known = _timings(reports)
     # Without a previous build, the file size stands for the run time (outputs, figures).
     return {shown(p): float(known.get(shown(p), p.stat().st_size / 1e5)) for p in paths}
 
@@ -230,7 +287,7 @@ def _estimates(paths: list[Path]) -> dict[str, float]:
 async def build(notebooks: list[tuple[Path, object]], jobs: int, artifacts: bool,
                 reports: Path) -> tuple[dict[str, float], list[str]]:
     """Run the notebooks (and the derived files) on ``jobs`` slots, longest first."""
-    estimate = _estimates([p for p, _ in notebooks])
+    estimate = _estimates([p for p, _ in notebooks], reports)
     queue = sorted(notebooks, key=lambda item: -estimate[shown(item[0])])
     slots = asyncio.Semaphore(jobs)
     times: dict[str, float] = {}
@@ -277,6 +334,11 @@ def _run_in_thread(coroutine):
         except BaseException as exc:  # noqa: BLE001 - handed to the main thread
             result["error"] = exc
         finally:
+            # nbclient leaves helper tasks (kernel polling) behind when cancelled: end them.
+            pending = [t for t in asyncio.all_tasks(loop) if not t.done()]
+            for t in pending:
+                t.cancel()
+            loop.run_until_complete(asyncio.gather(*pending, return_exceptions=True))
             loop.run_until_complete(loop.shutdown_asyncgens())
             loop.close()
 
@@ -289,7 +351,7 @@ def _run_in_thread(coroutine):
         task = result.get("task")
         if task is not None and not loop.is_closed():
             loop.call_soon_threadsafe(task.cancel)
-        thread.join(30)
+        thread.join(5)
         raise
     if "error" in result:
         raise result["error"]
@@ -314,6 +376,7 @@ def main(argv: list[str] | None = None) -> int:
                         help="do not rewrite the derived files (ledger CSV, README results)")
     parser.add_argument("--reports", type=Path, default=REPORTS,
                         help="folder of the HTML copies (default: reports/)")
+    parser.add_argument("--no-html", action="store_true", help="do not write the HTML copies")
     args = parser.parse_args(argv)
     if args.jobs < 1:
         parser.error("--jobs must be an integer >= 1")
@@ -323,23 +386,30 @@ def main(argv: list[str] | None = None) -> int:
     try:
         notebooks = [(p, read_notebook(p)) for p in paths]
         times, written = _run_in_thread(build(notebooks, args.jobs, not args.no_artifacts,
-                                              args.reports))
+                                              None if args.no_html else args.reports))
     except NotebookFailed as exc:
         print(f"FAILED  {exc}", file=sys.stderr)
         return 1
     except KeyboardInterrupt:
+        # The kernels were asked to stop; kill what is left and leave at once (the exit handlers
+        # of nbclient and jupyter_client would wait on their channels and report on stderr).
+        _kill_kernels()
         print("interrupted: the kernels are shut down; every file is either as before or "
               "completely rewritten", file=sys.stderr)
-        return INTERRUPTED
+        sys.stdout.flush()
+        sys.stderr.flush()
+        folder = os.environ.get("LG_AVC_IPYTHONDIR")
+        if folder and Path(folder).name.startswith("lg-avc-ipython-"):
+            import shutil
+
+            shutil.rmtree(folder, ignore_errors=True)
+        os._exit(INTERRUPTED)
     for relative in written:
         print(f"{relative:<52} written")
-    try:
-        known = json.loads(TIMINGS.read_text(encoding="utf-8"))
-    except (OSError, ValueError):
-        known = {}
-    if args.reports == REPORTS:
-        write_atomically(TIMINGS, json.dumps({**known, **times}, indent=1, sort_keys=True)
-                         .encode("utf-8"))
+    if not args.no_html:
+        known = _timings(args.reports)
+        write_atomically(args.reports / TIMINGS, json.dumps({**known, **times}, indent=1,
+                                                            sort_keys=True).encode("utf-8"))
     print(f"{'total (wall)':<52} {time.perf_counter() - start:6.1f} s "
           f"({sum(times.values()):.1f} s of notebooks on {args.jobs} jobs)")
     return 0

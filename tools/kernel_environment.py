@@ -11,8 +11,8 @@ depend on the user's shell:
 * ``PYTHONHASHSEED=0`` (string hashing, hence set order, as committed);
 * one BLAS/OpenMP thread per kernel (the builder runs kernels side by side);
 * ``PYTHONUTF8=1`` (``LANG=C`` must not change text output);
-* ``IPYTHONDIR`` is a fresh empty folder (a user's IPython profile and its
-  startup scripts run in every kernel otherwise);
+* ``IPYTHONDIR`` is a fresh folder with no history database (a user's IPython
+  profile and its startup scripts would run in every kernel otherwise);
 * ``JUPYTER_PATH`` starts with this environment's ``share/jupyter``, so the
   ``python3`` kernel is this environment's Python even if the user has
   another ``python3`` kernel spec installed;
@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import atexit
 import importlib.util
+import json
 import os
 import shutil
 import sys
@@ -62,8 +63,12 @@ def pin(environ: MutableMapping[str, str] = os.environ) -> MutableMapping[str, s
     environ["MATPLOTLIBRC"] = _matplotlibrc()
     environ["JUPYTER_PATH"] = str(Path(sys.prefix) / "share" / "jupyter")
     if not environ.get("LG_AVC_IPYTHONDIR"):
-        folder = tempfile.mkdtemp(prefix="lg-avc-ipython-")
+        folder = Path(tempfile.mkdtemp(prefix="lg-avc-ipython-"))
+        # No history database: kernels share the folder and it is removed at exit.
+        (folder / "profile_default").mkdir()
+        (folder / "profile_default" / "ipython_config.json").write_text(
+            json.dumps({"HistoryManager": {"enabled": False}}), encoding="utf-8")
         atexit.register(shutil.rmtree, folder, True)
-        environ["LG_AVC_IPYTHONDIR"] = folder
+        environ["LG_AVC_IPYTHONDIR"] = str(folder)
     environ["IPYTHONDIR"] = environ["LG_AVC_IPYTHONDIR"]
     return environ

@@ -98,9 +98,9 @@ class AVCParameters(ParameterSet):
         spread = moduli.max() / moduli.min() if moduli.min() > 0 else math.inf
         if not spread <= SPREAD_LIMIT:
             raise ParameterError(
-                f"AVCParameters.(M1, M2, k1, k2, k3, c) must give poles whose moduli span at most "
-                f"a factor {SPREAD_LIMIT:g} (double precision resolves them only so far); "
-                f"these span {spread:.3g}")
+                f"AVCParameters.(M1, M2, k1, k2, k3, c) must be a set whose poles' moduli span "
+                f"at most a factor {SPREAD_LIMIT:g} (double precision resolves them only so "
+                f"far); got a span of {spread:.3g}")
 
     @property
     def operating_frequency(self) -> float:

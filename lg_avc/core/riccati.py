@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from lg_avc.core.validation import array, checked, optional
+from lg_avc.core.validation import array, checked, optional, reject
 
 __all__ = ["riccati_residual"]
 

@@ -447,12 +447,15 @@ def mapping(keys: Rule | None = None, values: Rule | None = None) -> Rule:
 def any_of(*rules: Rule) -> Rule:
     """A value passing one of ``rules`` (tried in order)."""
     def test(value):
+        unknown = False
         for rule in rules:
             try:
                 return rule.test(value)
+            except _Unknown:
+                unknown = True
             except (TypeError, ValueError, OverflowError):
                 continue
-        raise ValueError
+        raise _Unknown if unknown else ValueError
 
     return Rule(" or ".join(r.wanted for r in rules), test)
 

@@ -22,6 +22,7 @@ from lg_avc.core.validation import (
     FINITE,
     ParameterError,
     Rule,
+    UnknownNameError,
     array,
     checked,
     choice,
@@ -60,9 +61,11 @@ def _check_road(road: str) -> None:
 def _channel(sys: ct.StateSpace, output: str, input_: str, owner: str = "channel_response"):
     """``(A, b, c, d)`` of one input-output channel, by signal name."""
     if output not in sys.output_index:
-        reject(owner, "output", f"one of the outputs of {sys.name!r}: {tuple(sys.output_labels)}", output)
+        reject(owner, "output", f"one of the outputs of {sys.name!r}: {tuple(sys.output_labels)}",
+               output, UnknownNameError)
     if input_ not in sys.input_index:
-        reject(owner, "input_", f"one of the inputs of {sys.name!r}: {tuple(sys.input_labels)}", input_)
+        reject(owner, "input_", f"one of the inputs of {sys.name!r}: {tuple(sys.input_labels)}",
+               input_, UnknownNameError)
     i, j = sys.output_index[output], sys.input_index[input_]
     return sys.A, sys.B[:, j], sys.C[i], float(sys.D[i, j])
 
@@ -291,8 +294,8 @@ def steady_state(sys: ct.StateSpace, input_: str) -> dict[str, float]:
     """Steady-state value of every output for a unit step of ``input_``
     (``D - C A^-1 B``; needs an invertible ``A``)."""
     if input_ not in sys.input_index:
-        reject("steady_state", "input_", f"an input of {sys.name!r}: one of "
-               f"{tuple(sys.input_labels)}", input_)
+        reject("steady_state", "input_", f"one of the inputs of {sys.name!r}: "
+               f"{tuple(sys.input_labels)}", input_, UnknownNameError)
     j = sys.input_index[input_]
     g = sys.D[:, j] - sys.C @ np.linalg.solve(sys.A, sys.B[:, j])
     return {name: float(g[i]) for i, name in enumerate(sys.output_labels)}

@@ -1,0 +1,135 @@
+"""The report builder: checked first, one line per failure, atomic, quiet on Ctrl-C, parallel
+and byte-identical, in a pinned kernel environment.
+
+Runs ``tools/build_reports.py`` as the user does, on small notebooks in a temporary folder
+(``--no-artifacts --reports <tmp>``), so nothing under the checkout is touched.
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import nbformat
+import psutil
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+BUILDER = ROOT / "tools" / "build_reports.py"
+
+
+def notebook(path: Path, *sources: str) -> Path:
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_code_cell(s) for s in sources]
+    nbformat.write(nb, path)
+    return path
+
+
+def build(tmp_path: Path, *paths: Path, jobs: int = 2, env: dict | None = None,
+          **kwargs) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [sys.executable, str(BUILDER), "--no-artifacts", "--no-html", "--jobs", str(jobs),
+         *map(str, paths)],
+        capture_output=True, text=True, env=dict(os.environ, **(env or {})), timeout=120, **kwargs)
+
+
+def builder():
+    sys.path.insert(0, str(ROOT / "tools"))
+    import build_reports
+
+    return build_reports
+
+
+def test_a_corrupt_notebook_stops_the_build_before_anything_runs(tmp_path, capsys):
+    good = notebook(tmp_path / "good.ipynb", "print(1)")
+    before = good.read_bytes()
+    corrupt = tmp_path / "corrupt.ipynb"
+    corrupt.write_text('{"cells": [', encoding="utf-8")
+    invalid = tmp_path / "invalid.ipynb"
+    invalid.write_text('{"cells": 3, "metadata": {}, "nbformat": 4, "nbformat_minor": 5}')
+    for bad, words in ((corrupt, "not a valid notebook"), (invalid, "not a valid notebook"),
+                       (tmp_path / "absent.ipynb", "cannot be read")):
+        status = builder().main(["--no-artifacts", "--no-html", str(good), str(bad)])
+        lines = capsys.readouterr().err.strip().splitlines()
+        assert status == 1
+        assert len(lines) == 1 and bad.name in lines[0] and words in lines[0], lines
+    assert good.read_bytes() == before
+
+
+def test_a_failing_cell_is_named_in_one_line_and_its_notebook_left_as_it_was(tmp_path):
+    failing = notebook(tmp_path / "failing.ipynb", "x = 1", "1 / 0")
+    before = failing.read_bytes()
+    out = build(tmp_path, failing)
+    assert out.returncode == 1
+    lines = out.stderr.strip().splitlines()
+    assert len(lines) == 1, out.stderr
+    assert "failing.ipynb" in lines[0] and "cell 1" in lines[0] and "ZeroDivisionError" in lines[0]
+    assert failing.read_bytes() == before
+
+
+def test_parallel_builds_are_byte_identical_whatever_the_shell_has(tmp_path):
+    """MPLBACKEND=Agg, PYTHONHASHSEED and PYTHONWARNINGS in the shell change nothing: the kernels
+    get the pinned environment; two notebooks side by side give the bytes of one after another."""
+    sources = ("import matplotlib, os\nprint(matplotlib.get_backend(), os.environ['PYTHONHASHSEED'])",
+               "print(list({'lg', 'avc', 'pra', 'lm', 'thesis'}))",
+               "import matplotlib.pyplot as plt\nplt.plot([0, 1], [1, 0]); plt.show()")
+    hostile = {"MPLBACKEND": "Agg", "PYTHONHASHSEED": "123", "PYTHONWARNINGS": "error"}
+    original = notebook(tmp_path / "original.ipynb", *sources).read_bytes()
+    built = []
+    for jobs, count in ((2, 2), (1, 1)):       # two side by side, then one alone
+        folder = tmp_path / f"jobs{jobs}"
+        folder.mkdir()
+        paths = [folder / f"n{i}.ipynb" for i in range(count)]
+        for path in paths:
+            path.write_bytes(original)
+        out = build(folder, *paths, jobs=jobs, env=hostile)
+        assert out.returncode == 0, out.stderr
+        built += [p.read_bytes() for p in paths]
+        assert not [p.name for p in folder.iterdir() if p.name.startswith(".")]  # no temp files
+    assert built[0] != original and built[0] == built[1] == built[2]
+    nb = nbformat.reads(built[0].decode(), 4)
+    assert nb.cells[0].outputs[0].text.split() == ["module://matplotlib_inline.backend_inline", "0"]
+    assert "image/png" in nb.cells[2].outputs[0].data
+
+
+@pytest.mark.skipif(not hasattr(signal, "SIGINT") or sys.platform == "win32", reason="POSIX")
+def test_ctrl_c_ends_the_build_quietly_and_shuts_the_kernels_down(tmp_path):
+    slow = notebook(tmp_path / "slow.ipynb", "import time\ntime.sleep(60)")
+    before = slow.read_bytes()
+    # As a terminal does: SIGINT to the whole foreground process group.
+    proc = subprocess.Popen(
+        [sys.executable, str(BUILDER), "--no-artifacts", "--no-html", str(slow)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+        start_new_session=True)
+    deadline = time.monotonic() + 60
+    kernels = []
+    while not kernels and time.monotonic() < deadline:   # wait until the kernel is up
+        kernels = [c for c in psutil.Process(proc.pid).children(recursive=True)
+                   if "ipykernel" in " ".join(c.cmdline())]
+        time.sleep(0.2)
+    assert kernels, "no kernel started"
+    time.sleep(2.0)  # into its first cell
+    os.killpg(proc.pid, signal.SIGINT)
+    out, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130
+    lines = [line for line in err.splitlines() if line.strip()]
+    assert len(lines) == 1 and lines[0].startswith("interrupted"), err
+    assert slow.read_bytes() == before
+    gone, alive = psutil.wait_procs(kernels, timeout=10)
+    assert not alive, "a kernel of the build is still running"
+
+
+def test_write_atomically_replaces_whole_files_only(tmp_path):
+    sys.path.insert(0, str(ROOT / "tools"))
+    from build_reports import write_atomically
+
+    target = tmp_path / "x.csv"
+    write_atomically(target, b"a,b\n")
+    stamp = target.stat().st_mtime_ns
+    write_atomically(target, b"a,b\n")        # same bytes: the file is not touched
+    assert target.stat().st_mtime_ns == stamp
+    write_atomically(target, b"c\n")
+    assert target.read_bytes() == b"c\n" and sorted(p.name for p in tmp_path.iterdir()) == ["x.csv"]

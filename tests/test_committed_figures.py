@@ -1,0 +1,69 @@
+"""Every committed ``figures/*.png`` is byte-for-byte the image its notebook shows.
+
+A notebook saves a figure with ``lp.save_figure``, whose output shows the saved PNG
+(``image/png``) under the text ``figures/<name>.png``. Here the stored output of every
+committed notebook is compared, in memory, with the committed file; nbval compares the
+stored output with what the notebook draws now (``conftest.py`` makes it compare PNGs and
+write them to a temporary folder). So a committed PNG that is truncated, deleted, edited or
+stale fails a test, and the test run writes nothing into ``figures/``.
+"""
+
+from __future__ import annotations
+
+import base64
+import json
+import re
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+FIGURES = ROOT / "figures"
+SAVED = re.compile(r"^'?figures/([a-z0-9_A-Z]+\.png)'?$")
+
+
+def saved_outputs() -> dict[str, list[tuple[str, int, bytes]]]:
+    """PNG file name -> [(notebook, cell index, the image bytes the stored output shows)]."""
+    out: dict[str, list[tuple[str, int, bytes]]] = {}
+    for path in sorted((ROOT / "notebooks").glob("*.ipynb")):
+        cells = json.loads(path.read_text(encoding="utf-8"))["cells"]
+        for index, cell in enumerate(cells):
+            for output in cell.get("outputs", []):
+                data = output.get("data", {})
+                text = "".join(data.get("text/plain", ""))
+                match = SAVED.match(text.strip())
+                if match and "image/png" in data:
+                    png = base64.b64decode("".join(data["image/png"]))
+                    out.setdefault(match[1], []).append((path.name, index, png))
+    return out
+
+
+OUTPUTS = saved_outputs()
+COMMITTED = sorted(p.name for p in FIGURES.glob("*.png"))
+
+
+def test_the_notebooks_show_saved_figures():
+    assert len(OUTPUTS) >= 30
+
+
+@pytest.mark.parametrize("name", COMMITTED)
+def test_a_committed_png_is_the_image_its_notebook_shows(name):
+    shown = OUTPUTS.get(name)
+    assert shown, f"figures/{name} is shown by no notebook output (saved by no notebook?)"
+    assert len(shown) == 1, f"figures/{name} is saved by several cells: {[s[:2] for s in shown]}"
+    notebook, cell, png = shown[0]
+    committed = (FIGURES / name).read_bytes()
+    assert committed[:8] == b"\x89PNG\r\n\x1a\n", f"figures/{name} is not a PNG file"
+    assert committed == png, (f"figures/{name} ({len(committed)} bytes) differs from the image "
+                              f"{notebook} cell {cell} shows ({len(png)} bytes): run the report "
+                              "command")
+
+
+def test_every_figure_a_notebook_shows_is_committed():
+    missing = sorted(set(OUTPUTS) - set(COMMITTED))
+    assert not missing, f"shown by a notebook but not in figures/: {missing}"
+
+
+def test_no_temporary_file_is_left_in_figures():
+    leftovers = sorted(p.name for p in FIGURES.iterdir() if p.name.startswith("."))
+    assert not leftovers, leftovers
