@@ -23,6 +23,19 @@ from lg_avc.audit.hypothesis_register import HYPOTHESIS_IDS
 from lg_avc.audit.printed import PRINTED_VALUES, PrintedValue
 from lg_avc.audit.registry import REPRODUCERS
 from lg_avc.audit.reproduction import STATUSES, Reproduction, Verdict, judge
+from lg_avc.core.validation import (
+    UnknownNameError,
+    anything,
+    checked,
+    choice,
+    instance,
+    mapping,
+    optional,
+    path,
+    reject,
+    sequence,
+    text,
+)
 
 __all__ = ["LedgerRow", "ledger", "csv_text", "ledger_csv", "write_ledger_csv", "status_counts"]
 
@@ -101,6 +114,11 @@ def _one_reading(values, reps, verdicts) -> list[Verdict]:
     return verdicts
 
 
+
+#: Ledger rows (a sequence of LedgerRow).
+_ROWS = sequence(instance(LedgerRow), nonempty=False)
+
+@checked(values=sequence(instance(PrintedValue), nonempty=False), registry=optional(mapping()))
 def ledger(
     values: Iterable[PrintedValue] = PRINTED_VALUES,
     registry: Mapping[str, Callable] | None = None,
@@ -148,7 +166,9 @@ def _ledger(values, registry, known) -> list[LedgerRow]:
         try:
             fn = registry[pv.key]
         except KeyError:
-            raise KeyError(f"no reproducer is registered for the printed value {pv.key!r}") from None
+            reject("ledger", "registry", "a registry with a reproducer for every printed value "
+                   f"(no reproducer is registered for {pv.key!r})", sorted(registry)[:3],
+                   UnknownNameError)
         rep = fn(pv)
         named = [rep.hypothesis] + [e.hypothesis for e in rep.explanations]
         unknown = sorted({h for h in named if h and h not in known})
@@ -172,6 +192,7 @@ def _fmt(x) -> str:
     return f"{x:.6g}" if isinstance(x, float) else str(x)
 
 
+@checked(header=sequence(text()), rows=anything("an iterable of rows of formatted cells"))
 def csv_text(header: Iterable[str], rows: Iterable[Iterable[str]]) -> str:
     """CSV text of a header and rows of cells already formatted (``\\n`` line ends)."""
     buffer = io.StringIO()
@@ -181,18 +202,21 @@ def csv_text(header: Iterable[str], rows: Iterable[Iterable[str]]) -> str:
     return buffer.getvalue()
 
 
+@checked(rows=optional(_ROWS))
 def ledger_csv(rows: Iterable[LedgerRow] | None = None) -> str:
     """The ledger as CSV text (numbers to 6 significant digits, ``\\n`` line ends)."""
     rows = ledger() if rows is None else rows
     return csv_text(_COLUMNS, ([_fmt(getattr(row, c)) for c in _COLUMNS] for row in rows))
 
 
+@checked(path=path(), rows=optional(_ROWS))
 def write_ledger_csv(path, rows: Iterable[LedgerRow] | None = None) -> None:
     """Write :func:`ledger_csv` to ``path`` (UTF-8)."""
     with open(path, "w", encoding="utf-8", newline="") as fh:
         fh.write(ledger_csv(rows))
 
 
+@checked(rows=_ROWS, by=choice(('chapter', 'location', 'case', 'unit', 'status')))
 def status_counts(rows: Iterable[LedgerRow], by: str = "chapter") -> dict[str, dict[str, int]]:
     """Counts of each status grouped by a row attribute (default the chapter)."""
     counts: dict[str, dict[str, int]] = {}

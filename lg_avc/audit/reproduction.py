@@ -32,6 +32,7 @@ import math
 from collections.abc import Collection
 
 from lg_avc.audit.printed import PrintedValue
+from lg_avc.core.validation import anything, checked, flag, instance, optional
 
 __all__ = ["STATUSES", "Explanation", "Reproduction", "Verdict", "judge"]
 
@@ -168,6 +169,8 @@ def _candidates(reproduction: Reproduction):
     return out
 
 
+@checked(printed=instance(PrintedValue), reproduction=instance(Reproduction),
+         allowed=optional(anything("a collection of hypothesis ids")), independent=flag())
 def judge(printed: PrintedValue, reproduction: Reproduction,
           allowed: Collection[str] | None = None, independent: bool = True) -> Verdict:
     """The status of one printed value (see the module docstring).

@@ -16,6 +16,7 @@ from collections.abc import Callable
 from lg_avc.audit.claims.thesis import claims_csv
 from lg_avc.audit.evidence import hypotheses_csv, hypothesis_entries
 from lg_avc.audit.ledger import ledger, ledger_csv
+from lg_avc.core.validation import checked, function
 from lg_avc.presentation.catalog import readme_with_results
 from lg_avc.presentation.findings import readme_with_findings
 
@@ -47,6 +48,7 @@ ARTIFACTS: dict[str, Callable[[str], str]] = {
 }
 
 
+@checked(read=function())
 def render(read: Callable[[str], str]) -> dict[str, str]:
     """The new text of every artifact; ``read(path)`` gives a file's current text or ``""``."""
     return {path: make(read(path)) for path, make in ARTIFACTS.items()}

@@ -13,6 +13,7 @@ from lg_avc.audit.evidence import (
 )
 from lg_avc.audit.ledger import LedgerRow, status_counts
 from lg_avc.audit.reproduction import STATUSES
+from lg_avc.core.validation import checked, choice, instance, integer, optional, sequence, text
 from lg_avc.presentation.tables import Table
 
 __all__ = ["CHAPTER_ORDER", "ledger_table", "status_table", "strength_table", "hypotheses_table",
@@ -35,6 +36,11 @@ def _admits(row: LedgerRow) -> str:
     return f"[{row.admits[0]:.4g}, {row.admits[1]:.4g}]"
 
 
+@checked(
+    rows=sequence(instance(LedgerRow), nonempty=False),
+    title=optional(text()),
+    reason_width=optional(integer(ge=2)),
+)
 def ledger_table(rows: Iterable[LedgerRow], title: str | None = None,
                  reason_width: int | None = None) -> Table:
     """The ledger rows as a :class:`lg_avc.presentation.tables.Table` for a notebook.
@@ -59,6 +65,11 @@ def ledger_table(rows: Iterable[LedgerRow], title: str | None = None,
     )
 
 
+@checked(
+    rows=sequence(instance(LedgerRow), nonempty=False),
+    by=choice(('chapter', 'location', 'case', 'unit', 'status')),
+    title=optional(text()),
+)
 def status_table(rows: Iterable[LedgerRow], by: str = "chapter", title: str | None = None) -> Table:
     """:func:`status_counts` as a table, with a total row."""
     counts = status_counts(rows, by)

@@ -16,8 +16,8 @@ from lg_avc.core.avc import (
     stiffness_matrix,
 )
 from lg_avc.core.mechanics import mechanical_state_space
-from lg_avc.core.parameters import AVCParameters, get_case
-from lg_avc.core.validation import ParameterError
+from lg_avc.core.parameters import CASE_RULE, AVCParameters, get_case
+from lg_avc.core.validation import any_of, array, checked, optional, reject
 
 __all__ = ["PLANT_OUTPUTS", "LOOP_OUTPUTS", "avc_plant", "collocated_plant", "transmitted_force"]
 
@@ -35,6 +35,7 @@ def _mount_block(p: AVCParameters, name: str = "mount") -> ct.StateSpace:
                  name=name)
 
 
+@checked(p=CASE_RULE)
 def avc_plant(p: AVCParameters | str) -> ct.StateSpace:
     """The AVC model (eq. 4.1-4.5) with forces in N and the transmitted force.
 
@@ -59,6 +60,7 @@ def avc_plant(p: AVCParameters | str) -> ct.StateSpace:
                            outputs=list(PLANT_OUTPUTS), name="avc_plant")
 
 
+@checked(p=CASE_RULE)
 def collocated_plant(p: AVCParameters | str) -> ct.StateSpace:
     """The same masses, springs and damper with the counter-force on the engine block.
 
@@ -85,6 +87,12 @@ def collocated_plant(p: AVCParameters | str) -> ct.StateSpace:
                            outputs=["z1", "z2", "FT"], name="collocated_plant")
 
 
+#: A time series (real) or phasors (complex) of one signal.
+_SERIES = any_of(array(), array(dtype=complex))
+
+
+@checked(p=CASE_RULE, z1=_SERIES, z2=_SERIES, actuator_reaction=optional(_SERIES),
+         z2_dot=optional(_SERIES))
 def transmitted_force(p: AVCParameters | str, z1, z2, actuator_reaction=None, z2_dot=None):
     """Force the AVC model exerts on its base, N.
 
@@ -104,11 +112,14 @@ def transmitted_force(p: AVCParameters | str, z1, z2, actuator_reaction=None, z2
         If ``p.c3 > 0`` and ``z2_dot`` is not given.
     """
     p = get_case(p)
-    ft = p.k1 * np.asarray(z1) + p.k3 * np.asarray(z2)
+    for name, value in (("z2", z2), ("actuator_reaction", actuator_reaction), ("z2_dot", z2_dot)):
+        if value is not None and value.shape != z1.shape:
+            reject("transmitted_force", name, f"an array of the shape of z1 {z1.shape}", value)
+    if p.c3 and z2_dot is None:
+        reject("transmitted_force", "z2_dot", "the LG velocity (m/s) when the mount has damping "
+               f"c3 = {p.c3:g} N s/m > 0", z2_dot)
+    ft = p.k1 * z1 + p.k3 * z2
     if p.c3:
-        if z2_dot is None:
-            raise ParameterError("transmitted_force needs z2_dot (m/s) when the mount has "
-                                 f"damping c3 = {p.c3:g} N s/m > 0")
-        ft = ft + p.c3 * np.asarray(z2_dot)
+        ft = ft + p.c3 * z2_dot
     return ft if actuator_reaction is None else ft + np.asarray(actuator_reaction)
 

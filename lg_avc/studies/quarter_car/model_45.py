@@ -25,13 +25,13 @@ import dataclasses
 import control as ct
 import numpy as np
 
+from lg_avc.core.validation import any_of, checked, choice, instance
 from lg_avc.studies.quarter_car.parameters import (
     LQR_WEIGHTS,
     TABLE_5_2,
     LQRSuspensionParameters,
     SuspensionLQRWeights,
 )
-from lg_avc.core.validation import choice
 from lg_avc.studies.quarter_car.two_mass import (
     absolute_model,
     check_type,
@@ -84,6 +84,7 @@ def _physical_plant(p: LQRSuspensionParameters) -> ct.StateSpace:
                  states=list(STATES_45_PHYSICAL), name="plant45_physical")
 
 
+@checked(p=instance(LQRSuspensionParameters), coordinates=choice(COORDINATES_45))
 def plant_45(p: LQRSuspensionParameters = TABLE_5_2, coordinates: str = "absolute") -> ct.StateSpace:
     """[45] active quarter car, eq. 5.13-5.17, derived from ``M``, ``C``, ``K``.
 
@@ -117,6 +118,7 @@ def plant_45(p: LQRSuspensionParameters = TABLE_5_2, coordinates: str = "absolut
                  states=list(STATES_45), name="plant45")
 
 
+@checked(p=instance(LQRSuspensionParameters), coordinates=choice(COORDINATES_45))
 def passive_45(p: LQRSuspensionParameters = TABLE_5_2, coordinates: str = "absolute") -> ct.StateSpace:
     """[45] with ``Fu = 0``: the plant of eq. 5.17 driven by the road alone.
 
@@ -157,6 +159,10 @@ class SuspensionLQRDesign:
     coordinates: str = "absolute"
 
 
+@checked(
+    weights=any_of(choice(tuple(LQR_WEIGHTS)), instance(SuspensionLQRWeights)),
+    p=instance(LQRSuspensionParameters),
+)
 def lqr_design_45(weights: str | SuspensionLQRWeights = "C",
                   p: LQRSuspensionParameters = TABLE_5_2,
                   coordinates: str = "absolute") -> SuspensionLQRDesign:
@@ -186,6 +192,10 @@ def lqr_design_45(weights: str | SuspensionLQRWeights = "C",
                                np.asarray(S), np.asarray(E), coordinates)
 
 
+@checked(
+    design=any_of(choice(tuple(LQR_WEIGHTS)), instance(SuspensionLQRDesign)),
+    p=instance(LQRSuspensionParameters),
+)
 def closed_loop_45(design: SuspensionLQRDesign | str = "C",
                    p: LQRSuspensionParameters = TABLE_5_2) -> ct.StateSpace:
     """[45] closed loop ``Fu = -K x`` built with :func:`control.interconnect`.
