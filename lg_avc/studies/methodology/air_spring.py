@@ -159,7 +159,7 @@ def air_spring_work(x_inner: float, spring: AirSpring = TABLE_A_1_AIR_SPRING) ->
     ``K1 K2 ln(K2 / (x_inner + l))`` for ``n = 1``. When motoring (no combustion) it is
     the kinetic energy the PRA must bring to the port to turn at ``x_inner``.
     """
-    x_inner = float(_positions(x_inner, spring))
+    x_inner = float(_positions(x_inner, spring, "air_spring_work", "x_inner"))
     n, l, K2 = spring.polytropic_index, spring.crevice_length, spring.K2
     if n == 1.0:
         return float(spring.K1 * K2 * math.log(K2 / (x_inner + l)))
