@@ -5,7 +5,9 @@ A notebook saves a figure with ``lp.save_figure``, whose output shows the saved 
 committed notebook is compared, in memory, with the committed file; nbval compares the
 stored output with what the notebook draws now (``conftest.py`` makes it compare PNGs and
 write them to a temporary folder). So a committed PNG that is truncated, deleted, edited or
-stale fails a test, and the test run writes nothing into ``figures/``.
+stale fails a test, and the test run writes nothing into ``figures/``. The explorers'
+pictures are not embedded in their outputs (the output links to the file, shown without a
+kernel): each is drawn again from its explorer's default state and compared with the file.
 """
 
 from __future__ import annotations
@@ -16,6 +18,10 @@ import re
 from pathlib import Path
 
 import pytest
+
+from lg_avc.presentation import explorers as ex
+from lg_avc.presentation.catalog import CATALOG
+from lg_avc.presentation.figures import figures_folder
 
 ROOT = Path(__file__).resolve().parents[1]
 FIGURES = ROOT / "figures"
@@ -40,13 +46,18 @@ def saved_outputs() -> dict[str, list[tuple[str, int, bytes]]]:
 
 OUTPUTS = saved_outputs()
 COMMITTED = sorted(p.name for p in FIGURES.glob("*.png"))
+#: The explorers' default pictures: file name -> explorer key (from the catalogue's order).
+EXPLORER_PICTURES = {
+    f"{figure}.png": key for key, figure in zip(
+        ex.EXPLORERS, sorted(f[:-4] for e in CATALOG if e.notebook == "09_explore.ipynb"
+                             for f in e.files if f.endswith(".png")))}
 
 
 def test_the_notebooks_show_saved_figures():
     assert len(OUTPUTS) >= 30
 
 
-@pytest.mark.parametrize("name", COMMITTED)
+@pytest.mark.parametrize("name", [n for n in COMMITTED if n not in EXPLORER_PICTURES])
 def test_a_committed_png_is_the_image_its_notebook_shows(name):
     shown = OUTPUTS.get(name)
     assert shown, f"figures/{name} is shown by no notebook output (saved by no notebook?)"
@@ -67,3 +78,14 @@ def test_every_figure_a_notebook_shows_is_committed():
 def test_no_temporary_file_is_left_in_figures():
     leftovers = sorted(p.name for p in FIGURES.iterdir() if p.name.startswith("."))
     assert not leftovers, leftovers
+
+
+@pytest.mark.parametrize("name", sorted(EXPLORER_PICTURES))
+def test_an_explorer_picture_is_its_default_state(name):
+    spec = ex.EXPLORERS[EXPLORER_PICTURES[name]]
+    ex.ExplorerView(spec, name[:-4]).save_default_figure()      # into the tests' figure folder
+    fresh = figures_folder() / name
+    assert fresh.resolve() != (FIGURES / name).resolve(), "the tests must not write figures/"
+    assert (FIGURES / name).read_bytes() == fresh.read_bytes(), (
+        f"figures/{name} is not the default state of the {spec.key} explorer: run the report "
+        "command")

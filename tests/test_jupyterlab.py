@@ -118,7 +118,7 @@ def test_make_lab_passes_the_server_flags_and_the_configuration():
     for flag in bench.LAB_FLAGS:
         assert flag in flags, flag
     assert "$(LAB_FLAGS)" in target and 'JUPYTER_CONFIG_PATH="$(CURDIR)/jupyter' in target
-    assert "--allow-root" in target
+    assert "$(ALLOW_ROOT)" in target and "ALLOW_ROOT := $(if $(filter 0,$(shell id -u)),--allow-root)" in text
 
 
 def _server_config():

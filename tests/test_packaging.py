@@ -82,6 +82,7 @@ def test_pyproject_declares_every_package_lg_avc_imports():
             elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
                 imported.add(node.module.split(".")[0])
     third_party = {m for m in imported if m != "lg_avc" and m not in sys.stdlib_module_names}
-    missing = sorted(m.replace("_", "-") for m in third_party
-                     if m.replace("_", "-") not in declared)
+    distribution = {"PIL": "pillow"}          # import name -> the name pip installs
+    names = {distribution.get(m, m).replace("_", "-").lower() for m in third_party}
+    missing = sorted(names - declared)
     assert not missing, f"imported by lg_avc but not in pyproject.toml's dependencies: {missing}"

@@ -278,6 +278,9 @@ _AUDIT: tuple[CatalogEntry, ...] = (
                  "Table 6.2's LG zeros", _NB8, ("ext8_02_z22_numerator.png",)),
     CatalogEntry("Workbook", "z22 of the exact, the derived modal and the printed modal "
                  "(eq. 4.44, rigid-body mode) models", _NB8, ("ext8_03_modal_models.png",)),
+    CatalogEntry("Workbook", "Every claim sentence of the abstract and sections 4.5, 6.2, "
+                 "7.3-7.6 with its computed evidence and verdict (holds, holds with a caveat, does "
+                 "not hold, cannot be checked)", _NB8, ("claims.csv",)),
     CatalogEntry("Workbook", "The hypotheses the ledger names: how each was found, its choices, "
                  "what it explains and how strong that makes it", _NB8, ("hypotheses.csv",)),
     CatalogEntry("Workbook", "Reproduction ledger by chapter: statuses, explained rows by the "
