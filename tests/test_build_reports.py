@@ -133,3 +133,20 @@ def test_write_atomically_replaces_whole_files_only(tmp_path):
     assert target.stat().st_mtime_ns == stamp
     write_atomically(target, b"c\n")
     assert target.read_bytes() == b"c\n" and sorted(p.name for p in tmp_path.iterdir()) == ["x.csv"]
+
+
+def test_consecutive_prints_to_one_stream_are_one_output():
+    """Under load a cell's prints can arrive as several stream messages; the stored notebook
+    must not depend on that."""
+    from build_reports import normalise
+
+    nb = nbformat.v4.new_notebook()
+    cell = nbformat.v4.new_code_cell("print(1); print(2)")
+    cell.outputs = [nbformat.v4.new_output("stream", name="stdout", text="1\n"),
+                    nbformat.v4.new_output("stream", name="stdout", text="2\n"),
+                    nbformat.v4.new_output("stream", name="stderr", text="w\n"),
+                    nbformat.v4.new_output("stream", name="stdout", text="3\n")]
+    nb.cells = [cell]
+    normalise(nb)
+    assert [(o.name, o.text) for o in nb.cells[0].outputs] == [
+        ("stdout", "1\n2\n"), ("stderr", "w\n"), ("stdout", "3\n")]

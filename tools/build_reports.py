@@ -117,7 +117,8 @@ def normalise(nb) -> None:
     """Strip what changes from run to run; give every cell a stable id.
 
     The metadata becomes :data:`METADATA`; execution timings, widget views
-    (random model ids) and widget state go. Also the server's pre-save hook
+    (random model ids) and widget state go; consecutive prints to one stream become one
+    output. Also the server's pre-save hook
     (``jupyter/jupyter_server_config.py``), so that saving a notebook in
     JupyterLab after running it writes what the report builder writes.
     """
@@ -125,10 +126,26 @@ def normalise(nb) -> None:
     for index, cell in enumerate(nb.cells):
         cell.setdefault("id", f"cell-{index:03d}")
         cell.metadata.pop("execution", None)
+        if "outputs" in cell:
+            cell.outputs = _merged_streams(cell.outputs)
         for output in cell.get("outputs", []):
             for mime in RANDOM_MIME:
                 output.get("data", {}).pop(mime, None)
             output.get("metadata", {}).pop("widgets", None)
+
+
+def _merged_streams(outputs: list) -> list:
+    """Consecutive stream outputs of one name joined into one: how a cell's prints arrive
+    (one message or several) depends on the kernel's flush timing, not on the cell."""
+    merged = []
+    for output in outputs:
+        last = merged[-1] if merged else None
+        if (output.get("output_type") == "stream" and last is not None
+                and last.get("output_type") == "stream" and last.get("name") == output.get("name")):
+            last["text"] = "".join(last["text"]) + "".join(output["text"])
+        else:
+            merged.append(output)
+    return merged
 
 
 def shown(path: Path) -> str:
