@@ -9,7 +9,8 @@ an HTML copy of each notebook to ``reports/`` (git-ignored). Prints one line
 per notebook with its wall time.
 
 * **In parallel**: the notebooks are independent, so they run side by side,
-  one kernel per available core (``--jobs``), the longest first (the wall
+  one kernel per available core and one more (``--jobs``; a kernel waits while it
+  starts and while its outputs are written, which the extra one fills), the longest first (the wall
   times of the last build are kept in ``reports/timings.json``); the derived
   files are rendered meanwhile in a separate process. The results are
   byte-identical to a build one notebook after another (``--jobs 1``).
@@ -406,8 +407,8 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("notebooks", nargs="*", type=Path,
                         help="notebooks to build (default: all under notebooks/)")
-    parser.add_argument("--jobs", "-j", type=int, default=jobs_available(),
-                        help="notebooks run at the same time (default: the available cores)")
+    parser.add_argument("--jobs", "-j", type=int, default=jobs_available() + 1,
+                        help="notebooks run at the same time (default: the available cores + 1)")
     parser.add_argument("--no-artifacts", action="store_true",
                         help="do not rewrite the derived files (ledger CSV, README results)")
     parser.add_argument("--reports", type=Path, default=REPORTS,
