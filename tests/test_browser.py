@@ -132,7 +132,7 @@ SCENARIOS = {
                      ("cycle_time", 0), ("amplitude_error", -1, "counter-force is zero")),
     "quarter_car": (("mu", 60), ("model", "[44] smart suspension"), ("ms", 0), None),
     "design": (("tuning", 0.9), ("case", "5BM (Table 4.1)"), ("mount_frequency", 0),
-               ("drift", 0, "No drift")),
+               ("drift", 0, "drift is zero")),
 }
 
 

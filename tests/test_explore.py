@@ -120,7 +120,7 @@ def test_design_states_are_the_absorber_and_mount_of_notebook_10():
     # no drift, an undamped absorber tuned to the cycle rate: the base force is nulled there
     still = ex.DESIGN.evaluate(drift=0.0, absorber_damping=0.0)
     assert still.worst_db["passive"] == -np.inf and still.worst_db["adaptive"] == -np.inf
-    assert "No drift" in still.notes[0]
+    assert "drift is zero" in still.notes[0]
     # the mount alone, at the band's edges, is |k3 + j w c3| / |k3 - M2 w^2 + j w c3|
     d = ex.DESIGN.evaluate()
     w = np.array([0.95, 1.05]) * w0

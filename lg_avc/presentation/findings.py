@@ -31,15 +31,19 @@ def _value(e) -> str:
     return f"{number} {e.unit}".strip()
 
 
-def findings_markdown(verdicts=None) -> str:
-    """A count of the verdicts and a table: location, claim, verdict, evidence, where."""
+def findings_markdown(verdicts=None, figures_prefix: str = "figures/") -> str:
+    """A count of the verdicts and a table: location, claim, verdict, evidence, where.
+
+    ``figures_prefix`` is the path from the page to ``figures/`` (``"../figures/"`` from a
+    notebook).
+    """
     verdicts = claim_verdicts() if verdicts is None else verdicts
     counts = Counter(v.verdict for v in verdicts)
     summary = ", ".join(f"{counts[k]} {k}" for k in VERDICTS if counts[k])
     lines = [f"Every claim sentence of the abstract and of sections 7.3 to 7.6, and the "
              f"chapter summaries they rest on (sections 4.5, 6.2), with the computed evidence "
              f"that decides it ({len(verdicts)} claims: {summary}). The same rows are in "
-             f"[`figures/claims.csv`](figures/claims.csv).", "",
+             f"[`figures/claims.csv`]({figures_prefix}claims.csv).", "",
              "| where | the thesis says | verdict | evidence |", "|---|---|---|---|"]
     for v in verdicts:
         e = v.evidence

@@ -187,7 +187,7 @@ def design_state(case: str, mount_frequency_hz: float, mount_damping: float, tun
     worst_stroke = {k: float(np.max(v)) for k, v in worst_stroke.items()}
     notes = []
     if drift == 0.0:
-        notes.append("No drift: the band is the cycle rate alone.")
+        notes.append("The drift is zero: the band is the cycle rate alone.")
     if za == 0.0 and zm == 0.0:
         notes.append("Absorber and mount are undamped: their resonances are unbounded (drawn "
                      "clipped).")
