@@ -31,21 +31,30 @@ import lg_avc.studies.cancellation as cn
 from lg_avc import presentation as lp
 from lg_avc.audit import errata as E
 from lg_avc.audit.case_study import cells as acs
+from lg_avc.audit.claims import evidence as claim_evidence
+from lg_avc.audit.claims import thesis as claims_thesis
+from lg_avc.audit.claims import verdicts
 from lg_avc.audit.errata.registry import erratum
+from lg_avc.audit.hypothesis_register import hypothesis
+from lg_avc.audit.reproducers import bode_statements
+from lg_avc.audit.reproducers import quarter_car as quarter_car_reproducers
 from lg_avc.audit.symbolic import quarter_car as sq
 from lg_avc.core.validation import ParameterError, ParameterSet, UnknownNameError
 from lg_avc.presentation import catalog
 from lg_avc.presentation import explorers as ex
 from lg_avc.presentation.artifacts import render
-from lg_avc.presentation.figure_lint import lint_figure
-from lg_avc.presentation.ledger_view import ledger_table, status_table
+from lg_avc.presentation.figure_lint import has_unit, lint_figure
+from lg_avc.presentation.findings import readme_with_findings
+from lg_avc.presentation.ledger_view import ledger_table, status_table, strength_table
 from lg_avc.studies import case_study as cs
+from lg_avc.studies import design as ds
 from lg_avc.studies import methodology as lm
 from lg_avc.studies import quarter_car as qc
 
 # Modules whose names the package also uses for functions (lg_avc.audit.ledger, ...).
 audit_ledger = importlib.import_module("lg_avc.audit.ledger")
 audit_printed = importlib.import_module("lg_avc.audit.printed")
+audit_evidence = importlib.import_module("lg_avc.audit.evidence")
 printed_forms = importlib.import_module("lg_avc.audit.errata.printed_forms")
 
 P = la.TABLE_4_1["3BM"]
@@ -102,8 +111,9 @@ CASES = [
     (lambda: P.replace(M1=1e-320), ParameterError, "AVCParameters.M1"),
     (lambda: P.replace(k3=1e200), ParameterError, "AVCParameters.k3"),
     (lambda: P.replace(F2=1e200), ParameterError, "AVCParameters.F2"),
-    (lambda: P.replace(c=1e12), ParameterError, "AVCParameters.(M1, M2, k1, k2, k3, c)"),
-    (lambda: P.replace(M1=1e-9), ParameterError, "AVCParameters.(M1, M2, k1, k2, k3, c)"),
+    (lambda: P.replace(c=1e12), ParameterError, "AVCParameters.(M1, M2, k1, k2, k3, c, c3)"),
+    (lambda: P.replace(M1=1e-9), ParameterError, "AVCParameters.(M1, M2, k1, k2, k3, c, c3)"),
+    (lambda: P.replace(c3=1e12), ParameterError, "AVCParameters.(M1, M2, k1, k2, k3, c, c3)"),
     (lambda: qc.TABLE_5_1.replace(ms=1e-320), ParameterError, "SmartSuspensionParameters.ms"),
     (lambda: P.replace(M3=1.0), ParameterError, "AVCParameters.replace.M3"),
     # --- the explorers
@@ -118,6 +128,22 @@ CASES = [
     (lambda: ex.design_state("3BM", 3.0, 0.05, 1.0, 0.02, 1.0), ParameterError,
      "design_state.drift"),
     (lambda: ex.Renderer("avc"), ParameterError, "Renderer.spec"),
+    (lambda: ex.cancellation_state("3BM", 0.0, "thesis", 0.0, 0.0), ParameterError,
+     "cancellation_state.cycle_time"),
+    (lambda: ex.cancellation_state("3BM", 0.22, "thesis", -1.5, 0.0), ParameterError,
+     "cancellation_state.amplitude_error"),
+    (lambda: ex.design_state("4BM", 3.0, 0.05, 1.0, 0.02, 0.05), UnknownNameError,
+     "design_state.case"),
+    (lambda: ex.design_state("3BM", 3.0, 0.05, 0.0, 0.02, 0.05), ParameterError,
+     "design_state.tuning"),
+    (lambda: ex.avc_state("3BM"), ParameterError, "avc_state.p"),
+    (lambda: ex.Slider("M1", "M1 (kg)", 50.0, 0.0, 0.1), ParameterError, "Slider.hi"),
+    (lambda: ex.Choice("case", "case", ("3BM", "5BM")), ParameterError, "Choice.options"),
+    (lambda: ex.AVC_MODEL.replace(figsize=(8.0, 0.0)), ParameterError, "ExplorerSpec.figsize"),
+    (lambda: ex.Explorer(ex.AVC_MODEL).select("M1", "3BM"), ParameterError,
+     "Explorer.select.name"),
+    (lambda: ex.ExplorerView(ex.AVC_MODEL, "avc explorer"), ParameterError,
+     "ExplorerView.figure"),
     # --- core
     (lambda: la.avc_state_space("3bm"), UnknownNameError, "avc_state_space.p"),
     (lambda: la.avc_state_space("3BM", input_scaling="volts"), ParameterError,
@@ -156,6 +182,26 @@ CASES = [
     (lambda: la.ParameterTable(3, {}), ParameterError, "ParameterTable.name"),
     (lambda: la.LogspaceGrid(0, 2, 200).contains_points_of((0, 2, 200)), ParameterError,
      "LogspaceGrid.contains_points_of.other"),
+    # --- core: resolved responses
+    (lambda: la.resolved_response(SS, 0.0, 10.0, "z2", "F2"), ParameterError,
+     "resolved_response.w_min"),
+    (lambda: la.resolved_response(SS, 10.0, 1.0, "z2", "F2"), ParameterError,
+     "resolved_response.w_max"),
+    (lambda: la.resolved_response(SS, 1.0, 10.0, "z3", "F2"), UnknownNameError,
+     "resolved_response.output"),
+    (lambda: la.sampled_response(SS, [1.0, 0.5], "logspace(0, 2, 200)", "z2", "F2"),
+     ParameterError, "sampled_response.omega"),
+    (lambda: la.resolved_matrix(SS, 1.0, float("inf")), ParameterError, "resolved_matrix.w_max"),
+    (lambda: la.resolving_grid(SS.poles(), 1.0, 10.0, points_per_decade=2.5), ParameterError,
+     "resolving_grid.points_per_decade"),
+    (lambda: la.refine_extrema(np.abs, [1.0], [2.0], "peak"), ParameterError,
+     "refine_extrema.kind"),
+    (lambda: la.refine_gains([1.0, 0.5], lambda g: g[:, None], 0.1), ParameterError,
+     "refine_gains.gains"),
+    (lambda: la.resolved_response(SS, 1.0, 10.0, "z2", "F2").scaled(0.0), ParameterError,
+     "ResolvedResponse.scaled.frequency"),
+    (lambda: la.resolved_response(SS, 1.0, 10.0, "z2", "F2").scaled(gain=0.0), ParameterError,
+     "ResolvedResponse.scaled.gain"),
     # --- studies: cancellation
     (lambda: cn.impact_profile(P.replace(cycle_time=None)), ParameterError, "impact_profile.p"),
     (lambda: cn.harmonic_signal([1.0, 2.0], [1], 1.0, W), ParameterError,
@@ -205,11 +251,63 @@ CASES = [
     (lambda: cn.closed_loop_harmonic_response(cn.avc_plant("3BM"), PROFILE), ParameterError,
      "closed_loop_harmonic_response.closed_loop"),
     (lambda: cn.frequency_log_grid(0.0), ParameterError, "frequency_log_grid.w_min"),
+    (lambda: cn.forcer_mass(M1=0.0), ParameterError, "forcer_mass.M1"),
+    (lambda: cn.size_actuator([1.0], [0.0], [1], 0.0), ParameterError, "size_actuator.omega"),
+    (lambda: cn.size_actuator([1.0, 2.0], [0.0], [1], 1.0), ParameterError,
+     "size_actuator.body_displacement"),
+    (lambda: cn.InertialActuator(stroke_limit=0.0), ParameterError, "InertialActuator.stroke_limit"),
+    (lambda: cn.strategy_sizing({"F1": [1.0]}), ParameterError, "strategy_sizing.response"),
+    (lambda: cn.error_path(cn.secondary_path("3BM", cn.FXLMSSettings()), None, "z2"),
+     ParameterError, "error_path.Fe"),
+    # --- studies: design
+    (lambda: ds.two_mass_response(**{**ds.model_arrays("3BM"), "M1": 0.0}, omega=1.0),
+     ParameterError, "two_mass_response.M1"),
+    (lambda: ds.two_mass_poles(**{**ds.model_arrays("3BM"), "c": -1.0}), ParameterError,
+     "two_mass_poles.c"),
+    (lambda: ds.tuned_absorber("3BM", tuning=0.0), ParameterError, "tuned_absorber.tuning"),
+    (lambda: ds.Absorber(10.0, 0.0), ParameterError, "Absorber.stiffness"),
+    (lambda: ds.den_hartog(0), ParameterError, "den_hartog.mass_ratio"),
+    (lambda: ds.absorber_response("3BM", ds.den_hartog(0.1), 1.0), ParameterError,
+     "absorber_response.absorber"),
+    (lambda: ds.band_optimal_absorber("3BM", [0.0, 30.0]), ParameterError,
+     "band_optimal_absorber.band"),
+    (lambda: ds.band_edges(W, W, 20.0, 0.0), ParameterError, "band_edges.center"),
+    (lambda: ds.with_mount("3BM", frequency=-1.0), ParameterError, "with_mount.frequency"),
+    (lambda: ds.with_mount("3BM", damping_ratio=-0.05), ParameterError,
+     "with_mount.damping_ratio"),
+    (lambda: ds.mount_sweep("3BM", [0.0, 1.0], [0.0]), ParameterError, "mount_sweep.frequencies"),
+    (lambda: ds.holding_ranges([1.0, 2.0], [True]), ParameterError, "holding_ranges.ok"),
+    (lambda: ds.DesignTarget(drift=1.0), ParameterError, "DesignTarget.drift"),
+    (lambda: ds.design_chart("3BM", 1.0, [0.22], [2.0], target="20 dB"), ParameterError,
+     "design_chart.target"),
+    (lambda: ds.strategy_summary("3BM", 0.0), ParameterError,
+     "strategy_summary.fundamental_per_omega2"),
+    (lambda: ds.fair_case("4BM", 5.0, 0.013), UnknownNameError, "fair_case.case"),
+    (lambda: ds.pulse_travel(PROFILE, 0.0), ParameterError, "pulse_travel.pra_mass"),
+    (lambda: ds.width_sweep(PROFILE, 5.0, 0.013, [0.1, 0.6]), ParameterError, "width_sweep.widths"),
+    (lambda: ds.DriftScenario(amplitude=1.5), ParameterError, "DriftScenario.amplitude"),
+    (lambda: ds.drifting_speed(ds.DriftScenario(), 28.6, [1.0, 0.5]), ParameterError,
+     "drifting_speed.t"),
+    (lambda: ds.cycle_rms(np.ones(10), 0), ParameterError, "cycle_rms.samples_per_cycle"),
+    (lambda: ds.simulate_linear(cn.avc_plant("3BM"), [0.0, 1.0, 3.0], np.zeros((2, 3))),
+     ParameterError, "simulate_linear.t"),
+    (lambda: ds.misfire_force(PROFILE, W, 1.5), ParameterError, "misfire_force.cycle"),
+    (lambda: ds.misfire_force(PROFILE, W, 1, half=2), ParameterError, "misfire_force.half"),
+    (lambda: ds.speed_ramp(W, 10.0, 20.0, 0.0, 0.0), ParameterError, "speed_ramp.t_ramp"),
+    (lambda: ds.improves(float("nan"), 1.0), ParameterError, "improves.z2_reduction_db"),
+    (lambda: ds.harmonic_ratio(cn.harmonic_response("3BM", PROFILE), "z3"), UnknownNameError,
+     "harmonic_ratio.name"),
     # --- studies: case study, methodology
     (lambda: cs.case_response("3BM", input_scaling="volts"), UnknownNameError,
      "case_response.input_scaling"),
     (lambda: cs.rank_driven_forces(cases=["4BM"]), ParameterError, "rank_driven_forces.cases"),
     (lambda: cs.time_scaled_response("3BM", [-1.0]), ParameterError, "time_scaled_response.nu"),
+    (lambda: cs.resolved_time_scaled_response("3BM", 2.0, 1.0), ParameterError,
+     "resolved_time_scaled_response.nu_max"),
+    (lambda: lm.resolved_cycle_rate_response(P.replace(cycle_time=None), 0.1, 5.0),
+     ParameterError, "resolved_cycle_rate_response.case"),
+    (lambda: lm.resolved_cycle_rate_response("3BM", 0.0, 5.0), ParameterError,
+     "resolved_cycle_rate_response.ratio_min"),
     (lambda: cs.feature_bands(SS[1, 1], "6.3"), UnknownNameError, "feature_bands.table"),
     (lambda: cs.feature_bands(la.before_avc_state_space("3BM"), "6.2"), ParameterError,
      "feature_bands.sys"),
@@ -251,6 +349,14 @@ CASES = [
     (lambda: qc.body_wheel_modes(3), ParameterError, "body_wheel_modes.p"),
     (lambda: qc.gain_block([[1.0]], [], ["y"], "g"), ParameterError, "gain_block.inputs"),
     (lambda: qc.suspension_44("active"), UnknownNameError, "suspension_44.kind"),
+    (lambda: qc.road_channel(qc.passive_44(), "travel", "speed"), UnknownNameError,
+     "road_channel.road"),
+    (lambda: qc.resolved_road_response(qc.passive_44(), 100.0, 1.0, "travel"), ParameterError,
+     "resolved_road_response.w_max"),
+    (lambda: qc.formulations_45(coordinates=("absolute", "relative")), UnknownNameError,
+     "formulations_45.coordinates"),
+    (lambda: qc.lqr_design_45("C", coordinates="relative"), UnknownNameError,
+     "lqr_design_45.coordinates"),
     # --- audit
     (lambda: acs.feature_values("6.3", "3BM", "pole"), UnknownNameError, "feature_values.table"),
     (lambda: acs.feature_values("6.2", "4BM", "lg_pole"), UnknownNameError, "feature_values.case"),
@@ -267,6 +373,29 @@ CASES = [
     (lambda: printed_forms.rule_value("4BM", "k1"), UnknownNameError, "rule_value.case"),
     (lambda: sq.derived_matrices("[47]"), UnknownNameError, "derived_matrices.model"),
     (lambda: sq.printed_state_space("[46]"), ParameterError, "printed_state_space.model"),
+    (lambda: verdicts.Claim("k", "Chapter IX", "t", lambda: None), UnknownNameError,
+     "Claim.location"),
+    (lambda: verdicts.Evidence("q", float("nan"), "", "c", True, "", "w"), ParameterError,
+     "Evidence.value"),
+    (lambda: verdicts.Evidence("q", 1.0, "", "c", "yes", "", "w"), ParameterError,
+     "Evidence.holds"),
+    (lambda: verdicts.verdict("holds"), ParameterError, "verdict.evidence"),
+    (lambda: claim_evidence.design_summary("4BM"), UnknownNameError, "design_summary.case"),
+    (lambda: claim_evidence.recomputed("cases", float("nan"), "06"), ParameterError,
+     "recomputed.value"),
+    (lambda: claims_thesis.claims_csv(["holds"]), ParameterError, "claims_csv.verdicts"),
+    (lambda: hypothesis("no such"), UnknownNameError, "hypothesis.hypothesis_id"),
+    (lambda: audit_evidence.classify_strength("guessed", 1, 0, 1, 0), UnknownNameError,
+     "classify_strength.how_found"),
+    (lambda: audit_evidence.classify_strength("selected by fitting", 1, 0, 1, 0, chance=-1.0),
+     ParameterError, "classify_strength.chance"),
+    (lambda: audit_evidence.category_counts([], by="colour"), UnknownNameError,
+     "category_counts.by"),
+    (lambda: audit_ledger.ledger(known=3), ParameterError, "ledger.known"),
+    (lambda: quarter_car_reproducers.resonance_peak_frequencies(["[47] passive"]),
+     UnknownNameError, "resonance_peak_frequencies.models"),
+    (lambda: bode_statements.continuous_phase_deg(SS[1, 1], [-1.0]), ParameterError,
+     "continuous_phase_deg.omega"),
     # --- presentation
     (lambda: lp.save_figure(_figure(), "Figure 1"), ParameterError, "save_figure.name"),
     (lambda: lp.save_figure("figure", "ext0_01_test"), ParameterError, "save_figure.fig"),
@@ -285,6 +414,15 @@ CASES = [
      "results_markdown.thumbnail_width"),
     (lambda: render(3), ParameterError, "render.read"),
     (lambda: lint_figure(3), ParameterError, "lint_figure.fig"),
+    (lambda: lp.plot_magnitude(_figure().axes[0], np.ones(3)), ParameterError,
+     "plot_magnitude.response"),
+    (lambda: lp.plot_bode(_figure().axes[0], W), ParameterError, "plot_bode.H"),
+    (lambda: lp.plot_with_jumps(_figure().axes[0], W, -W), ParameterError, "plot_with_jumps.y"),
+    (lambda: lp.exact_peak_handle("not a colour"), ParameterError, "exact_peak_handle.color"),
+    (lambda: lp.transfer_matrix_axes("gain"), UnknownNameError, "transfer_matrix_axes.quantity"),
+    (lambda: has_unit(None), ParameterError, "has_unit.label"),
+    (lambda: readme_with_findings("no markers here"), ParameterError, "readme_with_findings.text"),
+    (lambda: strength_table([], [], by="colour"), UnknownNameError, "strength_table.by"),
     # --- the lowest layer (imports nothing of lg_avc: plain KeyError and TypeError)
     (lambda: la_assumptions().assumption("no-such-choice"), KeyError, "assumption.key"),
     (lambda: la_assumptions().for_notebook(3), TypeError, "for_notebook.notebook"),
@@ -393,6 +531,17 @@ RECORDS = {
     "CancellationLQRDesign", "PeriodicSimulation", "LoopMargins", "RobustnessRow",
     "ExactFeature", "CaseResponse", "Ranking", "FrequencyPicture", "RuleValues",
     "SuspensionLQRDesign", "H2Design", "RoadResponse", "BodyWheelModes",
+    # resolved responses, the claims and the evidence of the audit
+    "ResolvedResponse", "ClaimVerdict", "HypothesisEntry", "LedgerSummary", "Verdict",
+    # the hypotheses of the register (checked as they are defined, in __post_init__)
+    "Alternative", "Hypothesis",
+    # the design study and the actuator sizing
+    "ActuatorSizing", "HarmonicSizing", "DenHartog", "BandOptimum", "AdaptiveAbsorber",
+    "FairCase", "CandidateResult", "DesignChart", "TrackingRun", "TwoMassResponse",
+    "PistonMotion", "WidthSweep", "MountSweep", "MountVerdict", "SummaryRow", "Ringing",
+    "Formulation45",
+    # the explorers' states
+    "Invalid", "AVCState", "CancellationState", "DesignState", "QuarterCarState",
 }
 
 #: The validation mechanism itself: rule factories and the functions that apply rules.

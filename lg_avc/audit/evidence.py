@@ -16,11 +16,29 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import numbers
 from collections.abc import Iterable, Sequence
 
-from lg_avc.audit.hypothesis_register import HYPOTHESIS_REGISTER, Alternative, Hypothesis
+from lg_avc.audit.hypothesis_register import (
+    HOW_FOUND,
+    HYPOTHESIS_REGISTER,
+    Alternative,
+    Hypothesis,
+)
 from lg_avc.audit.ledger import LedgerRow, csv_text, ledger
 from lg_avc.audit.reproduction import STATUSES
+from lg_avc.core.validation import (
+    Rule,
+    checked,
+    choice,
+    instance,
+    integer,
+    mapping,
+    optional,
+    path,
+    sequence,
+    text,
+)
 
 __all__ = ["STRENGTHS", "STRENGTH_MEANINGS", "classify_strength", "HypothesisEntry",
            "hypothesis_entries", "hypotheses_csv", "write_hypotheses_csv", "LEDGER_CATEGORIES",
@@ -43,6 +61,23 @@ STRENGTH_MEANINGS = {
 }
 
 
+def _chance(value) -> float:
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise TypeError
+    v = float(value)
+    if not (math.isnan(v) or (math.isfinite(v) and v >= 0)):
+        raise ValueError
+    return v
+
+
+#: An expected number of chance fits: a finite number >= 0, or NaN where it is not defined.
+_CHANCE = Rule("a finite real number >= 0, or NaN (not defined)", _chance)
+
+_COUNT = integer(ge=0)
+
+
+@checked(how_found=choice(HOW_FOUND), explains=_COUNT, predictions=_COUNT, choices=_COUNT,
+         rivals=_COUNT, chance=_CHANCE)
 def classify_strength(how_found: str, explains: int, predictions: int, choices: int,
                       rivals: int, chance: float = math.nan) -> str:
     """One word of :data:`STRENGTHS` for a hypothesis (the rule of :data:`STRENGTH_MEANINGS`).
@@ -136,6 +171,15 @@ class HypothesisEntry:
         return "; ".join(parts)
 
 
+#: Ledger rows, hypotheses, hypothesis entries (sequences, possibly empty).
+_ROWS = sequence(instance(LedgerRow), nonempty=False)
+_HYPOTHESES = sequence(instance(Hypothesis), nonempty=False)
+_ENTRIES = sequence(instance(HypothesisEntry), nonempty=False)
+#: What the ledger is counted by (an attribute of LedgerRow).
+_BY = choice(("chapter", "location", "case", "unit", "status"))
+
+
+@checked(rows=optional(_ROWS), register=_HYPOTHESES)
 def hypothesis_entries(rows: Sequence[LedgerRow] | None = None,
                        register: Iterable[Hypothesis] = HYPOTHESIS_REGISTER
                        ) -> tuple[HypothesisEntry, ...]:
@@ -175,6 +219,7 @@ def _fmt(x) -> str:
     return f"{x:.4g}" if isinstance(x, float) else str(x)
 
 
+@checked(entries=optional(_ENTRIES))
 def hypotheses_csv(entries: Sequence[HypothesisEntry] | None = None) -> str:
     """The hypotheses as CSV text (one row each, ``\\n`` line ends, fixed precision)."""
     entries = hypothesis_entries() if entries is None else entries
@@ -187,6 +232,7 @@ def hypotheses_csv(entries: Sequence[HypothesisEntry] | None = None) -> str:
         " ".join(e.explains), e.words)] for e in entries))
 
 
+@checked(path=path(), entries=optional(_ENTRIES))
 def write_hypotheses_csv(path, entries: Sequence[HypothesisEntry] | None = None) -> None:
     """Write :func:`hypotheses_csv` to ``path`` (UTF-8)."""
     with open(path, "w", encoding="utf-8", newline="") as fh:
@@ -201,6 +247,7 @@ LEDGER_CATEGORIES = tuple(
               if s == "explained" else [s]))
 
 
+@checked(row=instance(LedgerRow), strengths=mapping(text(), choice(STRENGTHS)))
 def row_category(row: LedgerRow, strengths: dict[str, str]) -> str:
     """The category of :data:`LEDGER_CATEGORIES` of one row (``strengths``: id -> strength)."""
     if row.status != "explained":
@@ -208,6 +255,7 @@ def row_category(row: LedgerRow, strengths: dict[str, str]) -> str:
     return f"explained ({strengths[row.hypothesis]})"
 
 
+@checked(rows=optional(_ROWS), by=_BY, entries=optional(_ENTRIES))
 def category_counts(rows: Sequence[LedgerRow] | None = None, by: str = "chapter",
                     entries: Sequence[HypothesisEntry] | None = None
                     ) -> dict[str, dict[str, int]]:
@@ -254,6 +302,7 @@ class LedgerSummary:
         return f"{self.rows} printed values: " + ", ".join(parts)
 
 
+@checked(rows=optional(_ROWS), entries=optional(_ENTRIES))
 def ledger_summary(rows: Sequence[LedgerRow] | None = None,
                    entries: Sequence[HypothesisEntry] | None = None) -> LedgerSummary:
     """The ledger counted by status and, for explained rows, by hypothesis strength."""

@@ -36,6 +36,7 @@ from lg_avc.audit.case_study.hypotheses import AS_PRINTED, HYPOTHESES
 from lg_avc.audit.errata.consequences import eq_4_40_state_eigenvalues, rhp_verdict
 from lg_avc.audit.printed import printed_value, printed_values
 from lg_avc.core.parameters import TABLE_4_1
+from lg_avc.core.validation import UnknownNameError, checked, reject, text
 from lg_avc.studies.methodology.rule import ParameterRule, table_4_1_rule
 from lg_avc.studies.quarter_car.claim_quantities import resonance_45, step_range_45
 from lg_avc.studies.quarter_car.parameters import LQR_WEIGHTS
@@ -407,16 +408,17 @@ def _by_id() -> dict[str, Hypothesis]:
     return {h.id: h for h in HYPOTHESIS_REGISTER}
 
 
+@checked(hypothesis_id=text())
 def hypothesis(hypothesis_id: str) -> Hypothesis:
     """The registered hypothesis with this id.
 
     Raises
     ------
-    KeyError
-        For an unknown id (the message lists the registered ones).
+    UnknownNameError
+        For an unknown id (a ``KeyError``; the message lists the registered ones).
     """
     try:
         return _by_id()[hypothesis_id]
     except KeyError:
-        raise KeyError(f"no hypothesis {hypothesis_id!r} is registered; known: "
-                       f"{', '.join(HYPOTHESIS_IDS)}") from None
+        reject("hypothesis", "hypothesis_id", "the id of a registered hypothesis (known: "
+               f"{', '.join(HYPOTHESIS_IDS)})", hypothesis_id, UnknownNameError)

@@ -35,6 +35,7 @@ from lg_avc.core.validation import (
     reject,
     sequence,
     text,
+    unchanged,
 )
 
 __all__ = ["LedgerRow", "ledger", "csv_text", "ledger_csv", "write_ledger_csv", "status_counts"]
@@ -118,7 +119,8 @@ def _one_reading(values, reps, verdicts) -> list[Verdict]:
 #: Ledger rows (a sequence of LedgerRow).
 _ROWS = sequence(instance(LedgerRow), nonempty=False)
 
-@checked(values=sequence(instance(PrintedValue), nonempty=False), registry=optional(mapping()))
+@checked(values=sequence(instance(PrintedValue), nonempty=False), registry=optional(mapping()),
+         known=unchanged(sequence(text(), nonempty=False)))
 def ledger(
     values: Iterable[PrintedValue] = PRINTED_VALUES,
     registry: Mapping[str, Callable] | None = None,

@@ -1,7 +1,7 @@
 """The argument rules shared by the public functions besides the case
 (:data:`lg_avc.core.parameters.CASE_RULE`): a python-control system,
 frequencies and frequency grids, a frequency band, a signal of a system,
-sample times.
+sample times, a phasor, a level in decibels, an array of truth values.
 
 They are :class:`lg_avc.core.validation.Rule` objects, used with
 :func:`lg_avc.core.validation.checked` (``@checked(sys=SYSTEM_RULE,
@@ -9,6 +9,9 @@ omega=GRID_RULE)``) like the rules of the parameter tables.
 """
 
 from __future__ import annotations
+
+import math
+import numbers
 
 import control as ct
 import numpy as np
@@ -26,7 +29,8 @@ from lg_avc.core.validation import (
 )
 
 __all__ = ["SYSTEM_RULE", "STATE_SPACE_RULE", "FREQUENCIES_RULE", "GRID_RULE",
-           "BAND_RULE", "SIGNAL_RULE", "ROOTS_RULE", "TIMES_RULE"]
+           "BAND_RULE", "SIGNAL_RULE", "ROOTS_RULE", "TIMES_RULE", "PHASOR_RULE", "DECIBELS_RULE",
+           "TRUTH_VALUES_RULE"]
 
 
 #: A python-control system.
@@ -74,3 +78,45 @@ ROOTS_RULE = Rule("a 1-D array of finite complex numbers (poles or zeros)", _roo
 
 #: Sample times of a simulation: 1-D, strictly increasing, from t >= 0 (s).
 TIMES_RULE = array(ndim=1, ge=0, increasing=True)
+
+
+def _phasor(value) -> complex:
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Number):
+        raise TypeError
+    z = complex(value)
+    if not (math.isfinite(z.real) and math.isfinite(z.imag)):
+        raise ValueError
+    return z
+
+
+#: One phasor: a finite real or complex number (returned as ``complex``).
+PHASOR_RULE = Rule("a finite real or complex number (a phasor)", _phasor)
+
+
+def _decibels(value) -> float:
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+        raise TypeError
+    v = float(value)
+    if math.isnan(v):
+        raise ValueError
+    return v
+
+
+#: A level or a reduction in dB: a real number, ``+-inf`` allowed (a response cancelled
+#: exactly, or an undamped resonance), NaN refused (returned as ``float``).
+DECIBELS_RULE = Rule("a real number of dB (+-inf allowed, not NaN)", _decibels)
+
+
+def _truth_values(value) -> np.ndarray:
+    if isinstance(value, (str, bytes)) or value is None:
+        raise TypeError
+    a = np.asarray(value)
+    if a.dtype.kind in "iu" and np.all((a == 0) | (a == 1)):
+        return a.astype(bool)
+    if a.dtype.kind != "b":
+        raise TypeError
+    return a
+
+
+#: An array of truth values, ``True``/``False`` or ``1``/``0`` (a mask; returned as bool).
+TRUTH_VALUES_RULE = Rule("an array of True/False (or 1/0) values", _truth_values)

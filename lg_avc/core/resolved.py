@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import numbers
 
 import control as ct
 import numpy as np
@@ -34,8 +35,22 @@ from lg_avc.core.frequency import (
     log_grid,
     magnitude_db,
 )
+from lg_avc.core.arguments import ROOTS_RULE, SIGNAL_RULE, SYSTEM_RULE
 from lg_avc.core.resonance import Extremum, siso_channel
-from lg_avc.core.validation import ParameterError
+from lg_avc.core.validation import (
+    FINITE,
+    POSITIVE,
+    ParameterError,
+    Rule,
+    array,
+    checked,
+    choice,
+    function,
+    integer,
+    optional,
+    reject,
+    text,
+)
 
 __all__ = ["resolving_grid", "refine_extrema", "ResolvedResponse", "resolved_response",
            "sampled_response", "resolved_matrix", "refine_gains"]
@@ -44,15 +59,21 @@ __all__ = ["resolving_grid", "refine_extrema", "ResolvedResponse", "resolved_res
 _UNDAMPED = 1e-13
 
 
-def _check_range(w_min, w_max) -> tuple[float, float]:
-    try:
-        lo, hi = float(w_min), float(w_max)
-    except (TypeError, ValueError):
-        raise ParameterError(f"w_min, w_max must be real numbers (rad/s); got {w_min!r}, "
-                             f"{w_max!r}") from None
-    if not (math.isfinite(lo) and math.isfinite(hi) and 0 < lo < hi):
-        raise ParameterError(f"need finite 0 < w_min < w_max (rad/s); got {w_min!r}, {w_max!r}")
-    return lo, hi
+#: The upper end of a frequency range (the rule checks > 0; ``> w_min`` is checked after).
+_W_MAX = Rule("a finite frequency > w_min (rad/s)", POSITIVE.test)
+
+
+def _check_range(owner: str, w_min: float, w_max: float) -> tuple[float, float]:
+    """``(w_min, w_max)`` once each passed its rule: refuse ``w_max <= w_min``."""
+    if not w_max > w_min:
+        reject(owner, "w_max", f"a finite frequency > w_min = {w_min:g} (rad/s)", w_max)
+    return w_min, w_max
+
+
+def _finite(roots) -> np.ndarray:
+    """The finite roots (a transfer function may report zeros at infinity)."""
+    roots = np.atleast_1d(np.asarray(roots, dtype=complex))
+    return roots[np.isfinite(roots)]
 
 
 def _upper_roots(roots) -> np.ndarray:
@@ -60,6 +81,8 @@ def _upper_roots(roots) -> np.ndarray:
     return roots[roots.imag > 0]
 
 
+@checked(roots=ROOTS_RULE, w_min=POSITIVE, w_max=_W_MAX, points_per_decade=integer(ge=1),
+         finest=POSITIVE, points_per_octave=integer(ge=1), reach=POSITIVE)
 def resolving_grid(roots, w_min: float, w_max: float,
                    points_per_decade: int = RESOLVED_GRID["points_per_decade"],
                    finest: float = RESOLVED_GRID["finest"],
@@ -97,7 +120,7 @@ def resolving_grid(roots, w_min: float, w_max: float,
     ndarray
         Sorted, unique frequencies in ``[w_min, w_max]``, rad/s.
     """
-    lo, hi = _check_range(w_min, w_max)
+    lo, hi = _check_range("resolving_grid", w_min, w_max)
     base = log_grid(lo, hi, points_per_decade)
     step = 10.0 ** (1.0 / points_per_decade) - 1.0
     parts = [base]
@@ -124,6 +147,8 @@ def resolving_grid(roots, w_min: float, w_max: float,
     return grid
 
 
+@checked(magnitude=function(), left=array(nonempty=False), right=array(nonempty=False),
+         kind=choice(("max", "min")), rtol=POSITIVE, max_iter=integer(ge=1), points=integer(ge=3))
 def refine_extrema(magnitude, left, right, kind: str = "max", rtol: float = 1e-10,
                    max_iter: int = 60, points: int = 41) -> tuple[np.ndarray, np.ndarray]:
     """Refine many brackets ``[left_i, right_i]`` to the extremum of ``magnitude`` in each.
@@ -142,17 +167,23 @@ def refine_extrema(magnitude, left, right, kind: str = "max", rtol: float = 1e-1
     left, right : array_like, shape (m,)
         Brackets, rad/s.
     kind : {"max", "min"}
+    rtol : float
+        Relative width at which a bracket is done (> 0).
+    max_iter : int
+        Most refinement steps (>= 1).
+    points : int
+        Frequencies per bracket and step (>= 3: the bracket shrinks to two of
+        ``points - 1`` intervals).
 
     Returns
     -------
     frequency, value : ndarray, shape (m,)
     """
-    if kind not in ("max", "min"):
-        raise ParameterError(f"kind must be 'max' or 'min'; got {kind!r}")
     left = np.atleast_1d(np.asarray(left, dtype=float)).copy()
     right = np.atleast_1d(np.asarray(right, dtype=float)).copy()
     if left.shape != right.shape or np.any(~(right >= left)):
-        raise ParameterError("refine_extrema needs brackets with right >= left")
+        reject("refine_extrema", "right", f"an array of the shape of left {left.shape} with "
+               "right >= left (brackets, rad/s)", right)
     if left.size == 0:
         return left, left.copy()
     pick = np.argmax if kind == "max" else np.argmin
@@ -177,6 +208,19 @@ def _local_extrema(mag: np.ndarray, kind: str) -> np.ndarray:
     else:
         hit = (b <= a) & (b < c)
     return np.flatnonzero(hit) + 1
+
+
+def _gain(value) -> complex:
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Number):
+        raise TypeError
+    g = complex(value)
+    if not (np.isfinite(g) and g != 0):
+        raise ValueError
+    return g
+
+
+#: A non-zero finite gain, real or complex (returned as a complex number).
+_GAIN = Rule("a finite non-zero real or complex number", _gain)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -216,17 +260,19 @@ class ResolvedResponse:
         """``20 log10 |H|`` on the grid, dB."""
         return magnitude_db(self.response)
 
+    @checked(upper=FINITE)
     def phase_deg(self, upper: float = 90.0) -> np.ndarray:
         """Phase on the grid in the lag convention (:func:`lg_avc.lag_phase_deg`), deg."""
         return lag_phase_deg(self.response, upper)
 
+    @checked(frequency=POSITIVE)
     def index(self, frequency: float) -> int:
         """Index of the grid point nearest ``frequency`` (in log frequency).
 
         Every finite extremum is a grid point of a resolved response, so
         ``r.phase_deg()[r.index(r.dips[0].frequency)]`` is the phase at the dip.
         """
-        return int(np.argmin(np.abs(np.log(self.frequency / float(frequency)))))
+        return int(np.argmin(np.abs(np.log(self.frequency / frequency))))
 
     def highest_peak(self) -> Extremum:
         """The largest of :attr:`peaks`.
@@ -240,6 +286,7 @@ class ResolvedResponse:
             raise ParameterError("the response has no peak in its frequency range")
         return max(self.peaks, key=lambda e: e.magnitude)
 
+    @checked(frequency=POSITIVE, gain=_GAIN, frequency_unit=optional(text()))
     def scaled(self, frequency: float = 1.0, gain: float = 1.0,
                frequency_unit: str | None = None) -> "ResolvedResponse":
         """The same response on the frequency axis ``frequency * omega`` and times ``gain``.
@@ -247,15 +294,21 @@ class ResolvedResponse:
         For a Hz axis, ``scaled(1 / (2 pi), frequency_unit="Hz")``; for the
         axis of Chapter III, ``scaled(1 / omega_op, k3, "1")``.
         """
-        f, g = float(frequency), complex(gain)
-        if not (math.isfinite(f) and f > 0 and np.isfinite(g) and g != 0):
-            raise ParameterError(f"scaled needs finite frequency > 0 and gain != 0; got "
-                                 f"{frequency!r}, {gain!r}")
+        f, g = frequency, gain
         move = lambda e: Extremum(e.frequency * f, e.magnitude * abs(g))  # noqa: E731
         return dataclasses.replace(
             self, frequency=self.frequency * f, response=self.response * g,
             peaks=tuple(map(move, self.peaks)), dips=tuple(map(move, self.dips)),
             frequency_unit=self.frequency_unit if frequency_unit is None else frequency_unit)
+
+
+#: A grid a response was sampled on: 1-D, ascending, at least two frequencies > 0 (rad/s).
+_SAMPLING_GRID = Rule("an ascending 1-D array of at least 2 finite frequencies > 0 (rad/s)",
+                      array(ndim=1, gt=0, increasing=True, min_size=2).test)
+
+#: Gains of a root locus.
+_GAINS = Rule("an ascending 1-D array of at least 2 finite gains >= 0",
+              array(ndim=1, ge=0, increasing=True, min_size=2).test)
 
 
 def _evaluator(siso: ct.LTI):
@@ -284,7 +337,7 @@ def _extrema(siso: ct.LTI, grid: np.ndarray, mag: np.ndarray, roots, kind: str):
 
 
 def _exact(siso: ct.LTI, lo: float, hi: float) -> tuple[np.ndarray, tuple, tuple]:
-    poles, zeros = siso.poles(), siso.zeros()
+    poles, zeros = _finite(siso.poles()), _finite(siso.zeros())
     grid = resolving_grid(np.concatenate([poles, zeros]), lo, hi)
     mag = _evaluator(siso)(grid)
     peaks = _extrema(siso, grid, mag, poles, "max")
@@ -293,6 +346,7 @@ def _exact(siso: ct.LTI, lo: float, hi: float) -> tuple[np.ndarray, tuple, tuple
     return np.unique(np.concatenate([grid, finite])), peaks, dips
 
 
+@checked(sys=SYSTEM_RULE, w_min=POSITIVE, w_max=_W_MAX, output=SIGNAL_RULE, input=SIGNAL_RULE)
 def resolved_response(sys: ct.LTI, w_min: float, w_max: float, output=None,
                       input=None) -> ResolvedResponse:
     """One channel of ``sys`` on a resolving grid, with its exact peaks and dips.
@@ -316,12 +370,14 @@ def resolved_response(sys: ct.LTI, w_min: float, w_max: float, output=None,
     ParameterError
         For a bad range or an unknown channel.
     """
-    lo, hi = _check_range(w_min, w_max)
-    siso = siso_channel(sys, output, input)
+    lo, hi = _check_range("resolved_response", w_min, w_max)
+    siso = siso_channel(sys, output, input, "resolved_response")
     grid, peaks, dips = _exact(siso, lo, hi)
     return ResolvedResponse(grid, frequency_response(siso, grid, 0, 0), peaks, dips)
 
 
+@checked(sys=SYSTEM_RULE, omega=_SAMPLING_GRID, grid=text(), output=SIGNAL_RULE,
+         input=SIGNAL_RULE)
 def sampled_response(sys: ct.LTI, omega, grid: str, output=None, input=None) -> ResolvedResponse:
     """One channel on a given grid (what a plot on that grid shows), with the exact extrema.
 
@@ -335,23 +391,23 @@ def sampled_response(sys: ct.LTI, omega, grid: str, output=None, input=None) -> 
     The exact extrema are those of :func:`resolved_response` over
     ``[omega[0], omega[-1]]``, so a figure can mark them beside the sampled curve.
     """
-    omega = np.asarray(omega, dtype=float)
-    if omega.ndim != 1 or omega.size < 2 or np.any(np.diff(omega) <= 0):
-        raise ParameterError("omega must be an ascending 1-D grid of at least 2 points (rad/s)")
-    if not isinstance(grid, str) or not grid or grid == "resolved":
-        raise ParameterError(f"grid must name the sampling grid (not 'resolved'); got {grid!r}")
-    siso = siso_channel(sys, output, input)
+    if grid == "resolved":
+        reject("sampled_response", "grid", "the name of the sampling grid (not 'resolved')", grid)
+    siso = siso_channel(sys, output, input, "sampled_response")
     _, peaks, dips = _exact(siso, omega[0], omega[-1])
     return ResolvedResponse(omega, frequency_response(siso, omega, 0, 0), peaks, dips, grid)
 
 
+@checked(sys=SYSTEM_RULE, w_min=POSITIVE, w_max=_W_MAX)
 def resolved_matrix(sys: ct.LTI, w_min: float,
                     w_max: float) -> tuple[tuple[ResolvedResponse, ...], ...]:
     """Every channel of ``sys`` resolved: ``out[i][j]`` is output ``i`` per input ``j``."""
+    _check_range("resolved_matrix", w_min, w_max)
     return tuple(tuple(resolved_response(sys, w_min, w_max, i, j) for j in range(sys.ninputs))
                  for i in range(sys.noutputs))
 
 
+@checked(gains=_GAINS, roots_of=function(), max_step=POSITIVE, max_rounds=integer(ge=0))
 def refine_gains(gains, roots_of, max_step: float, max_rounds: int = 24) -> np.ndarray:
     """Gains of a root locus refined until no root moves more than ``max_step`` between neighbours.
 
@@ -373,11 +429,7 @@ def refine_gains(gains, roots_of, max_step: float, max_rounds: int = 24) -> np.n
         Largest allowed move of a root between neighbouring gains (units of
         the complex plane, 1/s).
     """
-    g = np.asarray(gains, dtype=float)
-    if g.ndim != 1 or g.size < 2 or np.any(np.diff(g) <= 0) or np.any(g < 0):
-        raise ParameterError("gains must be an ascending 1-D array of >= 2 values >= 0")
-    if not (math.isfinite(max_step) and max_step > 0):
-        raise ParameterError(f"max_step must be finite and > 0; got {max_step!r}")
+    g = np.asarray(gains)
     for _ in range(max_rounds):
         R = np.asarray(roots_of(g))
         d = np.abs(R[:-1, :, None] - R[1:, None, :])

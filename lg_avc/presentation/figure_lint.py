@@ -35,6 +35,12 @@ import weakref
 
 import matplotlib as mpl
 import numpy as np
+from matplotlib.artist import Artist
+from matplotlib.axes import Axes
+from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
+
+from lg_avc.core.validation import POSITIVE, array, checked, instance, text
 
 __all__ = ["lint_figure", "PEAK_TOLERANCE_DB", "register_curve", "registered_peaks",
            "register_magnitude_axes", "register_peak_mark", "COUNTING_UNITS", "has_unit"]
@@ -50,6 +56,11 @@ _PIXELS = 1.5          # overlap below this many pixels is not an overlap
 _MARGIN = -2.0         # texts and legends may reach this many pixels beyond the canvas
 
 
+_LINE = instance(Line2D, "a matplotlib Line2D")
+
+
+@checked(line=_LINE, peaks_x=array(nonempty=False), peaks_db=array(nonempty=False, finite=False),
+         grid=text())
 def register_curve(line, peaks_x, peaks_db, grid: str = "resolved") -> None:
     """Declare ``line`` a magnitude curve with exact peaks at ``(peaks_x, peaks_db)``.
 
@@ -62,9 +73,10 @@ def register_curve(line, peaks_x, peaks_db, grid: str = "resolved") -> None:
     grid : str
         ``"resolved"``, or the name of the coarse grid the curve is sampled on.
     """
-    _CURVES[line] = (np.asarray(peaks_x, dtype=float), np.asarray(peaks_db, dtype=float), grid)
+    _CURVES[line] = (peaks_x, peaks_db, grid)
 
 
+@checked(line=_LINE)
 def registered_peaks(line):
     """``(peaks_x, peaks_db)`` registered for ``line`` by :func:`register_curve`, or ``None``."""
     entry = _CURVES.get(line)
@@ -77,9 +89,11 @@ def register_magnitude_axes(*axes) -> None:
         _MAGNITUDE_AXES.add(ax)
 
 
+@checked(artist=instance(Artist, "a matplotlib Artist"), ax=instance(Axes, "matplotlib Axes"),
+         x=POSITIVE)
 def register_peak_mark(artist, ax, x: float) -> None:
-    """Declare ``artist`` the mark of the off-axis exact peak at ``x`` on ``ax``."""
-    _MARKS[artist] = (ax, float(x))
+    """Declare ``artist`` the mark of the off-axis exact peak at frequency ``x`` on ``ax``."""
+    _MARKS[artist] = (ax, x)
 
 
 _UNIT = re.compile(r"(\((?:[^()]|\([^()]*\))+\)|\[[^\[\]]+\])\s*$")
@@ -88,6 +102,7 @@ _UNIT = re.compile(r"(\((?:[^()]|\([^()]*\))+\)|\[[^\[\]]+\])\s*$")
 COUNTING_UNITS = ("cycle", "cycles")
 
 
+@checked(label=text(nonempty=False))
 def has_unit(label: str) -> bool:
     """True if ``label`` ends with a unit in brackets (``"(rad/s)"``, ``"(dB re 1 m/N)"``,
     ``"(1)"``) or with a counting unit of :data:`COUNTING_UNITS` (``"PRA cycle"``)."""
@@ -296,6 +311,7 @@ def _resonance_rules(fig) -> list[str]:
     return problems
 
 
+@checked(fig=instance(Figure, "a matplotlib Figure"))
 def lint_figure(fig) -> list[str]:
     """Problems of ``fig`` under the rules of this module (empty if none).
 

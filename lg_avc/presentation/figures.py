@@ -23,8 +23,8 @@ from matplotlib.figure import Figure
 from lg_avc.core.validation import checked, flag, instance, optional, path, pattern, reject, text
 from lg_avc.presentation.figure_lint import lint_figure
 
-__all__ = ["FIGURES_ENVIRONMENT", "project_root", "figures_folder", "SavedFigure", "save_figure",
-           "write_atomically"]
+__all__ = ["FIGURES_ENVIRONMENT", "FIGURE_NAME_RULE", "project_root", "figures_folder",
+           "SavedFigure", "save_figure", "write_atomically"]
 
 #: Environment variable naming another folder for :func:`save_figure`'s default.
 FIGURES_ENVIRONMENT = "LG_AVC_FIGURES"
@@ -32,9 +32,10 @@ FIGURES_ENVIRONMENT = "LG_AVC_FIGURES"
 #: The folder that holds this package (``lg_avc``).
 _PACKAGE = Path(__file__).resolve().parents[1]
 
-_FIGURE_NAME = pattern(r"(fig|ext)[0-9A-Z]+_[0-9]{2}[a-z]?_[a-z0-9_]+",
-                       "a figure name like 'fig4_05_root_locus' or 'ext7_01_operating_point' "
-                       "(lower-case slug)")
+#: The argument rule of a figure's name (``figures/<name>.png``).
+FIGURE_NAME_RULE = pattern(r"(fig|ext)[0-9A-Z]+_[0-9]{2}[a-z]?_[a-z0-9_]+",
+                           "a figure name like 'fig4_05_root_locus' or 'ext7_01_operating_point' "
+                           "(lower-case slug)")
 
 
 @checked(start=optional(path()))
@@ -119,7 +120,7 @@ class SavedFigure:
     __str__ = __repr__
 
 
-@checked(name=_FIGURE_NAME, fig=instance(Figure, "a matplotlib Figure"),
+@checked(name=FIGURE_NAME_RULE, fig=instance(Figure, "a matplotlib Figure"),
          directory=optional(path()), close=flag())
 def save_figure(fig, name: str, directory: str | os.PathLike | None = None,
                 close: bool = True) -> SavedFigure:

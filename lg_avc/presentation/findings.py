@@ -11,7 +11,8 @@ from __future__ import annotations
 from collections import Counter
 
 from lg_avc.audit.claims.thesis import claim_verdicts
-from lg_avc.audit.claims.verdicts import VERDICTS
+from lg_avc.audit.claims.verdicts import VERDICTS, ClaimVerdict
+from lg_avc.core.validation import checked, instance, optional, reject, sequence, text
 
 __all__ = ["FINDINGS_START", "FINDINGS_END", "findings_markdown", "readme_with_findings"]
 
@@ -31,6 +32,10 @@ def _value(e) -> str:
     return f"{number} {e.unit}".strip()
 
 
+_VERDICTS = optional(sequence(instance(ClaimVerdict), nonempty=False))
+
+
+@checked(verdicts=_VERDICTS)
 def findings_markdown(verdicts=None) -> str:
     """A count of the verdicts and a table: location, claim, verdict, evidence, where."""
     verdicts = claim_verdicts() if verdicts is None else verdicts
@@ -52,16 +57,19 @@ def findings_markdown(verdicts=None) -> str:
     return "\n".join(lines) + "\n"
 
 
+@checked(text=text(nonempty=False), verdicts=_VERDICTS)
 def readme_with_findings(text: str, verdicts=None) -> str:
     """``text`` (the README) with its findings section regenerated.
 
     Raises
     ------
-    ValueError
-        If the markers :data:`FINDINGS_START` and :data:`FINDINGS_END` are missing.
+    ParameterError
+        If the markers :data:`FINDINGS_START` and :data:`FINDINGS_END` are missing
+        (a ``ValueError``).
     """
     head, sep, rest = text.partition(FINDINGS_START)
     _, sep2, tail = rest.partition(FINDINGS_END)
     if not (sep and sep2):
-        raise ValueError(f"the README lacks the markers {FINDINGS_START!r} ... {FINDINGS_END!r}")
+        reject("readme_with_findings", "text", f"a README with the markers {FINDINGS_START!r} "
+               f"... {FINDINGS_END!r}", text)
     return f"{head}{FINDINGS_START}\n{findings_markdown(verdicts)}{FINDINGS_END}{tail}"

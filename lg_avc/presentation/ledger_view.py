@@ -80,6 +80,12 @@ def status_table(rows: Iterable[LedgerRow], by: str = "chapter", title: str | No
                  formats=["s"] + ["d"] * (len(STATUSES) + 1), title=title)
 
 
+_BY = choice(("chapter", "location", "case", "unit", "status"))
+_ENTRIES = sequence(instance(HypothesisEntry), nonempty=False)
+
+
+@checked(rows=sequence(instance(LedgerRow), nonempty=False), entries=_ENTRIES, by=_BY,
+         order=optional(sequence(text(), nonempty=False)), title=optional(text()))
 def strength_table(rows: Sequence[LedgerRow], entries: Sequence[HypothesisEntry],
                    by: str = "chapter", order: Sequence[str] | None = None,
                    title: str | None = None) -> Table:
@@ -101,6 +107,7 @@ def strength_table(rows: Sequence[LedgerRow], entries: Sequence[HypothesisEntry]
                  title=title)
 
 
+@checked(entries=_ENTRIES, title=optional(text()), statement_width=optional(integer(ge=2)))
 def hypotheses_table(entries: Sequence[HypothesisEntry], title: str | None = None,
                      statement_width: int | None = None) -> Table:
     """One row per hypothesis: id, strength, how found, choices, what it explains."""
@@ -118,6 +125,7 @@ def hypotheses_table(entries: Sequence[HypothesisEntry], title: str | None = Non
     )
 
 
+@checked(title=optional(text()))
 def strength_meanings_table(title: str | None = None) -> Table:
     """What each strength word means (the rule that computes it)."""
     return Table(["strength", "meaning"], [[k, v] for k, v in STRENGTH_MEANINGS.items()],

@@ -26,10 +26,28 @@ import math
 import matplotlib as mpl
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.axes import Axes
 
 from lg_avc.core.frequency import lag_phase_deg, magnitude_db, phase_deg
 from lg_avc.core.resolved import ResolvedResponse
-from lg_avc.core.validation import ParameterError
+from lg_avc.core.resonance import Extremum
+from lg_avc.core.validation import (
+    FINITE,
+    POSITIVE,
+    ParameterError,
+    Rule,
+    any_of,
+    array,
+    checked,
+    choice,
+    flag,
+    instance,
+    optional,
+    pair,
+    real,
+    reject,
+    text,
+)
 from lg_avc.presentation.figure_lint import (
     register_curve,
     register_magnitude_axes,
@@ -42,6 +60,40 @@ __all__ = ["STYLE", "CASE_COLORS", "CASE_LINESTYLES", "use_style", "case_style",
     "plot_magnitude", "plot_phase", "plot_bode", "set_magnitude_limits", "annotate_peak",
     "plot_with_jumps", "add_hz_axis",
     "plot_pole_zero", "transfer_matrix_axes", "plot_transfer_matrix"]
+
+
+_AX = instance(Axes, "matplotlib Axes")
+
+#: Bode axes: the (magnitude, phase) pair of bode_axes, or one magnitude Axes.
+_AXES = any_of(_AX, pair(_AX, increasing=False))
+
+#: A figure size, inches.
+_FIGSIZE = pair(POSITIVE, increasing=False)
+
+_RESPONSE = instance(ResolvedResponse, "a ResolvedResponse (lg_avc.resolved_response)")
+
+
+def _color(value):
+    if not mpl.colors.is_color_like(value):
+        raise TypeError
+    return value
+
+
+#: A matplotlib colour (a name, "0.3", "#1f77b4", an RGB(A) tuple).
+_COLOR = Rule("a matplotlib colour", _color)
+
+
+def _panel_grid(value):
+    if np.shape(value) != (2, 2) or not all(isinstance(ax, Axes) for ax in np.ravel(value)):
+        raise TypeError
+    return value
+
+
+def _response_matrix(value):
+    if np.shape(value) != (2, 2) or not all(isinstance(r, ResolvedResponse)
+                                            for row in value for r in row):
+        raise TypeError
+    return value
 
 
 #: rcParams applied by :func:`use_style`.
@@ -78,6 +130,7 @@ def use_style() -> None:
     mpl.rcParams.update(STYLE)
 
 
+@checked(case=choice(("3BM", "5BM", "3BC")), merged=flag())
 def case_style(case: str, merged: bool = False) -> dict:
     """Line keyword arguments for a driven-force case.
 
@@ -90,8 +143,6 @@ def case_style(case: str, merged: bool = False) -> dict:
     """
     if merged and case in ("3BM", "3BC"):
         case = "3BM & 3BC"
-    if case not in CASE_LINESTYLES:
-        raise ParameterError(f"unknown case {case!r}; valid names: '3BM', '5BM', '3BC'")
     return {"color": CASE_COLORS[case], "linestyle": CASE_LINESTYLES[case], "label": case}
 
 
@@ -101,6 +152,7 @@ def declare_magnitude_axes(*axes) -> None:
     register_magnitude_axes(*axes)
 
 
+@checked(magnitude_unit=text(), figsize=_FIGSIZE, title=optional(text()))
 def bode_axes(magnitude_unit: str = "dB re 1 m per unit input", figsize=(7.0, 5.5),
               title: str | None = None):
     """A figure with magnitude (dB) and phase (deg) axes over rad/s.
@@ -132,6 +184,7 @@ PEAK_MARKER = {"marker": "o", "markersize": 4.5, "markerfacecolor": "none", "mar
                "linestyle": "none"}
 
 
+@checked(color=_COLOR)
 def exact_peak_handle(color: str = "0.3"):
     """A legend entry for the exact-peak markers of :func:`plot_magnitude`."""
     return mpl.lines.Line2D([], [], color=color, label="exact peak", **PEAK_MARKER)
@@ -144,6 +197,7 @@ def _phase_values(response, phase: str) -> np.ndarray:
     return lag_phase_deg(H) if phase == "lag" else phase_deg(H)
 
 
+@checked(ax=_AX, response=_RESPONSE, peaks=flag())
 def plot_magnitude(ax, response: ResolvedResponse, peaks: bool = True, **line_kwargs):
     """Draw ``20 log10 |H|`` of a resolved (or sampled) response and register it for the lint.
 
@@ -166,8 +220,6 @@ def plot_magnitude(ax, response: ResolvedResponse, peaks: bool = True, **line_kw
     list of Line2D
         The curve (first) and, for a dotted line, its solid underlay.
     """
-    if not isinstance(response, ResolvedResponse):
-        raise ParameterError("plot_magnitude needs a ResolvedResponse (lg_avc.resolved_response)")
     ax.set_xscale("log")
     x, y = response.frequency, response.magnitude_db
     px = np.array([e.frequency for e in response.peaks])
@@ -186,12 +238,16 @@ def plot_magnitude(ax, response: ResolvedResponse, peaks: bool = True, **line_kw
     return lines
 
 
+@checked(ax=_AX, response=_RESPONSE, phase=choice(PHASE_CONVENTIONS))
 def plot_phase(ax, response: ResolvedResponse, phase: str = "lag", **line_kwargs):
     """Draw the phase (deg) of a response in one of :data:`PHASE_CONVENTIONS`."""
     ax.set_xscale("log")
     return ax.plot(response.frequency, _phase_values(response, phase), **line_kwargs)
 
 
+@checked(axes=_AXES, response=any_of(_RESPONSE, array(ndim=1, ge=0)),
+         H=optional(array(ndim=1, dtype=complex, finite=False)), phase=choice(PHASE_CONVENTIONS),
+         peaks=flag())
 def plot_bode(axes, response, H=None, phase: str = "lag", peaks: bool = True, **line_kwargs):
     """Draw the magnitude (dB) and the phase (deg) of a response on a pair of axes.
 
@@ -210,7 +266,9 @@ def plot_bode(axes, response, H=None, phase: str = "lag", peaks: bool = True, **
     peaks : bool
         Mark the exact peaks (resolved responses only).
     """
-    _phase_values(np.ones(1), phase)
+    if not isinstance(response, ResolvedResponse) and (H is None or H.shape != response.shape):
+        reject("plot_bode", "H", f"the complex response on the {response.size} frequencies given "
+               "as response", H)
     if isinstance(axes, (tuple, list, np.ndarray)):
         ax_mag, ax_phase = axes
     else:
@@ -231,6 +289,7 @@ def plot_bode(axes, response, H=None, phase: str = "lag", peaks: bool = True, **
     return lines
 
 
+@checked(ax=_AX, bottom=optional(FINITE), top=optional(FINITE))
 def set_magnitude_limits(ax, bottom: float | None = None, top: float | None = None) -> None:
     """Set the magnitude limits (dB) and mark every exact peak above the top with its value.
 
@@ -262,6 +321,8 @@ def set_magnitude_limits(ax, bottom: float | None = None, top: float | None = No
             register_peak_mark(mark, ax, x)
 
 
+@checked(ax=_AX, response=_RESPONSE, peak=optional(instance(Extremum)), color=optional(_COLOR),
+         offset=pair(FINITE, increasing=False), unit=text(nonempty=False))
 def annotate_peak(ax, response: ResolvedResponse, peak=None, color=None, offset=(6, 0),
                   unit: str = "dB", **text_kwargs):
     """Write the exact value of one peak (default the highest) next to its marker.
@@ -276,14 +337,16 @@ def annotate_peak(ax, response: ResolvedResponse, peak=None, color=None, offset=
                        textcoords="offset points", **kwargs)
 
 
+@checked(ax=_AX, x=array(ndim=1), y=array(ndim=1, gt=0, finite=False), ratio=real(gt=1))
 def plot_with_jumps(ax, x, y, ratio: float = 1.15, **line_kwargs):
     """Draw ``y(x)`` as markers joined by lines except across jumps.
 
     Where ``y`` changes by more than the factor ``ratio`` between neighbours
     (the largest peak passing from one mode to another, say) the line is
-    broken, so that a jump is not drawn as a transition.
+    broken, so that a jump is not drawn as a transition (``y`` > 0, ``ratio`` > 1).
     """
-    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    if y.shape != x.shape:
+        reject("plot_with_jumps", "y", f"a 1-D array of the shape of x {x.shape}, values > 0", y)
     jump = np.abs(np.log(y[1:] / y[:-1])) > math.log(ratio)
     cut = np.flatnonzero(jump) + 1
     xs, ys = np.insert(x, cut, np.nan), np.insert(y, cut, np.nan)
@@ -293,6 +356,7 @@ def plot_with_jumps(ax, x, y, ratio: float = 1.15, **line_kwargs):
     return ax.plot(xs, ys, **kwargs)
 
 
+@checked(ax=_AX, label=text())
 def add_hz_axis(ax, label: str = "Frequency (Hz)"):
     """A secondary frequency axis in Hz on top of an axis in rad/s."""
     top = ax.secondary_xaxis("top", functions=(lambda w: w / (2.0 * np.pi),
@@ -301,6 +365,9 @@ def add_hz_axis(ax, label: str = "Frequency (Hz)"):
     return top
 
 
+@checked(ax=_AX, poles=array(dtype=complex, nonempty=False),
+         zeros=array(dtype=complex, nonempty=False), label=text(nonempty=False),
+         color=optional(_COLOR), pole_marker=text())
 def plot_pole_zero(ax, poles, zeros=(), *, label: str = "", color=None,
                    pole_marker: str = "*"):
     """Poles as asterisks (``pole_marker``) and zeros as open circles (section 4.2.3)."""
@@ -319,6 +386,7 @@ def plot_pole_zero(ax, poles, zeros=(), *, label: str = "", color=None,
 _TF_NAMES = (("z11", "z12"), ("z21", "z22"))
 
 
+@checked(quantity=choice(("magnitude", "phase")), figsize=_FIGSIZE, magnitude_unit=text())
 def transfer_matrix_axes(quantity: str = "magnitude", figsize=(9.0, 6.5),
                          magnitude_unit: str = "dB re 1 m per unit input"):
     """A 2x2 grid, one panel per entry ``z_ij`` of the transfer matrix.
@@ -329,8 +397,6 @@ def transfer_matrix_axes(quantity: str = "magnitude", figsize=(9.0, 6.5),
     ----------
     quantity : {"magnitude", "phase"}
     """
-    if quantity not in ("magnitude", "phase"):
-        raise ParameterError(f"quantity must be 'magnitude' or 'phase'; got {quantity!r}")
     fig, axes = plt.subplots(2, 2, sharex=True, figsize=figsize)
     for i in range(2):
         for j in range(2):
@@ -346,6 +412,10 @@ def transfer_matrix_axes(quantity: str = "magnitude", figsize=(9.0, 6.5),
     return fig, axes
 
 
+@checked(axes=Rule("a 2x2 array of matplotlib Axes (transfer_matrix_axes)", _panel_grid),
+         responses=Rule("a 2x2 nested sequence of ResolvedResponse (lg_avc.resolved_matrix)",
+                        _response_matrix),
+         quantity=choice(("magnitude", "phase")), phase=choice(PHASE_CONVENTIONS), peaks=flag())
 def plot_transfer_matrix(axes, responses, quantity: str = "magnitude", phase: str = "lag",
                          peaks: bool = True, **line_kwargs) -> None:
     """Draw the magnitude (dB) or the phase (deg) of each entry of a resolved transfer matrix.

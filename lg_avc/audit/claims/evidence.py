@@ -27,8 +27,9 @@ from lg_avc.core.avc import (
 )
 from lg_avc.core.frequency import db_ratio, frequency_response, log_grid
 from lg_avc.core.modal import complex_modes, modal_damping_ratios
-from lg_avc.core.parameters import CASES, TABLE_4_1, get_case
+from lg_avc.core.parameters import CASE_RULE, CASES, TABLE_4_1, get_case
 from lg_avc.core.resonance import oscillatory_roots, peak_search, resonance_frequencies
+from lg_avc.core.validation import FINITE, checked, choice, text
 from lg_avc.studies.cancellation.actuator import InertialActuator
 from lg_avc.studies.cancellation.feedforward import operating_point
 from lg_avc.studies.cancellation.hinf import hinf_design
@@ -114,6 +115,7 @@ def _chapter_5() -> tuple[int, int]:
     return sum(c.holds for c in checks), len(checks)
 
 
+@checked(case=CASE_RULE)
 def mode_1_h2_share(case: str = "3BM") -> float:
     """Share of the squared H2 norm of ``z22`` that the in-phase mode carries.
 
@@ -318,14 +320,15 @@ def _internal_model_lqr(case: str = "3BM"):
     return lqr_design(TABLE_4_1[case], weights)
 
 
+@checked(case=choice(CASES))
 @functools.lru_cache(maxsize=None)
 def design_summary(case: str = "3BM") -> dict:
     """Notebook 10's strategies on the thesis's mount at the fixed PRA travel, over the drift band.
 
     Parameters
     ----------
-    case : str
-        A Table 4.1 case.
+    case : {"3BM", "5BM", "3BC"}
+        A Table 4.1 case name.
 
     Returns
     -------
@@ -427,6 +430,7 @@ def _proposal_evidence() -> Evidence:
                     k["thesis_db"] > 0.0, "", f"{_NB07}, section 7.3")
 
 
+@checked(quantity=text(), value=FINITE, where=text())
 def recomputed(quantity: str, value: float, where: str) -> Callable[[], Evidence]:
     """Evidence for a sentence that says what was computed: the workbook computes it too."""
     def evidence() -> Evidence:
@@ -435,7 +439,9 @@ def recomputed(quantity: str, value: float, where: str) -> Callable[[], Evidence
     return evidence
 
 
+@checked(reason=text())
 def not_checkable(reason: str) -> Callable[[], Evidence]:
+    """Evidence for a sentence no quantity of the model decides, with the reason why."""
     def evidence() -> Evidence:
         return Evidence(f"no quantity of the model decides it: {reason}", None, "", "—", None, "",
                         "—")

@@ -18,6 +18,7 @@ from lg_avc.audit.claims.evidence import EVIDENCE as E
 from lg_avc.audit.claims.evidence import not_checkable, recomputed
 from lg_avc.audit.claims.verdicts import Claim, ClaimVerdict, judge_claim
 from lg_avc.core.parameters import CASES
+from lg_avc.core.validation import checked, instance, optional, sequence
 
 __all__ = ["CLAIMS", "claim_verdicts", "claims_csv"]
 
@@ -174,6 +175,7 @@ _COLUMNS = ("key", "location", "claim", "verdict", "quantity", "value", "unit", 
             "caveat", "evidence in")
 
 
+@checked(verdicts=optional(sequence(instance(ClaimVerdict), nonempty=False)))
 def claims_csv(verdicts=None) -> str:
     """The claim table as CSV text (numbers to 4 significant digits, ``\\n`` line ends)."""
     verdicts = claim_verdicts() if verdicts is None else verdicts

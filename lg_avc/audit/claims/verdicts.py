@@ -20,9 +20,24 @@ computed from the evidence, never typed (:func:`verdict`):
 from __future__ import annotations
 
 import dataclasses
+import math
+import numbers
 from collections.abc import Callable
 
-from lg_avc.core.validation import ParameterSet, choice, function, param, text
+import numpy as np
+
+from lg_avc.core.validation import (
+    ParameterSet,
+    Rule,
+    checked,
+    choice,
+    flag,
+    function,
+    instance,
+    optional,
+    param,
+    text,
+)
 
 __all__ = ["VERDICTS", "Evidence", "Claim", "ClaimVerdict", "verdict", "judge_claim"]
 
@@ -33,6 +48,21 @@ _LOCATIONS = ("Abstract", "Section 4.5", "Section 6.2", "Section 7.3", "Section 
               "Section 7.6")
 
 
+def _value(value) -> float:
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+        raise TypeError
+    v = float(value)
+    if math.isnan(v):
+        raise ValueError
+    return v
+
+
+#: A computed value: a real number (``inf`` allowed: a response cancelled exactly).
+_VALUE = Rule("a real number (inf allowed, not NaN)", _value)
+
+
+@checked(quantity=text(), value=optional(_VALUE), unit=text(nonempty=False), criterion=text(),
+         holds=optional(flag()), caveat=text(nonempty=False), where=text())
 @dataclasses.dataclass(frozen=True)
 class Evidence:
     """What the model says about one claim.
@@ -75,6 +105,7 @@ class Claim(ParameterSet):
     evidence: Callable[[], Evidence] = param(function())
 
 
+@checked(evidence=instance(Evidence))
 def verdict(evidence: Evidence) -> str:
     """The verdict the evidence gives (see the module docstring)."""
     if evidence.holds is None:
@@ -93,6 +124,7 @@ class ClaimVerdict:
     verdict: str
 
 
+@checked(claim=instance(Claim))
 def judge_claim(claim: Claim) -> ClaimVerdict:
     """Compute the evidence of ``claim`` and its verdict."""
     evidence = claim.evidence()

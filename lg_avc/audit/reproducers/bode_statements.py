@@ -30,6 +30,7 @@ import numpy as np
 from lg_avc.assumptions import CHAPTER_4_AXIS, SS_INPUT_SCALING, TF_INPUT_SCALING
 from lg_avc.audit.case_study.grid import matlab_grid
 from lg_avc.audit.reproduction import Explanation, Reproduction
+from lg_avc.core.arguments import FREQUENCIES_RULE, SYSTEM_RULE
 from lg_avc.core.avc import (
     avc_state_space,
     avc_transfer_matrix,
@@ -39,6 +40,7 @@ from lg_avc.core.avc import (
 from lg_avc.core.frequency import frequency_response, log_grid
 from lg_avc.core.parameters import CASES
 from lg_avc.core.resonance import antiresonance_frequencies, resonance_frequencies
+from lg_avc.core.validation import POSITIVE, checked
 from lg_avc.studies.case_study.features import exact_feature, sampled_feature
 
 __all__ = ["REPRODUCERS", "LEVEL_READING", "continuous_phase_deg", "peak_count"]
@@ -58,6 +60,7 @@ def _angles(s: np.ndarray, roots: np.ndarray) -> np.ndarray:
     return np.degrees(np.arctan2(d.imag, d.real + 0.0)).sum(axis=1)   # -0.0 -> +0.0
 
 
+@checked(sys=SYSTEM_RULE, omega=FREQUENCIES_RULE, w0=POSITIVE)
 def continuous_phase_deg(sys: ct.LTI, omega, w0: float = _W0) -> np.ndarray:
     """Phase of a SISO ``sys`` (deg), followed continuously from ``w0`` (rad/s).
 
@@ -67,7 +70,7 @@ def continuous_phase_deg(sys: ct.LTI, omega, w0: float = _W0) -> np.ndarray:
     of 180 degrees (the limit of vanishing damping).
     """
     z, p = np.asarray(sys.zeros(), complex), np.asarray(sys.poles(), complex)
-    s = 1j * np.asarray(omega, dtype=float).reshape(-1, 1)
+    s = 1j * omega.reshape(-1, 1)
     s0 = np.array([[1j * w0]])
     H0 = frequency_response(sys, [w0], 0, 0)[0]
     return (math.degrees(np.angle(H0)) + (_angles(s, z) - _angles(s0, z))
@@ -82,6 +85,7 @@ def _resolving_grid(sys: ct.LTI) -> np.ndarray:
     return np.unique(w[(w >= lo) & (w <= hi)])
 
 
+@checked(sys=SYSTEM_RULE)
 def peak_count(sys: ct.LTI) -> int:
     """Number of local maxima of ``|H|`` on the Chapter IV axis (pole frequencies included)."""
     w = _resolving_grid(sys)

@@ -14,6 +14,7 @@ from collections.abc import Callable, Sequence
 
 from lg_avc.audit.printed import printed_value
 from lg_avc.audit.reproduction import Explanation, Reproduction
+from lg_avc.core.validation import checked, choice, sequence
 from lg_avc.studies.quarter_car.claim_quantities import (
     CLAIM_T,
     resonance_45,
@@ -25,6 +26,7 @@ from lg_avc.studies.quarter_car.model_46 import closed_loop_46, h2_design_46, pa
 from lg_avc.studies.quarter_car.parameters import DEFAULT_H2_WEIGHTS, TABLE_5_1, TABLE_5_3
 from lg_avc.studies.quarter_car.responses import (
     CLAIM_GRID,
+    ROADS,
     resonance_peaks,
     road_frequency_response,
 )
@@ -43,6 +45,7 @@ _MODELS = {
 }
 
 
+@checked(models=sequence(choice(tuple(_MODELS))), unit=choice(("Hz", "rad/s")), road=choice(ROADS))
 def resonance_peak_frequencies(models: Sequence[str], unit: str = "Hz", road: str = "velocity",
                                **changes) -> tuple[float, ...]:
     """Every resonance peak of |travel / road input| of the named quarter-car curves.
@@ -59,8 +62,6 @@ def resonance_peak_frequencies(models: Sequence[str], unit: str = "Hz", road: st
     **changes
         Parameter changes of the model's table (``mu=36.0``, ``ct=0.0``).
     """
-    if unit not in ("Hz", "rad/s"):
-        raise ValueError(f"unit must be 'Hz' or 'rad/s'; got {unit!r}")
     out = []
     for name in models:
         H = road_frequency_response(_MODELS[name](changes), CLAIM_GRID, "travel", road)

@@ -19,7 +19,18 @@ from lg_avc.assumptions import EXPLORER_RANGES
 from lg_avc.core.avc import avc_state_space
 from lg_avc.core.frequency import frequency_response, log_grid, magnitude_db, phase_deg
 from lg_avc.core.parameters import CASES, TABLE_4_1, AVCParameters
-from lg_avc.core.validation import ParameterError
+from lg_avc.core.validation import (
+    FINITE,
+    NONNEGATIVE,
+    POSITIVE,
+    ParameterError,
+    ParameterSet,
+    checked,
+    instance,
+    integer,
+    pair,
+    param,
+)
 from lg_avc.presentation.explorers.mechanism import Choice, ExplorerSpec, Invalid, Slider
 
 __all__ = ["AVC_FIELDS", "AVCLimits", "AVCState", "avc_state", "AVC_MODEL"]
@@ -33,17 +44,20 @@ _UNITS = {"M1": "kg", "M2": "kg", "k1": "N/m", "k2": "N/m", "k3": "N/m", "c": "N
           "F1": "N", "F2": "N"}
 
 
-@dataclasses.dataclass(frozen=True)
-class AVCLimits:
-    """Fixed axis limits of the three panels."""
+_RANGE = pair(FINITE)
 
-    real: tuple[float, float] = (-2.0, 0.5)          # 1/s
-    imag: tuple[float, float] = (-15.0, 15.0)        # rad/s
-    omega: tuple[float, float] = (0.5, 50.0)         # rad/s
-    magnitude: tuple[float, float] = (-100.0, 80.0)  # dB re 1 m per unit input
-    phase: tuple[float, float] = (-200.0, 20.0)      # deg
-    time: tuple[float, float] = (0.0, 30.0)          # s
-    displacement: tuple[float, float] = (-0.5, 2.0)  # m
+
+@dataclasses.dataclass(frozen=True)
+class AVCLimits(ParameterSet):
+    """Fixed axis limits of the three panels, each ``(low, high)`` with ``low < high``."""
+
+    real: tuple[float, float] = param(_RANGE, (-2.0, 0.5))          # 1/s
+    imag: tuple[float, float] = param(_RANGE, (-15.0, 15.0))        # rad/s
+    omega: tuple[float, float] = param(pair(POSITIVE), (0.5, 50.0))  # rad/s
+    magnitude: tuple[float, float] = param(_RANGE, (-100.0, 80.0))  # dB re 1 m per unit input
+    phase: tuple[float, float] = param(_RANGE, (-200.0, 20.0))      # deg
+    time: tuple[float, float] = param(pair(NONNEGATIVE), (0.0, 30.0))  # s
+    displacement: tuple[float, float] = param(_RANGE, (-0.5, 2.0))  # m
 
 
 _LIMITS = AVCLimits()
@@ -115,6 +129,8 @@ def _step_responses(ss, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarr
     return y[:, 0], y[:, 1], y[:, 2]
 
 
+@checked(p=instance(AVCParameters), limits=instance(AVCLimits), n_omega=integer(ge=1),
+         n_time=integer(ge=1))
 def avc_state(p: AVCParameters, limits: AVCLimits = _LIMITS, n_omega: int = 600,
               n_time: int = 1000) -> AVCState:
     """Pole-zero map, ``z22`` Bode data and the step responses for ``p``.
@@ -122,8 +138,6 @@ def avc_state(p: AVCParameters, limits: AVCLimits = _LIMITS, n_omega: int = 600,
     The step responses are exact (:func:`_step_responses`; a step of the unit inputs,
     that is of the Table 4.1 forces in the thesis's scaling).
     """
-    if not isinstance(p, AVCParameters):
-        raise ParameterError(f"avc_state needs AVCParameters; got {type(p).__name__}")
     ss = avc_state_space(p)
     # zeros of z22 = (M1 s^2 + c s + k1 + k2) F2 / (M2 det): roots of the LM's dynamic stiffness
     zeros = np.roots([p.M1, p.c, p.k1 + p.k2])

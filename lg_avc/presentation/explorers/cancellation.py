@@ -23,7 +23,7 @@ import numpy as np
 
 from lg_avc.assumptions import EXPLORER_RANGES
 from lg_avc.core.parameters import CASES, TABLE_4_1, AVCParameters
-from lg_avc.core.validation import ParameterError
+from lg_avc.core.validation import FINITE, POSITIVE, ParameterError, checked, choice, integer, real
 from lg_avc.presentation.explorers.mechanism import Choice, ExplorerSpec, Invalid, Slider
 from lg_avc.studies.cancellation.feedforward import STRATEGY_LABELS, operating_point
 from lg_avc.studies.cancellation.harmonic import HarmonicResponse, harmonic_response
@@ -109,19 +109,32 @@ def _levels(signal: np.ndarray, reference: complex, orders: np.ndarray) -> np.nd
     return np.maximum(db, _FLOOR_DB)
 
 
+@checked(case=choice(CASES), cycle_time=POSITIVE, strategy=choice(tuple(STRATEGY_LABELS)),
+         amplitude_error=real(ge=-1), phase_error_deg=FINITE, points_per_cycle=integer(ge=1))
 def cancellation_state(case: str, cycle_time: float, strategy: str, amplitude_error: float,
                        phase_error_deg: float, points_per_cycle: int = 256) -> CancellationState:
     """Steady state at the cycle rate of one strategy delivered with errors.
 
+    Parameters
+    ----------
+    case : {"3BM", "5BM", "3BC"}
+        Table 4.1 case: masses, stiffnesses, damping and forces.
+    cycle_time : float
+        Cycle time ``T``, s (> 0).
+    strategy : str
+        A key of :data:`~lg_avc.studies.cancellation.STRATEGY_LABELS`.
+    amplitude_error : float
+        ``e`` (>= -1): the counter-force is delivered as ``(1 + e)`` times the intended one.
+    phase_error_deg : float
+        ``phi``, degrees.
+    points_per_cycle : int
+        Time samples per cycle (>= 1).
+
     Raises
     ------
     ParameterError
-        For an unknown case or strategy, or a cycle time that is not > 0.
+        For an unknown case or strategy, or a value outside its range (the message names it).
     """
-    if case not in CASES:
-        raise ParameterError(f"case must be one of {CASES}; got {case!r}")
-    if strategy not in STRATEGY_LABELS:
-        raise ParameterError(f"strategy must be one of {tuple(STRATEGY_LABELS)}; got {strategy!r}")
     p = TABLE_4_1[case].replace(cycle_time=cycle_time)
     profile, op = _operating_point(p)
     base, chosen = op["none"], op[strategy]

@@ -25,7 +25,15 @@ import numpy as np
 
 from lg_avc.assumptions import EXPLORER_RANGES, MOUNT_DAMPING, MOUNT_SWEEP, PRA_TRAVEL
 from lg_avc.core.parameters import CASES, TABLE_4_1
-from lg_avc.core.validation import ParameterError
+from lg_avc.core.validation import (
+    NONNEGATIVE,
+    POSITIVE,
+    ParameterError,
+    checked,
+    choice,
+    integer,
+    real,
+)
 from lg_avc.presentation.explorers.mechanism import Choice, ExplorerSpec, Invalid, Slider
 from lg_avc.studies.cancellation.actuator import InertialActuator
 from lg_avc.studies.cancellation.impact import impact_profile
@@ -114,13 +122,9 @@ def _db(ft) -> np.ndarray:
         return 20.0 * np.log10(np.abs(ft))
 
 
-def _check(name: str, value: float, lo: float, strict: bool) -> float:
-    value = float(value)
-    if not math.isfinite(value) or (value <= lo if strict else value < lo):
-        raise ParameterError(f"{name} must be {'>' if strict else '>='} {lo:g}; got {value:g}")
-    return value
-
-
+@checked(case=choice(CASES), mount_frequency_hz=POSITIVE, mount_damping=NONNEGATIVE,
+         tuning=POSITIVE, absorber_damping=NONNEGATIVE, drift=real(ge=0, lt=1),
+         points=integer(ge=2))
 def design_state(case: str, mount_frequency_hz: float, mount_damping: float, tuning: float,
                  absorber_damping: float, drift: float, points: int = 801) -> DesignState:
     """The absorber and mount of one design, over the frequency axis and the drift band.
@@ -139,21 +143,15 @@ def design_state(case: str, mount_frequency_hz: float, mount_damping: float, tun
         Absorber damping ratio ``c/(2 sqrt(k M1))`` (>= 0).
     drift : float
         Half-width of the band of cycle rates, a fraction of ``omega_0`` (>= 0, < 1).
+    points : int
+        Points of the frequency axis (>= 2).
 
     Raises
     ------
     ParameterError
         For an unknown case or a value outside its range (the message names it).
     """
-    if case not in CASES:
-        raise ParameterError(f"case must be one of {CASES}; got {case!r}")
-    fm = _check("mount_frequency", mount_frequency_hz, 0.0, True)
-    zm = _check("mount_damping", mount_damping, 0.0, False)
-    nu = _check("tuning", tuning, 0.0, True)
-    za = _check("absorber_damping", absorber_damping, 0.0, False)
-    drift = _check("drift", drift, 0.0, False)
-    if drift >= 1.0:
-        raise ParameterError(f"drift must be < 1 (a fraction of the cycle rate); got {drift:g}")
+    fm, zm, nu, za = mount_frequency_hz, mount_damping, tuning, absorber_damping
     p = with_mount(TABLE_4_1[case], 2.0 * np.pi * fm, zm)
     w0 = p.operating_frequency
     absorber = tuned_absorber(p, tuning=nu, damping_ratio=za)

@@ -35,15 +35,49 @@ from matplotlib.figure import Figure
 from PIL import Image
 from threadpoolctl import ThreadpoolController
 
-from lg_avc.core.validation import ParameterError
+from lg_avc.core.validation import (
+    FINITE,
+    POSITIVE,
+    ParameterError,
+    ParameterSet,
+    Rule,
+    UnknownNameError,
+    anything,
+    checked,
+    flag,
+    function,
+    instance,
+    mapping,
+    optional,
+    pair,
+    param,
+    reject,
+    sequence,
+    text,
+)
 from lg_avc.presentation.style import STYLE
 
 __all__ = ["Slider", "Choice", "Invalid", "ExplorerSpec", "Canvas", "Renderer", "Explorer",
     "check_values", "evaluate", "finite_or_nan", "one_blas_thread"]
 
 
+def _when(value) -> tuple[str, tuple[str, ...]]:
+    if isinstance(value, (str, bytes)):
+        raise TypeError
+    name, options = value
+    return _NAME.test(name), _OPTIONS.test(options)
+
+
+_NAME = text()
+_OPTIONS = sequence(text())
+
+#: When a control applies: ``(choice name, options)``.
+_WHEN = optional(Rule("a pair (choice name, options) of a string and a non-empty sequence of "
+                      "strings", _when))
+
+
 @dataclasses.dataclass(frozen=True)
-class Slider:
+class Slider(ParameterSet):
     """A numeric control.
 
     Attributes
@@ -63,23 +97,39 @@ class Slider:
         has one of these options (it is disabled otherwise).
     """
 
-    name: str
-    label: str
-    lo: float
-    hi: float
-    step: float
-    log: bool = False
-    fmt: str = ".4g"
-    when: tuple[str, tuple[str, ...]] | None = None
+    name: str = param(text())
+    label: str = param(text())
+    lo: float = param(FINITE)
+    hi: float = param(FINITE)
+    step: float = param(POSITIVE)
+    log: bool = param(flag(), False)
+    fmt: str = param(text(), ".4g")
+    when: tuple[str, tuple[str, ...]] | None = param(_WHEN, None)
 
+    def _check(self) -> None:
+        if not self.hi > self.lo:
+            self._fail("hi", f"a finite real number > lo = {self.lo:g}")
+
+    @checked(value=FINITE)
     def contains(self, value: float) -> bool:
         """Whether ``value`` lies on the slider's range."""
         lo, hi = (10.0 ** self.lo, 10.0 ** self.hi) if self.log else (self.lo, self.hi)
         return lo - 1e-12 * abs(lo) <= value <= hi + 1e-12 * abs(hi)
 
 
+def _option(value) -> tuple[str, str]:
+    if isinstance(value, (str, bytes)):
+        raise TypeError
+    option, label = value
+    return _NAME.test(option), _NAME.test(label)
+
+
+#: The options of a :class:`Choice`, ``(value, label)`` pairs.
+_CHOICE_OPTIONS = sequence(Rule("a pair (value, label) of strings", _option), unique=True)
+
+
 @dataclasses.dataclass(frozen=True)
-class Choice:
+class Choice(ParameterSet):
     """A selector among named options.
 
     Attributes
@@ -94,11 +144,12 @@ class Choice:
         As for :class:`Slider`.
     """
 
-    name: str
-    label: str
-    options: tuple[tuple[str, str], ...]
-    presets: Mapping[str, Mapping[str, float]] | None = None
-    when: tuple[str, tuple[str, ...]] | None = None
+    name: str = param(text())
+    label: str = param(text())
+    options: tuple[tuple[str, str], ...] = param(_CHOICE_OPTIONS)
+    presets: Mapping[str, Mapping[str, float]] | None = param(
+        optional(mapping(text(), mapping(text()))), None)
+    when: tuple[str, tuple[str, ...]] | None = param(_WHEN, None)
 
     @property
     def values(self) -> tuple[str, ...]:
@@ -119,7 +170,7 @@ class Invalid:
 
 
 @dataclasses.dataclass(frozen=True)
-class ExplorerSpec:
+class ExplorerSpec(ParameterSet):
     """One explorer: controls, fixed panels, data and drawing.
 
     Attributes
@@ -144,27 +195,36 @@ class ExplorerSpec:
         Inches at 100 dpi.
     """
 
-    key: str
-    title: str
-    controls: tuple[Slider | Choice, ...]
-    defaults: Mapping[str, object]
-    panels: Callable[[Figure], Mapping[str, object]]
-    compute: Callable[[Mapping[str, object]], object]
-    draw: Callable[["Canvas", object], None]
-    figsize: tuple[float, float] = (8.0, 5.0)
+    key: str = param(text())
+    title: str = param(text())
+    controls: tuple[Slider | Choice, ...] = param(sequence(instance((Slider, Choice))))
+    defaults: Mapping[str, object] = param(mapping(text()))
+    panels: Callable[[Figure], Mapping[str, object]] = param(function())
+    compute: Callable[[Mapping[str, object]], object] = param(function())
+    draw: Callable[["Canvas", object], None] = param(function())
+    figsize: tuple[float, float] = param(pair(POSITIVE, increasing=False), (8.0, 5.0))
 
-    def __post_init__(self):
+    def _check(self) -> None:
         names = [c.name for c in self.controls]
         if len(set(names)) != len(names) or set(names) != set(self.defaults):
             raise ParameterError(f"ExplorerSpec {self.key!r}: every control needs exactly one "
                                  f"default; controls {names}, defaults {sorted(self.defaults)}")
 
+    @checked(name=text())
     def control(self, name: str) -> Slider | Choice:
+        """The control called ``name``.
+
+        Raises
+        ------
+        UnknownNameError
+            For a name that is not a control of this explorer.
+        """
         for c in self.controls:
             if c.name == name:
                 return c
-        raise ParameterError(f"explorer {self.key!r} has no control {name!r}; controls: "
-                             f"{', '.join(c.name for c in self.controls)}")
+        names = tuple(c.name for c in self.controls)
+        raise UnknownNameError(f"explorer {self.key!r} has no control {name!r}: "
+                               f"ExplorerSpec.control.name must be one of {names}; got {name!r}")
 
     def evaluate(self, **changes):
         """``compute`` at the defaults with ``changes``: data or :class:`Invalid` (never raises
@@ -172,6 +232,11 @@ class ExplorerSpec:
         return evaluate(self, check_values(self, dict(self.defaults, **changes)))
 
 
+_SPEC = instance(ExplorerSpec)
+_VALUES = mapping(text())
+
+
+@checked(spec=_SPEC, values=_VALUES)
 def check_values(spec: ExplorerSpec, values: Mapping[str, object]) -> dict:
     """Values of ``spec``'s controls; an unknown name or option raises ParameterError."""
     out = {}
@@ -194,13 +259,23 @@ def one_blas_thread():
     return _blas().limit(limits=1, user_api="blas")
 
 
+@checked(spec=_SPEC, values=_VALUES)
 def evaluate(spec: ExplorerSpec, values: Mapping[str, object]):
+    """``spec.compute(values)``, or an :class:`Invalid` state with the message of the
+    :class:`~lg_avc.core.validation.ParameterError` (or singular matrix) it raised."""
     try:
         return spec.compute(values)
     except (ParameterError, np.linalg.LinAlgError, ZeroDivisionError) as exc:
         return Invalid(str(exc))
 
 
+_TEXT = text(nonempty=False)
+#: Axis limits ``(lo, hi)`` (either order: an axis may be inverted).
+_LIMITS = pair(FINITE, increasing=False)
+
+
+@checked(figure=instance(Figure, "a matplotlib Figure"),
+         panels=mapping(_NAME, anything("a matplotlib Axes")))
 class Canvas:
     """Draw on fixed panels, creating each named artist once and updating it after.
 
@@ -238,6 +313,8 @@ class Canvas:
         self._touched.add(key)
         return artist
 
+    @checked(key=_NAME, panel=_NAME, x=anything("x data (array_like)"),
+             y=anything("y data (array_like)"))
     def line(self, key: str, panel: str, x, y, **style):
         """A line (or markers, with ``linestyle="none"``) of data ``x``, ``y``."""
         artist = self._claim(key, mpl.lines.Line2D)
@@ -249,6 +326,7 @@ class Canvas:
             artist.set_visible(True)
         return artist
 
+    @checked(key=_NAME, panel=_NAME, x=FINITE, y=FINITE, text=_TEXT)
     def text(self, key: str, panel: str, x: float, y: float, text: str, **style):
         """Text at axes coordinates ``(x, y)`` of ``panel``."""
         artist = self._claim(key, mpl.text.Text)
@@ -262,6 +340,7 @@ class Canvas:
             artist.set_visible(True)
         return artist
 
+    @checked(panel=_NAME, keys=_OPTIONS)
     def legend(self, panel: str, keys, **style) -> None:
         """A legend of the named artists (static: made once, at the first update)."""
         if panel in self.legends:
@@ -274,6 +353,7 @@ class Canvas:
         self.legends.add(panel)
         self.static_changed = True
 
+    @checked(panel=_NAME, xlim=optional(_LIMITS), ylim=optional(_LIMITS))
     def limits(self, panel: str, xlim=None, ylim=None) -> None:
         """Change a panel's limits (static: the background is drawn again)."""
         ax = self._panel(panel)
@@ -292,6 +372,17 @@ def _png(rgba: np.ndarray) -> bytes:
     return out.getvalue()
 
 
+def _data(value):
+    if isinstance(value, (type, Invalid)) or not dataclasses.is_dataclass(value):
+        raise TypeError
+    return value
+
+
+#: The data of a spec's ``compute``: a dataclass instance, not an :class:`Invalid` state.
+_DATA = Rule("the data of the spec's compute (a dataclass instance, not Invalid)", _data)
+
+
+@checked(spec=_SPEC)
 class Renderer:
     """A fixed figure for one explorer, redrawn by blitting; PNG out."""
 
@@ -309,6 +400,7 @@ class Renderer:
         w, h = self.figure.canvas.get_width_height()
         return w, h
 
+    @checked(data=_DATA)
     def draw(self, data) -> None:
         """Update the artists for ``data`` and paint them (no encoding)."""
         agg = self.figure.canvas
@@ -354,6 +446,7 @@ class Renderer:
             out[name] = (x0, 1.0 - y1, x1, 1.0 - y0)
         return out
 
+    @checked(message=text())
     def message_png(self, message: str) -> bytes:
         """A picture of the figure's size showing only ``message``."""
         with mpl.rc_context(STYLE):
@@ -366,6 +459,7 @@ class Renderer:
             return _png(np.asarray(agg.buffer_rgba()))
 
 
+@checked(spec=_SPEC)
 class Explorer:
     """The state of one explorer: control values, the last data or message, the picture.
 
@@ -421,11 +515,14 @@ class Explorer:
                        "cpu": time.process_time() - c0}
         return self.state
 
+    @checked(name=text(), option=text())
     def select(self, name: str, option: str):
         """Set a :class:`Choice` and load its preset values; return the new state."""
         control = self.spec.control(name)
         if not isinstance(control, Choice):
-            raise ParameterError(f"{self.spec.key}.{name} is not a choice")
+            choices = tuple(c.name for c in self.spec.controls if isinstance(c, Choice))
+            reject("Explorer.select", "name", f"a choice of explorer {self.spec.key!r} "
+                   f"{choices}", name)
         changes = {name: option}
         check_values(self.spec, changes)
         if control.presets and option in control.presets:
@@ -446,13 +543,21 @@ class Explorer:
             artist.set_animated(False)
         return renderer.figure
 
+    @checked(name=text())
     def active(self, name: str) -> bool:
         """Whether control ``name`` applies to the current choices (see ``Slider.when``)."""
         when = self.spec.control(name).when
         return when is None or self.values[when[0]] in when[1]
 
 
+def _reals(value) -> np.ndarray:
+    if isinstance(value, (str, bytes, Mapping)) or value is None or np.iscomplexobj(value):
+        raise TypeError
+    return np.asarray(value, dtype=float)
+
+
+@checked(x=Rule("a real number or an array of them (inf and NaN allowed)", _reals))
 def finite_or_nan(x) -> np.ndarray:
     """``x`` as float with non-finite entries replaced by NaN (not drawn)."""
-    a = np.asarray(x, dtype=float)
+    a = x
     return np.where(np.isfinite(a), a, math.nan)

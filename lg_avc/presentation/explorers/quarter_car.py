@@ -20,7 +20,7 @@ import numpy as np
 
 from lg_avc.assumptions import EXPLORER_RANGES
 from lg_avc.core.frequency import log_grid, magnitude_db
-from lg_avc.core.validation import ParameterError
+from lg_avc.core.validation import ParameterError, checked, integer, mapping, text
 from lg_avc.presentation.explorers.mechanism import Choice, ExplorerSpec, Invalid, Slider
 from lg_avc.studies.quarter_car.model_44 import passive_44, smart_44
 from lg_avc.studies.quarter_car.model_45 import closed_loop_45, lqr_design_45, passive_45
@@ -98,8 +98,13 @@ def _models(v: Mapping[str, object]):
     raise ParameterError(f"model must be one of {tuple(QUARTER_CAR_MODELS)}; got {model!r}")
 
 
+@checked(values=mapping(text()), points=integer(ge=3))
 def quarter_car_state(values: Mapping[str, object], points: int = 400) -> QuarterCarState:
-    """Travel responses and poles of the selected model and its passive car."""
+    """Travel responses and poles of the selected model and its passive car.
+
+    ``values`` are the explorer's control values (``model`` and the parameters of that
+    model; the parameter tables check them); ``points`` sample the frequency axis (>= 3).
+    """
     passive, active = _models(values)
     hz = log_grid(*_HZ, points_per_decade=points // 3)
     omega = 2.0 * math.pi * hz

@@ -22,7 +22,8 @@ import ipywidgets as widgets
 import matplotlib as mpl
 
 from lg_avc.presentation.explorers.mechanism import Choice, Explorer, ExplorerSpec, Invalid
-from lg_avc.presentation.figures import save_figure
+from lg_avc.core.validation import anything, checked, flag, instance, text
+from lg_avc.presentation.figures import FIGURE_NAME_RULE, save_figure
 from lg_avc.presentation.style import STYLE
 
 __all__ = ["CONTROLS_WIDTH", "ExplorerView", "status_html", "static_html"]
@@ -32,6 +33,7 @@ __all__ = ["CONTROLS_WIDTH", "ExplorerView", "status_html", "static_html"]
 CONTROLS_WIDTH = "300px"
 
 
+@checked(explorer=instance(Explorer))
 def status_html(explorer: Explorer) -> str:
     """The status line: the validation message (red) or the notes of the state."""
     if not explorer.notes:
@@ -42,6 +44,7 @@ def status_html(explorer: Explorer) -> str:
             f"white-space:normal; line-height:1.35; overflow-wrap:anywhere'>{lines}</div>")
 
 
+@checked(spec=instance(ExplorerSpec), figure=FIGURE_NAME_RULE)
 def static_html(spec: ExplorerSpec, figure: str) -> str:
     """What the output shows without a kernel: the saved default figure and a line."""
     return (f"<div class='lg-avc-explorer-static'><img src='../figures/{figure}.png' "
@@ -51,6 +54,7 @@ def static_html(spec: ExplorerSpec, figure: str) -> str:
             "</div>")
 
 
+@checked(spec=instance(ExplorerSpec), figure=FIGURE_NAME_RULE, continuous_update=flag())
 class ExplorerView:
     """Widgets for one explorer.
 
@@ -130,6 +134,7 @@ class ExplorerView:
         self.image.value = self.explorer.picture
         self.status.value = status_html(self.explorer)
 
+    @checked(name=text(), value=anything("a value of that control"))
     def set(self, name: str, value) -> None:
         """Move one control as a reader would (the same path as a slider or selector change)."""
         self.controls[name].value = value

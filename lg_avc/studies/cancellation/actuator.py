@@ -21,20 +21,30 @@ import math
 import numpy as np
 
 from lg_avc.assumptions import ACTUATOR_LIMITS, MASS_SPLIT
-from lg_avc.core.validation import POSITIVE, ParameterError, ParameterSet, param
+from lg_avc.core.validation import (
+    POSITIVE,
+    ParameterSet,
+    array,
+    checked,
+    instance,
+    integer,
+    param,
+    reject,
+)
+from lg_avc.studies.cancellation.harmonic import HarmonicResponse
 
 __all__ = ["forcer_mass", "InertialActuator", "ActuatorSizing", "size_actuator",
            "strategy_sizing", "HarmonicSizing", "harmonic_sizing"]
 
 
+@checked(M1=POSITIVE, lm_block_over_forcer=POSITIVE)
 def forcer_mass(M1: float = 10.0,
                 lm_block_over_forcer: float = MASS_SPLIT["lm_block_over_forcer"]) -> float:
     """Mass of the LM's moving forcer, kg: ``M1 / (1 + LM block/forcer)``.
 
     ``10 / (1 + 7.1/2.9) = 2.9 kg`` for Table 4.1's ``M1`` (section 4.1.4).
     """
-    return POSITIVE("forcer_mass", "M1", M1) / (
-        1.0 + POSITIVE("forcer_mass", "lm_block_over_forcer", lm_block_over_forcer))
+    return M1 / (1.0 + lm_block_over_forcer)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -102,6 +112,12 @@ class ActuatorSizing:
         return not self.exceeded
 
 
+#: Force (N) or displacement (m) phasors: complex arrays (real ones become complex).
+_PHASORS = array(dtype=complex)
+
+
+@checked(force=_PHASORS, body_displacement=_PHASORS, orders=array(gt=0), omega=POSITIVE,
+         actuator=instance(InertialActuator), points_per_cycle=integer(ge=8))
 def size_actuator(force, body_displacement, orders, omega: float,
                   actuator: InertialActuator = InertialActuator(),
                   points_per_cycle: int = 2048) -> ActuatorSizing:
@@ -120,22 +136,19 @@ def size_actuator(force, body_displacement, orders, omega: float,
         Fundamental, rad/s (> 0).
     actuator : InertialActuator
     points_per_cycle : int
-        Time grid of the peaks.
+        Time grid of the peaks (>= 8).
 
     Returns
     -------
     ActuatorSizing
         Zero everywhere for a zero force.
     """
-    omega = POSITIVE("size_actuator", "omega", omega)
-    if not isinstance(actuator, InertialActuator):
-        raise ParameterError(f"actuator must be an InertialActuator; got {type(actuator).__name__}")
-    F = np.atleast_1d(np.asarray(force, dtype=complex))
-    Xb = np.atleast_1d(np.asarray(body_displacement, dtype=complex))
-    h = np.atleast_1d(np.asarray(orders, dtype=float))
-    if not (F.shape == Xb.shape == h.shape) or np.any(h <= 0):
-        raise ParameterError("size_actuator needs force, body_displacement and orders of one "
-                             "shape (H,), with orders > 0")
+    F, Xb = np.atleast_1d(force), np.atleast_1d(body_displacement)
+    h = np.atleast_1d(orders)
+    for name, value in (("body_displacement", Xb), ("orders", h)):
+        if value.shape != F.shape:
+            reject("size_actuator", name, f"an array of the shape of force {F.shape} (one per "
+                   "harmonic)", value)
     if not np.any(F):
         return ActuatorSizing(0.0, 0.0, 0.0, 0.0, 0.0, actuator)
     w = h * omega
@@ -150,6 +163,7 @@ def size_actuator(force, body_displacement, orders, omega: float,
                           float(np.max(np.abs(v_t))), mean, float(np.max(np.abs(p_t))), actuator)
 
 
+@checked(response=instance(HarmonicResponse), actuator=instance(InertialActuator))
 def strategy_sizing(response, actuator: InertialActuator = InertialActuator()) -> ActuatorSizing:
     """:func:`size_actuator` for a :class:`lg_avc.studies.cancellation.HarmonicResponse`.
 
@@ -178,11 +192,13 @@ class HarmonicSizing:
     mean_power: np.ndarray
     peak_power: np.ndarray
 
+    @checked(actuator=instance(InertialActuator))
     def feasible(self, actuator: InertialActuator = InertialActuator()) -> np.ndarray:
         """Stroke and peak power within the limits of ``actuator``."""
         return (self.stroke <= actuator.stroke_limit) & (self.peak_power <= actuator.power_limit)
 
 
+@checked(force=_PHASORS, body_displacement=_PHASORS, omega=array(gt=0), forcer_mass=POSITIVE)
 def harmonic_sizing(force, body_displacement, omega, forcer_mass: float) -> HarmonicSizing:
     """Closed-form sizing for a single harmonic, broadcast over arrays.
 
@@ -190,10 +206,8 @@ def harmonic_sizing(force, body_displacement, omega, forcer_mass: float) -> Harm
     ``p(t) = -F(t) v(t)`` of two sinusoids has mean ``-Re(F conj V)/2`` and peak
     ``|F| |V| (1 + |cos phi|) / 2``, ``phi`` the angle between them.
     """
-    F = np.asarray(force, dtype=complex)
-    w = np.asarray(omega, dtype=float)
-    rel = F / (POSITIVE("harmonic_sizing", "forcer_mass", forcer_mass) * w ** 2) \
-        - np.asarray(body_displacement, dtype=complex)
+    F, w = force, omega
+    rel = F / (forcer_mass * w ** 2) - body_displacement
     V = 1j * w * rel
     FV = np.abs(F) * np.abs(V)
     with np.errstate(invalid="ignore", divide="ignore"):

@@ -102,6 +102,7 @@ def _summary(key: str, name: str, base: HarmonicResponse, r: HarmonicResponse, w
     lqr_im=optional(instance(CancellationLQRDesign)),
     hinf=optional(instance(HinfDesign)),
     fraction=real(gt=0, lt=1),
+    actuator=instance(InertialActuator),
 )
 def compare_strategies(p: AVCParameters | str, profile: ImpactProfile, *, fxlms=None,
                        lqr: CancellationLQRDesign | None = None, lqr_im: CancellationLQRDesign | None = None,

@@ -353,6 +353,7 @@ class FXLMSResult:
         return db_ratio(self.baseline.signals[name][i], self.cycle_phasors[name][:, i])
 
 
+@checked(S=STATE_SPACE_RULE, Fe=STATE_SPACE_RULE, error=choice(ERROR_SIGNALS))
 def error_path(S: ct.StateSpace, Fe: ct.StateSpace, error: str) -> ct.StateSpace:
     """Secondary path plus error filter: inputs ``u``, ``pe`` (primary error);
     outputs ``ef`` and the plant outputs (``control.interconnect``).

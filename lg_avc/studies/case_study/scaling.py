@@ -12,7 +12,7 @@ from lg_avc.core.avc import avc_state_space
 from lg_avc.core.frequency import frequency_response
 from lg_avc.core.parameters import OPERATING_CASE_RULE, AVCParameters, get_case
 from lg_avc.core.resolved import ResolvedResponse, resolved_response
-from lg_avc.core.validation import ParameterError, checked
+from lg_avc.core.validation import POSITIVE, ParameterError, checked, reject
 
 __all__ = ["scaling_invariants", "time_scaled_response", "resolved_time_scaled_response"]
 
@@ -50,6 +50,7 @@ def time_scaled_response(case: AVCParameters | str, nu) -> np.ndarray:
 
 
 
+@checked(case=OPERATING_CASE_RULE, nu_min=POSITIVE, nu_max=POSITIVE)
 def resolved_time_scaled_response(case: AVCParameters | str, nu_min: float,
                                   nu_max: float) -> ResolvedResponse:
     """:func:`time_scaled_response` on a resolving grid from ``nu_min`` to ``nu_max``.
@@ -57,9 +58,10 @@ def resolved_time_scaled_response(case: AVCParameters | str, nu_min: float,
     The frequency of the result is ``nu = omega T`` (rad, unit "1") and its
     response ``z22 / (F2 T^2)`` (1/kg), with the exact peaks and dips.
     """
-    p = get_case(case)
-    if p.cycle_time is None:
-        raise ParameterError("resolved_time_scaled_response needs AVCParameters.cycle_time > 0 s")
+    if not nu_max > nu_min:
+        reject("resolved_time_scaled_response", "nu_max", f"a finite real number > nu_min = "
+               f"{nu_min:g}", nu_max)
+    p = case
     T = p.cycle_time
     r = resolved_response(avc_state_space(p), nu_min / T, nu_max / T, "z2", "F2")
     return r.scaled(T, 1.0 / (p.F2 * T**2), "1")

@@ -18,14 +18,18 @@ import math
 import numpy as np
 
 from lg_avc.assumptions import ABSORBER_DESIGN
-from lg_avc.core.parameters import AVCParameters, get_case
+from lg_avc.core.parameters import CASE_RULE, OPERATING_CASE_RULE, AVCParameters
 from lg_avc.core.validation import (
+    FINITE,
     NONNEGATIVE,
     POSITIVE,
-    ParameterError,
     ParameterSet,
     array,
+    checked,
+    instance,
+    optional,
     param,
+    reject,
 )
 from lg_avc.studies.design.dynamics import TwoMassResponse, two_mass_response
 
@@ -63,6 +67,8 @@ class Absorber(ParameterSet):
         return self.damping / (2.0 * math.sqrt(self.stiffness * self.mass))
 
 
+@checked(p=CASE_RULE, omega=optional(POSITIVE), tuning=POSITIVE,
+         damping_ratio=optional(NONNEGATIVE))
 def tuned_absorber(p: AVCParameters | str, omega: float | None = None, *, tuning: float = 1.0,
                    damping_ratio: float | None = None) -> Absorber:
     """The LM branch retuned: ``k1 = 0``, ``k2 = M1 (tuning omega)^2``.
@@ -78,13 +84,9 @@ def tuned_absorber(p: AVCParameters | str, omega: float | None = None, *, tuning
     damping_ratio : float, optional
         ``c / (2 sqrt(k M1))`` (>= 0); default: keep Table 4.1's ``c``.
     """
-    p = get_case(p)
-    w = p.operating_frequency if omega is None else POSITIVE("tuned_absorber", "omega", omega)
-    k = p.M1 * (POSITIVE("tuned_absorber", "tuning", tuning) * w) ** 2
-    if damping_ratio is None:
-        c = p.c
-    else:
-        c = 2.0 * NONNEGATIVE("tuned_absorber", "damping_ratio", damping_ratio) * math.sqrt(k * p.M1)
+    w = p.operating_frequency if omega is None else omega
+    k = p.M1 * (tuning * w) ** 2
+    c = p.c if damping_ratio is None else 2.0 * damping_ratio * math.sqrt(k * p.M1)
     return Absorber(p.M1, k, c)
 
 
@@ -115,25 +117,31 @@ class DenHartog:
     peak: float
 
 
+@checked(mass_ratio=POSITIVE)
 def den_hartog(mass_ratio: float) -> DenHartog:
     """Den Hartog's equal-peak tuning and damping for mass ratio ``mu`` (> 0)."""
-    mu = POSITIVE("den_hartog", "mass_ratio", mass_ratio)
+    mu = mass_ratio
     zeta = math.sqrt(3.0 * mu / (8.0 * (1.0 + mu) ** 3))
     return DenHartog(mu, 1.0 / (1.0 + mu), zeta, (1.0 + mu) * zeta, math.sqrt(1.0 + 2.0 / mu))
 
 
+#: Frequencies of a steady state (rad/s, >= 0), any shape.
+_FREQUENCIES = array(ge=0)
+#: Force phasors (N), any shape broadcasting with the frequencies.
+_PHASORS = array(dtype=complex)
+
+
+@checked(p=CASE_RULE, absorber=instance(Absorber), omega=_FREQUENCIES, f2=_PHASORS)
 def absorber_response(p: AVCParameters | str, absorber: Absorber, omega, f2=1.0) -> TwoMassResponse:
     """Steady state of the LG on its mount (``M2``, ``k3``, ``c3`` of ``p``) with ``absorber``.
 
     ``f2`` is the impact-force phasor, N (default 1: per newton).
     """
-    p = get_case(p)
-    if not isinstance(absorber, Absorber):
-        raise ParameterError(f"absorber must be an Absorber; got {type(absorber).__name__}")
     return two_mass_response(M1=absorber.mass, M2=p.M2, k1=0.0, k2=absorber.stiffness, k3=p.k3,
                              c=absorber.damping, c3=p.c3, omega=omega, f2=f2)
 
 
+@checked(p=CASE_RULE, omega=_FREQUENCIES, f2=_PHASORS)
 def mount_alone_response(p: AVCParameters | str, omega, f2=1.0) -> tuple[np.ndarray, np.ndarray]:
     """``(z2, FT)`` of the LG on its mount alone (Appendix A, eq. A.1, with ``c3``).
 
@@ -141,7 +149,6 @@ def mount_alone_response(p: AVCParameters | str, omega, f2=1.0) -> tuple[np.ndar
     resonance itself (``c3 = 0``, ``w`` exactly ``sqrt(k3/M2)``) both are returned as
     ``inf``: the response is unbounded.
     """
-    p = get_case(p)
     w = np.asarray(omega, dtype=float)
     den = p.k3 - p.M2 * w ** 2 + 1j * w * p.c3
     mount = p.k3 + 1j * w * p.c3
@@ -151,8 +158,13 @@ def mount_alone_response(p: AVCParameters | str, omega, f2=1.0) -> tuple[np.ndar
     return z2, np.where(resonant, np.inf, mount * f2 / safe)
 
 
+@checked(reference=array(dtype=complex, finite=False), value=array(dtype=complex, finite=False))
 def reduction_db(reference, value) -> np.ndarray:
-    """``20 log10 |reference / value|``, dB (positive: a reduction), vectorised."""
+    """``20 log10 |reference / value|``, dB (positive: a reduction), vectorised.
+
+    Real or complex amplitudes; an infinite one (an undamped resonance) or a zero
+    one (a cancelled response) gives ``+-inf``.
+    """
     with np.errstate(divide="ignore"):
         return 20.0 * np.log10(np.abs(reference) / np.abs(value))
 
@@ -184,6 +196,11 @@ class BandOptimum:
     damping_ratios: np.ndarray
 
 
+#: A search grid of tunings (absorber over reference frequency, > 0) and of damping ratios.
+_TUNINGS = array(1, gt=0)
+_DAMPING_RATIOS = array(1, ge=0)
+
+
 def _grid(tunings, damping_ratios):
     if tunings is None:
         tunings = np.linspace(ABSORBER_DESIGN["tuning_min"], ABSORBER_DESIGN["tuning_max"],
@@ -191,10 +208,11 @@ def _grid(tunings, damping_ratios):
     if damping_ratios is None:
         damping_ratios = np.concatenate([[0.0], np.geomspace(ABSORBER_DESIGN["zeta_min"],
                                          ABSORBER_DESIGN["zeta_max"], ABSORBER_DESIGN["zetas"])])
-    return (np.asarray(array(1, gt=0)("band_optimal_absorber", "tunings", tunings)),
-            np.asarray(array(1, ge=0)("band_optimal_absorber", "damping_ratios", damping_ratios)))
+    return np.asarray(tunings, dtype=float), np.asarray(damping_ratios, dtype=float)
 
 
+@checked(p=OPERATING_CASE_RULE, band=array(1, gt=0), tunings=optional(_TUNINGS),
+         damping_ratios=optional(_DAMPING_RATIOS), mass=optional(POSITIVE))
 def band_optimal_absorber(p: AVCParameters | str, band, *, tunings=None, damping_ratios=None,
                           mass: float | None = None) -> BandOptimum:
     """The absorber that minimises the largest ``|FT/F2|`` over a band (brute force).
@@ -215,10 +233,8 @@ def band_optimal_absorber(p: AVCParameters | str, band, *, tunings=None, damping
     mass : float, optional
         Absorber mass, kg (default ``p.M1``).
     """
-    p = get_case(p)
-    band = np.asarray(array(1, gt=0)("band_optimal_absorber", "band", band))
     x, zeta = _grid(tunings, damping_ratios)
-    m = p.M1 if mass is None else POSITIVE("band_optimal_absorber", "mass", mass)
+    m = p.M1 if mass is None else mass
     k = m * (x[:, None, None] * p.operating_frequency) ** 2
     c = 2.0 * zeta[None, :, None] * np.sqrt(k * m)
     r = two_mass_response(M1=m, M2=p.M2, k1=0.0, k2=k, k3=p.k3, c=c, c3=p.c3,
@@ -229,6 +245,8 @@ def band_optimal_absorber(p: AVCParameters | str, band, *, tunings=None, damping
     return BandOptimum(best, float(x[i]), float(objective[i, j]), objective, x, zeta)
 
 
+@checked(mass_ratio=POSITIVE, tunings=_TUNINGS, damping_ratios=_DAMPING_RATIOS,
+         frequencies=array(1, gt=0))
 def den_hartog_search(mass_ratio: float, *, tunings, damping_ratios, frequencies) -> BandOptimum:
     """Brute-force min-max of the classical problem Den Hartog solved in closed form.
 
@@ -237,9 +255,9 @@ def den_hartog_search(mass_ratio: float, *, tunings, damping_ratios, frequencies
     ``|x k / F|`` over ``frequencies`` (rad/s, around the primary's 1 rad/s) on
     the grid of tunings and damping ratios.
     """
-    mu = POSITIVE("den_hartog_search", "mass_ratio", mass_ratio)
+    mu = mass_ratio
     x, zeta = _grid(tunings, damping_ratios)
-    w = np.asarray(array(1, gt=0)("den_hartog_search", "frequencies", frequencies))
+    w = frequencies
     k = mu * x[:, None, None] ** 2
     c = 2.0 * zeta[None, :, None] * np.sqrt(k * mu)
     r = two_mass_response(M1=mu, M2=1.0, k1=0.0, k2=k, k3=1.0, c=c, omega=w[None, None, :])
@@ -274,6 +292,7 @@ class AdaptiveAbsorber:
     emulation_peak_power: np.ndarray
 
 
+@checked(p=CASE_RULE, absorber=instance(Absorber), omega=array(gt=0), f2=_PHASORS)
 def adaptive_absorber_response(p: AVCParameters | str, absorber: Absorber, omega,
                                f2=1.0) -> AdaptiveAbsorber:
     """Steady state of an absorber retuned to each frequency in ``omega`` (quasi-static).
@@ -281,8 +300,7 @@ def adaptive_absorber_response(p: AVCParameters | str, absorber: Absorber, omega
     The damper stays at ``absorber.damping``; ``absorber.stiffness`` is the fixed
     spring ``k0`` the emulation force is measured from.
     """
-    p = get_case(p)
-    w = np.asarray(array(gt=0)("adaptive_absorber_response", "omega", omega))
+    w = omega
     k = absorber.mass * w ** 2
     r = two_mass_response(M1=absorber.mass, M2=p.M2, k1=0.0, k2=k, k3=p.k3, c=absorber.damping,
                           c3=p.c3, omega=w, f2=f2)
@@ -290,6 +308,8 @@ def adaptive_absorber_response(p: AVCParameters | str, absorber: Absorber, omega
     return AdaptiveAbsorber(r, k, force, 0.5 * np.abs(force) * np.abs(w * r.stroke))
 
 
+@checked(omega=array(ndim=1, ge=0, increasing=True), reduction=array(ndim=1, finite=False),
+         target_db=FINITE, center=POSITIVE)
 def band_edges(omega, reduction, target_db: float, center: float) -> tuple[float, float]:
     """The band around ``center`` over which ``reduction >= target_db`` without a gap.
 
@@ -297,7 +317,7 @@ def band_edges(omega, reduction, target_db: float, center: float) -> tuple[float
     ----------
     omega : array_like, ascending, rad/s
     reduction : array_like
-        Reduction (dB) at each frequency.
+        Reduction (dB) at each frequency (``+-inf`` allowed).
     target_db : float
     center : float
         A frequency inside the band, rad/s.
@@ -306,8 +326,11 @@ def band_edges(omega, reduction, target_db: float, center: float) -> tuple[float
     -------
     (lower, upper) : grid frequencies, rad/s (``nan`` if ``center`` misses the target).
     """
-    w = np.asarray(omega, dtype=float)
-    ok = np.asarray(reduction) >= target_db
+    w = omega
+    if reduction.shape != w.shape:
+        reject("band_edges", "reduction", f"an array of the shape of omega {w.shape} (dB)",
+               reduction)
+    ok = reduction >= target_db
     i = int(np.argmin(np.abs(w - center)))
     if not ok[i]:
         return math.nan, math.nan

@@ -14,7 +14,8 @@ from __future__ import annotations
 
 import dataclasses
 
-from lg_avc.core.parameters import AVCParameters, get_case
+from lg_avc.core.parameters import OPERATING_CASE_RULE, AVCParameters, get_case
+from lg_avc.core.validation import POSITIVE, checked, instance, unchanged
 from lg_avc.studies.cancellation.actuator import ActuatorSizing, InertialActuator, strategy_sizing
 from lg_avc.studies.cancellation.feedforward import operating_point
 from lg_avc.studies.cancellation.impact import ImpactProfile, impact_profile
@@ -59,6 +60,8 @@ class FairCase:
     absorber_stroke: float
 
 
+@checked(case=unchanged(OPERATING_CASE_RULE), pra_mass=POSITIVE, travel=POSITIVE,
+         actuator=instance(InertialActuator))
 def fair_case(case: str | AVCParameters, pra_mass: float, travel: float,
               actuator: InertialActuator = InertialActuator(), **profile_kw) -> FairCase:
     """Everything of :class:`FairCase` for one Table 4.1 case.

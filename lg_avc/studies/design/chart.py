@@ -38,14 +38,16 @@ import dataclasses
 import numpy as np
 
 from lg_avc.assumptions import ABSORBER_DESIGN, DESIGN_TARGET
-from lg_avc.core.parameters import AVCParameters, get_case
+from lg_avc.core.parameters import OPERATING_CASE_RULE, AVCParameters
 from lg_avc.core.validation import (
     NONNEGATIVE,
     POSITIVE,
-    ParameterError,
     ParameterSet,
     array,
+    checked,
+    instance,
     integer,
+    optional,
     param,
     real,
 )
@@ -79,9 +81,11 @@ class DesignTarget(ParameterSet):
         """The largest ``|FT/F2|`` allowed, ``10^(-R/20)``."""
         return 10.0 ** (-self.reduction_db / 20.0)
 
+    @checked(omega0=array(gt=0))
     def band(self, omega0) -> np.ndarray:
-        """The rates of the band, shape ``np.shape(omega0) + (drift_points,)``, rad/s."""
-        return np.asarray(omega0)[..., None] * np.linspace(1 - self.drift, 1 + self.drift,
+        """The rates of the band, shape ``np.shape(omega0) + (drift_points,)``, rad/s
+        (``omega0`` > 0, rad/s)."""
+        return omega0[..., None] * np.linspace(1 - self.drift, 1 + self.drift,
                                                            self.drift_points)
 
 
@@ -146,19 +150,22 @@ class DesignChart:
     winner: np.ndarray
     target: DesignTarget
 
+    @checked(i=integer(), j=integer())
     def winner_key(self, i: int, j: int) -> str | None:
+        """The key of the winner at cycle time ``i`` and mount frequency ``j`` (indices,
+        negative from the end), ``None`` where no candidate qualifies."""
         k = int(self.winner[i, j])
         return None if k < 0 else list(CHART_STRATEGIES)[k]
 
 
+@checked(p=OPERATING_CASE_RULE, cycle_times=array(gt=0))
 def rule_branch(p: AVCParameters, cycle_times) -> dict[str, np.ndarray]:
     """``k1``, ``k2``, ``c`` of the Table 4.1 rule at other cycle times, from ``p``'s row.
 
     The rule makes every stiffness scale as ``1/T^2`` and the damping rate as
     ``1/T`` (notebook 03): ``k(T) = k (T_p/T)^2``, ``c(T) = c T_p/T``.
     """
-    T = np.asarray(cycle_times, dtype=float)
-    s = p.cycle_time / T
+    s = p.cycle_time / cycle_times
     return {"k1": p.k1 * s ** 2, "k2": p.k2 * s ** 2, "c": p.c * s}
 
 
@@ -168,6 +175,10 @@ def _least_force(G_u, G_f, limit):
     return -(G_f / G_u) * need
 
 
+@checked(p=OPERATING_CASE_RULE, fundamental_per_omega2=POSITIVE, cycle_times=array(1, gt=0),
+         mount_frequencies=array(1, gt=0), target=instance(DesignTarget), mount_damping=NONNEGATIVE,
+         actuator=instance(InertialActuator), tunings=optional(array(1, gt=0)),
+         damping_ratios=optional(array(1, ge=0)))
 def design_chart(p: AVCParameters | str, fundamental_per_omega2: float, cycle_times,
                  mount_frequencies, *, target: DesignTarget = DesignTarget(),
                  mount_damping: float = 0.0, actuator: InertialActuator = InertialActuator(),
@@ -192,13 +203,7 @@ def design_chart(p: AVCParameters | str, fundamental_per_omega2: float, cycle_ti
         Grid of the passive absorber (default the ranges of
         :data:`lg_avc.assumptions.ABSORBER_DESIGN` with 11 tunings and 8 damping ratios).
     """
-    p = get_case(p)
-    a1 = POSITIVE("design_chart", "fundamental_per_omega2", fundamental_per_omega2)
-    T = np.asarray(array(1, gt=0)("design_chart", "cycle_times", cycle_times))
-    wm = np.asarray(array(1, gt=0)("design_chart", "mount_frequencies", mount_frequencies))
-    zeta3 = NONNEGATIVE("design_chart", "mount_damping", mount_damping)
-    if not isinstance(target, DesignTarget):
-        raise ParameterError(f"target must be a DesignTarget; got {type(target).__name__}")
+    a1, T, wm, zeta3 = fundamental_per_omega2, cycle_times, mount_frequencies, mount_damping
     w0 = 2.0 * np.pi / T
     w = target.band(w0)[:, None, :]                                    # (nT, 1, nb)
     k3 = p.M2 * wm[None, :, None] ** 2                                 # (1, nf, 1)

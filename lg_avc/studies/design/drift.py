@@ -26,16 +26,20 @@ import math
 import numpy as np
 
 from lg_avc.assumptions import DRIFT_SCENARIO
-from lg_avc.core.parameters import AVCParameters, get_case
+from lg_avc.core.arguments import PHASOR_RULE, TIMES_RULE
+from lg_avc.core.parameters import OPERATING_CASE_RULE, AVCParameters
 from lg_avc.core.validation import (
     NONNEGATIVE,
     POSITIVE,
     ParameterError,
     ParameterSet,
-    check_integer,
+    array,
+    checked,
+    instance,
     integer,
     param,
     real,
+    reject,
 )
 from lg_avc.studies.cancellation.fxlms import (
     FXLMSSettings,
@@ -83,15 +87,13 @@ class DriftScenario(ParameterSet):
     seed: int = param(integer(ge=0), DRIFT_SCENARIO["seed"])
 
 
+@checked(scenario=instance(DriftScenario), omega0=POSITIVE, t=TIMES_RULE)
 def drifting_speed(scenario: DriftScenario, omega0: float, t) -> tuple[np.ndarray, np.ndarray]:
     """Cycle rate ``omega(t)`` (rad/s) and phase ``theta(t)`` (rad, 0 at ``t[0]``).
 
-    The phase is the trapezoidal integral of the rate on ``t`` (uniform).
+    The phase is the trapezoidal integral of the rate on ``t`` (uniform, s, from
+    ``t >= 0``).
     """
-    if not isinstance(scenario, DriftScenario):
-        raise ParameterError(f"scenario must be a DriftScenario; got {type(scenario).__name__}")
-    omega0 = POSITIVE("drifting_speed", "omega0", omega0)
-    t = np.asarray(t, dtype=float)
     T0 = 2.0 * math.pi / omega0
     cycle = np.floor((t - t[0]) / T0).astype(int)
     rng = np.random.default_rng(scenario.seed)
@@ -102,12 +104,12 @@ def drifting_speed(scenario: DriftScenario, omega0: float, t) -> tuple[np.ndarra
     return omega, theta
 
 
+@checked(phasor=PHASOR_RULE, omega0=POSITIVE, omega=array(ge=0), theta=array())
 def harmonic_force(phasor: complex, omega0: float, omega, theta) -> np.ndarray:
     """``Re(A (omega/omega_0)^2 e^{j theta})``, N: one harmonic of the impact force
-    at a varying rate, its amplitude growing as ``omega^2`` (fixed PRA travel)."""
-    omega0 = POSITIVE("harmonic_force", "omega0", omega0)
-    w = np.asarray(omega, dtype=float)
-    return np.real(complex(phasor) * (w / omega0) ** 2 * np.exp(1j * np.asarray(theta, dtype=float)))
+    at a varying rate (rad/s, >= 0) and cycle phase (rad), its amplitude growing as
+    ``omega^2`` (fixed PRA travel)."""
+    return np.real(phasor * (omega / omega0) ** 2 * np.exp(1j * theta))
 
 
 @dataclasses.dataclass(frozen=True)
@@ -149,6 +151,8 @@ def _periodic_run(sys, t, omega0: float, phasor: complex, force) -> np.ndarray:
     return simulate_linear(sys, t, force[None, :], x0)
 
 
+@checked(p=OPERATING_CASE_RULE, settings=instance(FXLMSSettings), omega=array(gt=0),
+         theta=array(), phasor=PHASOR_RULE, noise=array(ge=0), seed=integer(ge=0))
 def simulate_tracking_fxlms(p: AVCParameters | str, settings: FXLMSSettings, omega, theta,
                             phasor: complex, *, noise=0.0, seed: int = 0) -> list[TrackingRun]:
     """Simulate the canceller on engines whose cycle phases are the rows of ``theta``.
@@ -177,16 +181,15 @@ def simulate_tracking_fxlms(p: AVCParameters | str, settings: FXLMSSettings, ome
     -------
     list of TrackingRun
     """
-    p = get_case(p)
-    if not isinstance(settings, FXLMSSettings):
-        raise ParameterError(f"settings must be FXLMSSettings; got {type(settings).__name__}")
-    omega, theta = (np.atleast_2d(np.asarray(x, dtype=float)) for x in (omega, theta))
+    omega, theta = (np.atleast_2d(x) for x in (omega, theta))
     if omega.shape != theta.shape or omega.ndim != 2 or omega.shape[1] < 2:
         raise ParameterError("omega and theta must be arrays of one shape (R, K), K >= 2")
     R, K = omega.shape
-    noise = np.broadcast_to(np.asarray(noise, dtype=float), (R,))
-    if not np.all(np.isfinite(noise)) or np.any(noise < 0):
-        raise ParameterError("simulate_tracking_fxlms.noise must be finite and >= 0 (m or N)")
+    try:
+        noise = np.broadcast_to(noise, (R,))
+    except ValueError:
+        raise ParameterError(f"simulate_tracking_fxlms.noise must be a number or one per run "
+                             f"({R}) >= 0 (m or N); got shape {noise.shape}") from None
     plant, S, Fe = discrete_paths(p, settings)
     path = error_path(S, Fe, settings.error)
     dt, w0 = S.dt, p.operating_frequency
@@ -230,17 +233,18 @@ def simulate_tracking_fxlms(p: AVCParameters | str, settings: FXLMSSettings, ome
     return runs
 
 
+@checked(y=array(1), samples_per_cycle=integer(ge=1))
 def cycle_rms(y, samples_per_cycle: int) -> np.ndarray:
     """RMS of ``y`` over consecutive blocks of ``samples_per_cycle`` samples (a partial
     last block is dropped)."""
-    n = check_integer("cycle_rms", "samples_per_cycle", samples_per_cycle, 1)
-    y = np.asarray(y, dtype=float)
+    n = samples_per_cycle
     blocks = y.size // n
     if blocks == 0:
-        raise ParameterError(f"cycle_rms needs at least {n} samples; got {y.size}")
+        reject("cycle_rms", "y", f"a 1-D array of at least samples_per_cycle = {n} samples", y)
     return np.sqrt(np.mean(y[: blocks * n].reshape(blocks, n) ** 2, axis=1))
 
 
+@checked(reference=array(1), y=array(1), samples_per_cycle=integer(ge=1))
 def cycle_reduction_db(reference, y, samples_per_cycle: int) -> np.ndarray:
     """``20 log10`` of the per-block RMS of ``reference`` over that of ``y``, dB."""
     with np.errstate(divide="ignore"):
@@ -248,15 +252,13 @@ def cycle_reduction_db(reference, y, samples_per_cycle: int) -> np.ndarray:
                                / cycle_rms(y, samples_per_cycle))
 
 
+@checked(y=array(1), dt=POSITIVE, omega_cut=POSITIVE)
 def band_fraction(y, dt: float, omega_cut: float) -> float:
     """Fraction of the RMS of ``y`` (uniform samples ``dt`` apart, s) below ``omega_cut`` (rad/s).
 
     From the discrete Fourier transform: ``sqrt(sum_{w < cut} |Y|^2 / sum |Y|^2)``
     (the mean removed first).
     """
-    y = np.asarray(y, dtype=float)
-    dt = POSITIVE("band_fraction", "dt", dt)
-    omega_cut = POSITIVE("band_fraction", "omega_cut", omega_cut)
     Y = np.abs(np.fft.rfft(y - y.mean())) ** 2
     w = 2.0 * math.pi * np.fft.rfftfreq(y.size, dt)
     total = Y.sum()

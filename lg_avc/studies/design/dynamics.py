@@ -25,7 +25,14 @@ import dataclasses
 
 import numpy as np
 
-from lg_avc.core.parameters import AVCParameters, get_case
+from lg_avc.core.parameters import CASE_RULE, AVCParameters
+from lg_avc.core.validation import array, checked, instance
+
+#: Masses (kg), a stiffness that must not vanish (N/m), and the others: real arrays.
+_POSITIVE = array(gt=0)
+_NONNEGATIVE = array(ge=0)
+#: Force phasors (N) and velocity phasors (m/s): complex arrays (real ones become complex).
+_PHASORS = array(dtype=complex)
 
 __all__ = ["TwoMassResponse", "two_mass_response", "two_mass_poles", "model_arrays",
            "mean_power", "dissipated_power"]
@@ -56,6 +63,8 @@ class TwoMassResponse:
         return self.z1 - self.z2
 
 
+@checked(M1=_POSITIVE, M2=_POSITIVE, k1=_NONNEGATIVE, k2=_POSITIVE, k3=_POSITIVE,
+         c=_NONNEGATIVE, c3=_NONNEGATIVE, omega=_NONNEGATIVE, f1=_PHASORS, f2=_PHASORS)
 def two_mass_response(*, M1, M2, k1, k2, k3, c, c3=0.0, omega, f1=0.0, f2=1.0) -> TwoMassResponse:
     """Steady state of eq. 4.5 (with the mount damper) under harmonic forces.
 
@@ -64,11 +73,11 @@ def two_mass_response(*, M1, M2, k1, k2, k3, c, c3=0.0, omega, f1=0.0, f2=1.0) -
     M1, M2 : array_like
         Masses, kg (> 0).
     k1, k2, k3 : array_like
-        Stiffnesses, N/m (``k1`` may be 0: an absorber on the LG alone).
+        Stiffnesses, N/m (> 0; ``k1`` may be 0: an absorber on the LG alone).
     c, c3 : array_like
-        Damping rates of the coupling and of the mount, N s/m.
+        Damping rates of the coupling and of the mount, N s/m (>= 0).
     omega : array_like
-        Frequency, rad/s.
+        Frequency, rad/s (>= 0).
     f1, f2 : array_like, complex
         Force phasors on ``M1`` and ``M2``, N (``f1 = -F1`` for the thesis's LM
         input, eq. 4.1).
@@ -90,6 +99,8 @@ def two_mass_response(*, M1, M2, k1, k2, k3, c, c3=0.0, omega, f1=0.0, f2=1.0) -
     return TwoMassResponse(np.broadcast_to(w, shape), z1, z2, FT)
 
 
+@checked(M1=_POSITIVE, M2=_POSITIVE, k1=_NONNEGATIVE, k2=_POSITIVE, k3=_POSITIVE,
+         c=_NONNEGATIVE, c3=_NONNEGATIVE)
 def two_mass_poles(*, M1, M2, k1, k2, k3, c, c3=0.0) -> np.ndarray:
     """Roots of ``det(M s^2 + C s + K)`` (eq. 4.8 derived, with ``c3``), vectorised.
 
@@ -108,12 +119,13 @@ def two_mass_poles(*, M1, M2, k1, k2, k3, c, c3=0.0) -> np.ndarray:
     return np.linalg.eigvals(companion)
 
 
+@checked(p=CASE_RULE)
 def model_arrays(p: AVCParameters | str) -> dict[str, float]:
     """The model fields of ``p`` as keyword arguments of :func:`two_mass_response`."""
-    p = get_case(p)
     return {name: getattr(p, name) for name in ("M1", "M2", "k1", "k2", "k3", "c", "c3")}
 
 
+@checked(force=_PHASORS, velocity=_PHASORS)
 def mean_power(force, velocity) -> np.ndarray:
     """Mean power of a harmonic force on a harmonic velocity, ``Re(F conj(V))/2`` (W).
 
@@ -123,6 +135,7 @@ def mean_power(force, velocity) -> np.ndarray:
     return 0.5 * np.real(np.asarray(force) * np.conj(np.asarray(velocity)))
 
 
+@checked(r=instance(TwoMassResponse), c=_NONNEGATIVE, c3=_NONNEGATIVE)
 def dissipated_power(r: TwoMassResponse, c, c3=0.0) -> np.ndarray:
     """Mean power dissipated by the dampers over a cycle, W.
 

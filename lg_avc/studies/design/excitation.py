@@ -27,22 +27,24 @@ import dataclasses
 
 import numpy as np
 
-from lg_avc.core.validation import POSITIVE, ParameterError, array, check_integer
+from lg_avc.core.validation import POSITIVE, Rule, array, checked, instance, integer
 from lg_avc.studies.cancellation.impact import ImpactProfile, harmonic_signal
 
 __all__ = ["pulse_travel", "PistonMotion", "piston_motion", "consistent_profile", "WidthSweep",
            "width_sweep"]
 
 
-def _check(profile, pra_mass, owner):
-    if not isinstance(profile, ImpactProfile):
-        raise ParameterError(f"profile must be an ImpactProfile; got {type(profile).__name__}")
-    return POSITIVE(owner, "pra_mass", pra_mass)
+_PROFILE = instance(ImpactProfile)
+
+#: Impact widths as fractions of the cycle, ``0 < tau/T <= 1/2``.
+_WIDTHS = Rule("a 1-D array of impact widths in (0, 0.5] (fractions of a cycle)",
+               array(1, gt=0, le=0.5).test)
 
 
+@checked(profile=_PROFILE, pra_mass=POSITIVE)
 def pulse_travel(profile: ImpactProfile, pra_mass: float) -> tuple[float, float]:
     """Travel (m) and coasting speed ``V`` (m/s) of the PRA, in closed form (module docstring)."""
-    m = _check(profile, pra_mass, "pulse_travel")
+    m = pra_mass
     T, F = profile.cycle_time, profile.amplitude
     tau = profile.impact_width * T
     V = F * tau / (np.pi * m)
@@ -71,6 +73,7 @@ class PistonMotion:
     peak_velocity: float
 
 
+@checked(profile=_PROFILE, pra_mass=POSITIVE, orders=integer(ge=1), samples=integer(ge=8))
 def piston_motion(profile: ImpactProfile, pra_mass: float, *, orders: int = 201,
                   samples: int = 1024) -> PistonMotion:
     """PRA displacement ``x(t)`` whose inertia force is the profile (eq. 3.6).
@@ -85,13 +88,11 @@ def piston_motion(profile: ImpactProfile, pra_mass: float, *, orders: int = 201,
     pra_mass : float
         Mass of the PRA, kg (> 0).
     orders : int
-        Highest harmonic of the sum (odd harmonics only contribute).
+        Highest harmonic of the sum (>= 1; odd harmonics only contribute).
     samples : int
-        Samples over the cycle.
+        Samples over the cycle (>= 8).
     """
-    m = _check(profile, pra_mass, "piston_motion")
-    orders = check_integer("piston_motion", "orders", orders, 1)
-    samples = check_integer("piston_motion", "samples", samples, 8)
+    m = pra_mass
     full = profile.replace(max_order=orders)
     w = full.frequencies
     X = full.phasors() / (m * w ** 2)
@@ -101,9 +102,9 @@ def piston_motion(profile: ImpactProfile, pra_mass: float, *, orders: int = 201,
     return PistonMotion(t, x, float(x.max() - x.min()), float(np.max(np.abs(v))))
 
 
+@checked(profile=_PROFILE, pra_mass=POSITIVE, travel=POSITIVE)
 def consistent_profile(profile: ImpactProfile, pra_mass: float, travel: float) -> ImpactProfile:
     """The same pulse shape with the peak force that moves the PRA through ``travel`` (m)."""
-    travel = POSITIVE("consistent_profile", "travel", travel)
     implied = pulse_travel(profile, pra_mass)[0]
     return profile.replace(amplitude=profile.amplitude * travel / implied)
 
@@ -133,11 +134,9 @@ class WidthSweep:
     reference: float
 
 
+@checked(profile=_PROFILE, pra_mass=POSITIVE, travel=POSITIVE, widths=_WIDTHS)
 def width_sweep(profile: ImpactProfile, pra_mass: float, travel: float, widths) -> WidthSweep:
     """Peak force and harmonics of the consistent profile for each impact width."""
-    widths = np.asarray(array(1, gt=0)("width_sweep", "widths", widths))
-    if np.any(widths > 0.5):
-        raise ParameterError("width_sweep.widths must lie in (0, 0.5] (fractions of a cycle)")
     rows = [consistent_profile(profile.replace(impact_width=float(w)), pra_mass, travel)
             for w in widths]
     H = np.array([np.abs(r.phasors()) for r in rows])

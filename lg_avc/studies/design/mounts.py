@@ -16,8 +16,17 @@ import math
 import numpy as np
 
 from lg_avc.core.avc import stiffness_matrix
-from lg_avc.core.parameters import AVCParameters, get_case
-from lg_avc.core.validation import NONNEGATIVE, POSITIVE, ParameterError, array
+from lg_avc.core.arguments import TRUTH_VALUES_RULE
+from lg_avc.core.parameters import CASE_RULE, OPERATING_CASE_RULE, AVCParameters
+from lg_avc.core.validation import (
+    NONNEGATIVE,
+    POSITIVE,
+    array,
+    checked,
+    instance,
+    optional,
+    reject,
+)
 from lg_avc.studies.design.absorber import reduction_db, tuned_absorber
 from lg_avc.studies.design.dynamics import model_arrays, two_mass_poles, two_mass_response
 
@@ -29,18 +38,19 @@ __all__ = ["STANDARD_GRAVITY", "mount_frequency", "mount_damping_ratio", "with_m
 STANDARD_GRAVITY = 9.80665
 
 
+@checked(p=CASE_RULE)
 def mount_frequency(p: AVCParameters | str) -> float:
     """``sqrt(k3/M2)``, rad/s: the LG on its mount alone (Appendix A)."""
-    p = get_case(p)
     return math.sqrt(p.k3 / p.M2)
 
 
+@checked(p=CASE_RULE)
 def mount_damping_ratio(p: AVCParameters | str) -> float:
     """``c3 / (2 sqrt(k3 M2))`` (0 for the thesis's model)."""
-    p = get_case(p)
     return p.c3 / (2.0 * math.sqrt(p.k3 * p.M2))
 
 
+@checked(p=CASE_RULE, frequency=optional(POSITIVE), damping_ratio=NONNEGATIVE)
 def with_mount(p: AVCParameters | str, frequency: float | None = None,
                damping_ratio: float = 0.0) -> AVCParameters:
     """``p`` with the mount set by its frequency (rad/s; default kept) and damping ratio.
@@ -48,20 +58,17 @@ def with_mount(p: AVCParameters | str, frequency: float | None = None,
     ``k3 = M2 omega_m^2``, ``c3 = 2 zeta_3 sqrt(k3 M2)``; the LM branch
     (``k1``, ``k2``, ``c``) is kept.
     """
-    p = get_case(p)
-    k3 = p.k3 if frequency is None else p.M2 * POSITIVE("with_mount", "frequency", frequency) ** 2
-    zeta = NONNEGATIVE("with_mount", "damping_ratio", damping_ratio)
-    return p.replace(k3=k3, c3=2.0 * zeta * math.sqrt(k3 * p.M2))
+    k3 = p.k3 if frequency is None else p.M2 * frequency ** 2
+    return p.replace(k3=k3, c3=2.0 * damping_ratio * math.sqrt(k3 * p.M2))
 
 
+@checked(p=CASE_RULE, g=POSITIVE)
 def static_deflection(p: AVCParameters | str, g: float = STANDARD_GRAVITY) -> tuple[float, float]:
     """Sag of the LG under gravity, m: ``(M2 g / k3, z2 of K^-1 (M1 g, M2 g))``.
 
     The first is the LG on its mount alone (Appendix A), the second the model
     of eq. 4.5 with the LM hung on it.
     """
-    p = get_case(p)
-    g = POSITIVE("static_deflection", "g", g)
     z = np.linalg.solve(stiffness_matrix(p), [p.M1 * g, p.M2 * g])
     return p.M2 * g / p.k3, float(z[1])
 
@@ -112,15 +119,14 @@ class MountSweep:
     decay_time: np.ndarray
 
 
+@checked(p=OPERATING_CASE_RULE, frequencies=array(1, gt=0), damping_ratios=array(1, ge=0))
 def mount_sweep(p: AVCParameters | str, frequencies, damping_ratios) -> MountSweep:
     """Recompute the workbook's conclusions for each mount (vectorised).
 
     The LM branch (``k1``, ``k2``, ``c``), the masses and the cycle rate of
     ``p`` are kept; ``k3 = M2 omega_m^2`` and ``c3 = 2 zeta_3 sqrt(k3 M2)``.
     """
-    p = get_case(p)
-    wm = np.asarray(array(1, gt=0)("mount_sweep", "frequencies", frequencies))
-    zeta = np.asarray(array(1, ge=0)("mount_sweep", "damping_ratios", damping_ratios))
+    wm, zeta = frequencies, damping_ratios
     k3 = p.M2 * wm[None, :] ** 2
     c3 = 2.0 * zeta[:, None] * np.sqrt(k3 * p.M2)
     w0 = p.operating_frequency
@@ -157,14 +163,19 @@ class MountVerdict:
     conclusion: str
     holds: np.ndarray
 
+    @checked(frequencies=array(1, gt=0))
     def range_held(self, frequencies) -> tuple[float, float]:
         """Lowest and highest mount frequency (rad/s) at which it holds for every
-        damping ratio (``nan`` if nowhere)."""
+        damping ratio (``nan`` if nowhere); ``frequencies`` are those of the sweep."""
         ok = np.all(self.holds, axis=0)
-        f = np.asarray(frequencies)[ok]
+        if frequencies.shape != ok.shape:
+            reject("MountVerdict.range_held", "frequencies", f"the {ok.size} mount frequencies "
+                   "of the sweep (rad/s)", frequencies)
+        f = frequencies[ok]
         return (float(f.min()), float(f.max())) if f.size else (math.nan, math.nan)
 
 
+@checked(s=instance(MountSweep), target_db=POSITIVE)
 def verdicts(s: MountSweep, target_db: float = 20.0) -> list[MountVerdict]:
     """The conclusions of notebooks 07 and 10 tested on every mount of ``s``."""
     return [
@@ -183,11 +194,13 @@ def verdicts(s: MountSweep, target_db: float = 20.0) -> list[MountVerdict]:
     ]
 
 
+@checked(frequencies=array(1), ok=TRUTH_VALUES_RULE)
 def holding_ranges(frequencies, ok) -> list[tuple[float, float]]:
     """The contiguous runs of ``frequencies`` (ascending) where ``ok`` is true, as
     ``(first, last)`` pairs of grid frequencies."""
-    f, ok = np.asarray(frequencies, dtype=float), np.asarray(ok, dtype=bool)
-    if f.shape != ok.shape or f.ndim != 1:
-        raise ParameterError("holding_ranges needs frequencies and ok of one 1-D shape")
+    f = frequencies
+    if ok.shape != f.shape:
+        reject("holding_ranges", "ok", f"an array of True/False of the shape of frequencies "
+               f"{f.shape}", ok)
     edges = np.flatnonzero(np.diff(np.concatenate([[0], ok.astype(int), [0]])))
     return [(float(f[a]), float(f[b - 1])) for a, b in zip(edges[::2], edges[1::2])]

@@ -18,8 +18,16 @@ import dataclasses
 import numpy as np
 
 from lg_avc.core.frequency import db_ratio, frequency_response
-from lg_avc.core.parameters import AVCParameters, get_case
-from lg_avc.core.validation import POSITIVE
+from lg_avc.core.parameters import OPERATING_CASE_RULE, AVCParameters
+from lg_avc.core.validation import (
+    POSITIVE,
+    Rule,
+    checked,
+    instance,
+    mapping,
+    optional,
+    text,
+)
 from lg_avc.studies.cancellation.actuator import InertialActuator, harmonic_sizing
 from lg_avc.studies.design.absorber import (
     Absorber,
@@ -68,6 +76,36 @@ class SummaryRow:
     feasible: bool
 
 
+def _labelled(value, test) -> tuple:
+    """``(label, thing)`` with a non-empty label and ``test(thing)`` passing."""
+    if isinstance(value, (str, bytes)):
+        raise TypeError
+    label, thing = value
+    return _LABEL.test(label), test(thing)
+
+
+_LABEL = text()
+
+
+def _design(value):
+    if not callable(getattr(value, "closed_loop", None)):
+        raise TypeError
+    return value
+
+
+#: ``(label, design)`` with ``design.closed_loop()`` a feedback loop of the AVC plant.
+_LABELLED_DESIGN = Rule("a pair (label, design) of a non-empty string and a feedback design "
+                        "with a closed_loop()", lambda v: _labelled(v, _design))
+
+#: ``(label, Absorber)``.
+_LABELLED_ABSORBER = Rule("a pair (label, Absorber) of a non-empty string and an Absorber",
+                          lambda v: _labelled(v, instance(Absorber).test))
+
+
+@checked(p=OPERATING_CASE_RULE, fundamental_per_omega2=POSITIVE, target=instance(DesignTarget),
+         designs=optional(mapping(text(), _LABELLED_DESIGN)),
+         absorbers=optional(mapping(text(), _LABELLED_ABSORBER)), adaptive=optional(instance(Absorber)),
+         actuator=instance(InertialActuator))
 def strategy_summary(p: AVCParameters | str, fundamental_per_omega2: float, *,
                      target: DesignTarget = DesignTarget(), designs=None,
                      absorbers: dict[str, tuple[str, Absorber]] | None = None,
@@ -95,8 +133,7 @@ def strategy_summary(p: AVCParameters | str, fundamental_per_omega2: float, *,
     -------
     list of SummaryRow
     """
-    p = get_case(p)
-    a1 = POSITIVE("strategy_summary", "fundamental_per_omega2", fundamental_per_omega2)
+    a1 = fundamental_per_omega2
     w0 = p.operating_frequency
     w = target.band(w0)
     F = a1 * w ** 2

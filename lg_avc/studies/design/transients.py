@@ -24,23 +24,41 @@ import control as ct
 import numpy as np
 import scipy.signal
 
-from lg_avc.core.validation import POSITIVE, ParameterError, check_integer
+from lg_avc.core.arguments import ROOTS_RULE, STATE_SPACE_RULE, TRUTH_VALUES_RULE
+from lg_avc.core.validation import (
+    FINITE,
+    NONNEGATIVE,
+    POSITIVE,
+    ParameterError,
+    Rule,
+    array,
+    checked,
+    flag,
+    instance,
+    integer,
+    optional,
+    reject,
+)
 from lg_avc.studies.cancellation.impact import ImpactProfile
 
 __all__ = ["simulate_linear", "periodic_state", "speed_ramp", "engine_force", "misfire_force",
            "Ringing", "ringing"]
 
 
+#: Sample times of a simulation (s): 1-D, increasing, at least two.
+_SAMPLE_TIMES = Rule("a 1-D array of at least two increasing sample times (s)",
+                     array(ndim=1, increasing=True, min_size=2).test)
+
+
 def _uniform(t) -> tuple[np.ndarray, float]:
-    t = np.asarray(t, dtype=float)
-    if t.ndim != 1 or t.size < 2:
-        raise ParameterError("t must be a 1-D array of at least two sample times (s)")
     h = (t[-1] - t[0]) / (t.size - 1)
-    if not (h > 0 and np.allclose(np.diff(t), h, rtol=1e-9, atol=0)):
-        raise ParameterError("t must be uniformly spaced and increasing (s)")
+    if not np.allclose(np.diff(t), h, rtol=1e-9, atol=0):
+        reject("simulate_linear", "t", "uniformly spaced, increasing sample times (s)", t)
     return t, float(h)
 
 
+@checked(sys=STATE_SPACE_RULE, t=_SAMPLE_TIMES, u=array(), x0=optional(array(ndim=1)),
+         states=flag())
 def simulate_linear(sys: ct.StateSpace, t, u, x0=None, *, states: bool = False) -> np.ndarray:
     """Response of a continuous state space to inputs sampled at uniform times.
 
@@ -63,12 +81,14 @@ def simulate_linear(sys: ct.StateSpace, t, u, x0=None, *, states: bool = False) 
     -------
     ndarray, shape (p, K) (outputs) or (n, K) (states)
     """
-    if not isinstance(sys, ct.StateSpace) or not sys.isctime():
-        raise ParameterError("simulate_linear needs a continuous control.StateSpace")
+    if not sys.isctime():
+        raise ParameterError("simulate_linear.sys must be a continuous-time StateSpace; got a "
+                             f"discrete one (dt = {sys.dt})")
     t, h = _uniform(t)
     U = np.atleast_2d(np.asarray(u, dtype=float))
-    if U.shape != (sys.ninputs, t.size) or not np.all(np.isfinite(U)):
-        raise ParameterError(f"u must be finite with shape ({sys.ninputs}, {t.size})")
+    if U.shape != (sys.ninputs, t.size):
+        reject("simulate_linear", "u", f"an array of finite inputs of shape ({sys.ninputs}, "
+               f"{t.size}) (inputs by samples)", u)
     A, B, C, D = (np.asarray(m, dtype=float) for m in (sys.A, sys.B, sys.C, sys.D))
     n = A.shape[0]
     x0 = np.zeros(n) if x0 is None else np.asarray(x0, dtype=float)
@@ -93,13 +113,15 @@ def simulate_linear(sys: ct.StateSpace, t, u, x0=None, *, states: bool = False) 
     return X if states else C @ X + D @ U
 
 
+@checked(sys=STATE_SPACE_RULE, omega=POSITIVE, orders=array(gt=0),
+         input_phasors=array(dtype=complex))
 def periodic_state(sys: ct.StateSpace, omega: float, orders, input_phasors) -> np.ndarray:
     """The state at ``t = 0`` of the periodic steady state under harmonic inputs.
 
     ``x(0) = Re sum_h (j h omega I - A)^-1 B U_h`` with ``U_h`` the input phasors
-    (shape (m, H), inputs as in ``sys``).
+    (shape (m, H), inputs as in ``sys``), ``omega`` the fundamental (rad/s) and
+    ``orders`` the harmonic orders ``h`` (> 0).
     """
-    omega = POSITIVE("periodic_state", "omega", omega)
     h = np.atleast_1d(np.asarray(orders, dtype=float))
     U = np.atleast_2d(np.asarray(input_phasors, dtype=complex))
     A, B = np.asarray(sys.A, dtype=float), np.asarray(sys.B, dtype=float)
@@ -111,6 +133,8 @@ def periodic_state(sys: ct.StateSpace, omega: float, orders, input_phasors) -> n
     return np.real(X.sum(axis=0))
 
 
+@checked(t=array(), omega_start=NONNEGATIVE, omega_end=NONNEGATIVE, t_start=FINITE,
+         t_ramp=POSITIVE)
 def speed_ramp(t, omega_start: float, omega_end: float, t_start: float, t_ramp: float
                ) -> tuple[np.ndarray, np.ndarray]:
     """A cycle rate ramped linearly from ``omega_start`` to ``omega_end`` (rad/s).
@@ -119,8 +143,6 @@ def speed_ramp(t, omega_start: float, omega_end: float, t_start: float, t_ramp: 
     rate ``omega(t)`` (rad/s) and the cycle phase ``theta(t) = int_0^t omega``
     (rad), integrated in closed form.
     """
-    t = np.asarray(t, dtype=float)
-    t_ramp = POSITIVE("speed_ramp", "t_ramp", t_ramp)
     tau = np.clip(t - t_start, 0.0, t_ramp)
     rate = (omega_end - omega_start) / t_ramp
     omega = omega_start + rate * tau
@@ -129,6 +151,7 @@ def speed_ramp(t, omega_start: float, omega_end: float, t_start: float, t_ramp: 
     return omega, theta
 
 
+@checked(profile=instance(ImpactProfile), omega=array(ge=0), theta=array())
 def engine_force(profile: ImpactProfile, omega, theta) -> np.ndarray:
     """Impact force at a varying cycle rate: ``(omega/omega_0)^2 f(theta/omega_0)``, N.
 
@@ -136,12 +159,12 @@ def engine_force(profile: ImpactProfile, omega, theta) -> np.ndarray:
     the cycle phase ``theta``; the factor ``(omega/omega_0)^2`` keeps the PRA's
     travel fixed (eq. 3.6: the force is the PRA's mass times its acceleration).
     """
-    if not isinstance(profile, ImpactProfile):
-        raise ParameterError(f"profile must be an ImpactProfile; got {type(profile).__name__}")
-    ratio = np.asarray(omega, dtype=float) / profile.omega
-    return ratio ** 2 * profile.force(np.asarray(theta, dtype=float) / profile.omega)
+    ratio = omega / profile.omega
+    return ratio ** 2 * profile.force(theta / profile.omega)
 
 
+@checked(profile=instance(ImpactProfile), t=array(), cycle=integer(ge=0),
+         half=integer(ge=0, le=1))
 def misfire_force(profile: ImpactProfile, t, cycle: int, half: int = 0) -> np.ndarray:
     """The steady pulse train with one impact missing, N.
 
@@ -155,10 +178,6 @@ def misfire_force(profile: ImpactProfile, t, cycle: int, half: int = 0) -> np.nd
     half : {0, 1}
         The impact at the start of the cycle (0) or at mid-cycle (1).
     """
-    cycle = check_integer("misfire_force", "cycle", cycle, 0)
-    if half not in (0, 1):
-        raise ParameterError(f"misfire_force.half must be 0 or 1; got {half!r}")
-    t = np.asarray(t, dtype=float)
     T = profile.cycle_time
     start = (cycle + 0.5 * half) * T
     inside = (t >= start) & (t < start + profile.impact_width * T)
@@ -187,6 +206,17 @@ class Ringing:
     decay_time: float = math.nan
 
 
+def _window(value):
+    if isinstance(value, slice):
+        return value
+    return TRUTH_VALUES_RULE.test(value)
+
+
+#: Samples compared by :func:`ringing`.
+_WINDOW = Rule("a slice or an array of True/False values", _window)
+
+
+@checked(y=array(1), y_steady=array(1), window=optional(_WINDOW), poles=optional(ROOTS_RULE))
 def ringing(y, y_steady, window=None, poles=None) -> Ringing:
     """How large the transient part ``y - y_steady`` is against the steady state.
 
@@ -198,9 +228,9 @@ def ringing(y, y_steady, window=None, poles=None) -> Ringing:
     poles : array_like, optional
         Poles of the model (1/s), for the decay time of the slowest mode.
     """
-    y, ys = np.asarray(y, dtype=float), np.asarray(y_steady, dtype=float)
+    ys = y_steady
     if y.shape != ys.shape:
-        raise ParameterError("y and y_steady must have one shape")
+        reject("ringing", "y_steady", f"a 1-D array of the shape of y {y.shape}", ys)
     sel = slice(None) if window is None else window
     tr, st = float(np.max(np.abs(y[sel] - ys[sel]))), float(np.max(np.abs(ys[sel])))
     decay = math.nan if poles is None else 1.0 / float(np.min(-np.real(poles)))

@@ -13,10 +13,25 @@ from __future__ import annotations
 
 import numpy as np
 
+from lg_avc.core.arguments import DECIBELS_RULE, STATE_SPACE_RULE
 from lg_avc.core.frequency import frequency_response, log_grid
-from lg_avc.core.parameters import AVCParameters, get_case
+from lg_avc.core.parameters import OPERATING_CASE_RULE, AVCParameters
 from lg_avc.core.resonance import natural_frequencies
-from lg_avc.core.validation import ParameterError
+from lg_avc.core.validation import (
+    NONNEGATIVE,
+    POSITIVE,
+    Rule,
+    UnknownNameError,
+    array,
+    checked,
+    instance,
+    integer,
+    integers,
+    real,
+    reject,
+    sequence,
+    text,
+)
 from lg_avc.studies.cancellation.harmonic import HarmonicResponse
 from lg_avc.studies.cancellation.plants import avc_plant
 from lg_avc.studies.design.absorber import absorber_response, mount_alone_response, tuned_absorber
@@ -25,6 +40,9 @@ __all__ = ["resolved_grid", "open_loop_transfer", "closed_loop_transfer", "harmo
            "improves"]
 
 
+@checked(w_min=POSITIVE, w_max=POSITIVE, points_per_decade=integer(ge=1),
+         systems=sequence(STATE_SPACE_RULE, nonempty=False), extra=array(ge=0, nonempty=False),
+         refine=integer(ge=1), width=real(gt=0, lt=1))
 def resolved_grid(w_min: float, w_max: float, points_per_decade: int, systems=(), extra=(),
                   refine: int = 8, width: float = 1e-3) -> np.ndarray:
     """A log grid with every resonance and anti-resonance of ``systems`` on it.
@@ -35,6 +53,8 @@ def resolved_grid(w_min: float, w_max: float, points_per_decade: int, systems=()
     ``refine`` points on either side within a relative ``width``, so that a
     peak or notch of a lightly damped mode is drawn at its true height.
     """
+    if not w_max > w_min:
+        reject("resolved_grid", "w_max", f"a finite real number > w_min = {w_min:g} (rad/s)", w_max)
     w = [log_grid(w_min, w_max, points_per_decade)]
     critical = [np.asarray(extra, dtype=float).ravel()]
     for sys in systems:
@@ -52,6 +72,7 @@ def resolved_grid(w_min: float, w_max: float, points_per_decade: int, systems=()
     return np.unique(np.concatenate(w))
 
 
+@checked(p=OPERATING_CASE_RULE, omega=array(ge=0))
 def open_loop_transfer(p: AVCParameters | str, omega) -> dict[str, tuple[np.ndarray, np.ndarray]]:
     """``(z2/F2, FT/F2)`` over ``omega`` (m/N, 1) for the passive and fixed configurations.
 
@@ -61,8 +82,7 @@ def open_loop_transfer(p: AVCParameters | str, omega) -> dict[str, tuple[np.ndar
     LM branch retuned as an absorber at the cycle rate, ``k1 = 0``,
     :func:`lg_avc.studies.design.tuned_absorber`).
     """
-    p = get_case(p)
-    w = np.asarray(omega, dtype=float)
+    w = omega
     plant = avc_plant(p)
     H = frequency_response(plant, w)
     i2, iF = plant.output_index["z2"], plant.output_index["FT"]
@@ -75,6 +95,17 @@ def open_loop_transfer(p: AVCParameters | str, omega) -> dict[str, tuple[np.ndar
     return out
 
 
+def _design(value):
+    if not callable(getattr(value, "closed_loop", None)):
+        raise TypeError
+    return value
+
+
+#: A feedback design of the AVC plant (LQR, H-infinity): it has ``closed_loop()``.
+_DESIGN = Rule("a feedback design with a closed_loop() (input F2; outputs z2, FT)", _design)
+
+
+@checked(design=_DESIGN, omega=array(ge=0))
 def closed_loop_transfer(design, omega) -> tuple[np.ndarray, np.ndarray]:
     """``(z2/F2, FT/F2)`` of a feedback design's closed loop (``design.closed_loop()``)."""
     cl = design.closed_loop()
@@ -83,14 +114,21 @@ def closed_loop_transfer(design, omega) -> tuple[np.ndarray, np.ndarray]:
     return H[cl.output_index["z2"], j], H[cl.output_index["FT"], j]
 
 
+@checked(response=instance(HarmonicResponse), name=text(), orders=integers(ge=1))
 def harmonic_ratio(response: HarmonicResponse, name: str, orders=(1, 3, 5)) -> np.ndarray:
     """``X_h / F2_h`` at the given harmonic orders of a steady state (``name``: ``z2`` or ``FT``)."""
-    if not isinstance(response, HarmonicResponse):
-        raise ParameterError(f"response must be a HarmonicResponse; got {type(response).__name__}")
+    if name not in response.signals:
+        reject("harmonic_ratio", "name", f"one of the signals {tuple(response.signals)}", name,
+               UnknownNameError)
+    missing = [h for h in orders if h not in response.orders]
+    if missing:
+        reject("harmonic_ratio", "orders", f"orders of the steady state {response.orders.tolist()}",
+               orders)
     idx = [int(np.flatnonzero(response.orders == h)[0]) for h in orders]
     return np.asarray(response.signals[name])[idx] / np.asarray(response.signals["F2"])[idx]
 
 
+@checked(z2_reduction_db=DECIBELS_RULE, ft_reduction_db=DECIBELS_RULE, tolerance_db=NONNEGATIVE)
 def improves(z2_reduction_db: float, ft_reduction_db: float, tolerance_db: float = 1.0) -> str:
     """Which target a strategy improves by more than ``tolerance_db``: ``"z2 and FT"``,
     ``"z2 only"``, ``"FT only"`` or ``"neither"`` (a reduction below ``-tolerance_db``

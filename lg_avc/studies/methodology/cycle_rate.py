@@ -20,7 +20,16 @@ from lg_avc.core.frequency import frequency_response
 from lg_avc.core.modal import modal_damping_ratios, undamped_modes
 from lg_avc.core.parameters import CASE_RULE, OPERATING_CASE_RULE, AVCParameters, get_case
 from lg_avc.core.resolved import ResolvedResponse, resolved_response
-from lg_avc.core.validation import ParameterError, array, checked, optional, text, unchanged
+from lg_avc.core.validation import (
+    POSITIVE,
+    ParameterError,
+    array,
+    checked,
+    optional,
+    reject,
+    text,
+    unchanged,
+)
 
 __all__ = ["FrequencyPicture", "frequency_picture", "locked_frequency", "cycle_rate_response",
            "resolved_cycle_rate_response"]
@@ -107,6 +116,7 @@ def cycle_rate_response(case: str | AVCParameters, ratio: np.ndarray) -> np.ndar
 
 
 
+@checked(case=OPERATING_CASE_RULE, ratio_min=POSITIVE, ratio_max=POSITIVE)
 def resolved_cycle_rate_response(case: str | AVCParameters, ratio_min: float,
                                  ratio_max: float) -> ResolvedResponse:
     """:func:`cycle_rate_response` on a resolving grid, with its exact peaks and dips.
@@ -114,7 +124,10 @@ def resolved_cycle_rate_response(case: str | AVCParameters, ratio_min: float,
     The frequency of the result is the ratio ``omega / (2 pi / T)`` (unit "1")
     and its response ``k3 z22``.
     """
-    p = get_case(case)
+    if not ratio_max > ratio_min:
+        reject("resolved_cycle_rate_response", "ratio_max", f"a finite real number > ratio_min = "
+               f"{ratio_min:g}", ratio_max)
+    p = case
     w_op = p.operating_frequency
     r = resolved_response(avc_transfer_matrix(p, "newton"), ratio_min * w_op, ratio_max * w_op,
                           "z2", "F2")

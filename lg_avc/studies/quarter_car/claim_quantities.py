@@ -15,9 +15,11 @@ from lg_avc.core.validation import (
     ParameterError,
     checked,
     choice,
+    instance,
     mapping,
     optional,
     reject,
+    sequence,
     text,
 )
 from lg_avc.studies.quarter_car.model_44 import passive_44
@@ -161,6 +163,8 @@ class Formulation45:
     force_peak: float
 
 
+@checked(p=instance(LQRSuspensionParameters),
+         coordinates=sequence(choice(COORDINATES_45), unique=True))
 def formulations_45(p: LQRSuspensionParameters = TABLE_5_2,
                     coordinates=COORDINATES_45) -> tuple[Formulation45, ...]:
     """The plant alone and LQR A-E of [45] in each formulation (absolute, physical).

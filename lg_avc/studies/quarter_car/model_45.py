@@ -162,6 +162,7 @@ class SuspensionLQRDesign:
 @checked(
     weights=any_of(choice(tuple(LQR_WEIGHTS)), instance(SuspensionLQRWeights)),
     p=instance(LQRSuspensionParameters),
+    coordinates=choice(COORDINATES_45),
 )
 def lqr_design_45(weights: str | SuspensionLQRWeights = "C",
                   p: LQRSuspensionParameters = TABLE_5_2,

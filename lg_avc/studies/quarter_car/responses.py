@@ -21,6 +21,7 @@ from lg_avc.core.frequency import frequency_response, log_grid, magnitude_db
 from lg_avc.core.resolved import ResolvedResponse, resolved_response
 from lg_avc.core.validation import (
     FINITE,
+    POSITIVE,
     ParameterError,
     Rule,
     UnknownNameError,
@@ -133,6 +134,7 @@ def road_frequency_response(sys: ct.StateSpace, omega, output: str,
     return H * (1j * omega) if native == "velocity" else H / (1j * omega)
 
 
+@checked(sys=STATE_SPACE_RULE, output=text(), road=choice(ROADS))
 def road_channel(sys: ct.StateSpace, output: str, road: str = "velocity") -> ct.LTI:
     """The SISO system ``output`` per unit road velocity or road displacement.
 
@@ -147,9 +149,8 @@ def road_channel(sys: ct.StateSpace, output: str, road: str = "velocity") -> ct.
         displacement-driven model of [45] (a pole at the origin; not offered),
         or a velocity channel with a direct term (``s d`` is improper).
     """
-    _check_road(road)
-    name, native = _road_input(sys)
-    A, b, c, d = _channel(sys, output, name)
+    name, native = _road_input(sys, "road_channel")
+    A, b, c, d = _channel(sys, output, name, "road_channel")
     if native == road:
         return ct.ss(A, b[:, None], c[None, :], [[d]], inputs=[name], outputs=[output])
     if native == "displacement":
@@ -161,10 +162,14 @@ def road_channel(sys: ct.StateSpace, output: str, road: str = "velocity") -> ct.
     return ct.ss(A, b[:, None], (c @ A)[None, :], [[c @ b]], inputs=["zr"], outputs=[output])
 
 
+@checked(sys=STATE_SPACE_RULE, w_min=POSITIVE, w_max=POSITIVE, output=text(), road=choice(ROADS))
 def resolved_road_response(sys: ct.StateSpace, w_min: float, w_max: float, output: str,
                            road: str = "velocity") -> ResolvedResponse:
     """:func:`lg_avc.resolved_response` of :func:`road_channel`: ``output`` per unit road input
     on a resolving grid from ``w_min`` to ``w_max`` (rad/s), with its exact peaks and dips."""
+    if not w_max > w_min:
+        reject("resolved_road_response", "w_max", f"a finite real number > w_min = {w_min:g} "
+               "(rad/s)", w_max)
     return resolved_response(road_channel(sys, output, road), w_min, w_max)
 
 
