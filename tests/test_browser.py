@@ -33,7 +33,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tools"))
 import bench_explorer as bench  # noqa: E402  (tools/ is not a package)
-from html_export import export_html, notebook_title  # noqa: E402
+from html_export import notebook_title  # noqa: E402
 
 from lg_avc.presentation import explorers as ex  # noqa: E402
 
@@ -136,6 +136,17 @@ SCENARIOS = {
 }
 
 
+def status_text(root, ready, timeout: float = 5.0) -> str:
+    """The status line once ``ready(text)`` holds (or at the timeout): the picture and the
+    line are two widget messages, and the line may arrive a frame after the picture."""
+    end = time.monotonic() + timeout
+    while True:
+        text = root.locator(".lg-avc-status-line").inner_text()
+        if ready(text) or time.monotonic() > end:
+            return text
+        time.sleep(0.02)
+
+
 def test_explorers_in_jupyterlab(session):
     lab, _, page, before, status = session
     bench.open_notebook(page, lab, EXPLORE)
@@ -176,7 +187,7 @@ def test_explorers_in_jupyterlab(session):
         assert min(change.values()) > 0.0005, f"{key}: {choice} left a panel still: {change}"
         # an invalid value: the message replaces the figure, nothing stale stays
         latencies.append(bench.set_slider(page, root, bad, bad_value))
-        status_line = root.locator(".lg-avc-status-line").inner_text()
+        status_line = status_text(root, lambda t: "must be" in t)
         assert "must be" in status_line and bad.split("_")[0] in status_line, status_line
         invalid = bench.picture(root)
         assert max(ink(invalid, boxes).values()) < 0.02, f"{key}: a stale figure stays on screen"
@@ -186,10 +197,10 @@ def test_explorers_in_jupyterlab(session):
         assert shown, f"{key}: the message is cut off"
         default = spec.defaults[bad]
         latencies.append(bench.set_slider(page, root, bad, default))
-        assert root.locator(".lg-avc-status-line").inner_text().strip() == "" or zero is None
+        assert status_text(root, lambda t: "must be" not in t).strip() == "" or zero is None
         if zero is not None:
             latencies.append(bench.set_slider(page, root, zero[0], zero[1]))
-            note = root.locator(".lg-avc-status-line").inner_text()
+            note = status_text(root, lambda t: "zero" in t)
             assert "zero" in note and zero[2] in note, note
         minh = page.evaluate("(root) => root.__minh", root.element_handle())
         height = root.locator("img.lg-avc-picture").bounding_box()["height"]

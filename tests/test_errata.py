@@ -102,7 +102,6 @@ def test_printed_transfer_functions_differ_numerically():
 
 
 def test_characteristic_polynomial_entries(derived):
-    s = sp.Symbol("s")
     for p in random_parameters():
         coeffs = la.characteristic_polynomial(p)
         values = E.parameter_values(p)

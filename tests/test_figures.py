@@ -19,12 +19,12 @@ import control as ct
 import matplotlib.pyplot as plt
 import numpy as np
 import pytest
+from helpers import random_avc_parameters
 
 import lg_avc as la
 from lg_avc import presentation as lp
-from lg_avc.studies import methodology as lm
 from lg_avc.presentation.figure_lint import PEAK_TOLERANCE_DB, has_unit, lint_figure, register_curve
-from helpers import random_avc_parameters
+from lg_avc.studies import methodology as lm
 
 ROOT = Path(__file__).resolve().parents[1]
 

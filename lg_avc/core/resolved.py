@@ -29,13 +29,13 @@ import control as ct
 import numpy as np
 
 from lg_avc.assumptions import RESOLVED_GRID
+from lg_avc.core.arguments import ROOTS_RULE, SIGNAL_RULE, SYSTEM_RULE
 from lg_avc.core.frequency import (
     frequency_response,
     lag_phase_deg,
     log_grid,
     magnitude_db,
 )
-from lg_avc.core.arguments import ROOTS_RULE, SIGNAL_RULE, SYSTEM_RULE
 from lg_avc.core.resonance import Extremum, siso_channel
 from lg_avc.core.validation import (
     FINITE,

@@ -21,8 +21,8 @@ import html
 import ipywidgets as widgets
 import matplotlib as mpl
 
-from lg_avc.presentation.explorers.mechanism import Choice, Explorer, ExplorerSpec, Invalid
 from lg_avc.core.validation import anything, checked, flag, instance, text
+from lg_avc.presentation.explorers.mechanism import Choice, Explorer, ExplorerSpec, Invalid
 from lg_avc.presentation.figures import FIGURE_NAME_RULE, save_figure
 from lg_avc.presentation.style import STYLE
 
@@ -131,8 +131,10 @@ class ExplorerView:
             self._enable()
         else:
             self.explorer.update(**{name: change["new"]})
-        self.image.value = self.explorer.picture
+        # the status first: the picture's arrival is what a reader (and the browser test)
+        # waits for, and the line under it must already say what it shows
         self.status.value = status_html(self.explorer)
+        self.image.value = self.explorer.picture
 
     @checked(name=text(), value=anything("a value of that control"))
     def set(self, name: str, value) -> None:

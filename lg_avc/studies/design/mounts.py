@@ -15,8 +15,8 @@ import math
 
 import numpy as np
 
-from lg_avc.core.avc import stiffness_matrix
 from lg_avc.core.arguments import TRUTH_VALUES_RULE
+from lg_avc.core.avc import stiffness_matrix
 from lg_avc.core.parameters import CASE_RULE, OPERATING_CASE_RULE, AVCParameters
 from lg_avc.core.validation import (
     NONNEGATIVE,
