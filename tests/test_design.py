@@ -127,7 +127,11 @@ def test_resolved_grid_holds_every_resonance_and_antiresonance():
     plant = cn.avc_plant(P)
     w = ds.resolved_grid(0.5, 50.0, 20, systems=[plant], extra=[W0])
     for wn in np.abs(np.linalg.eigvals(plant.A)):
-        assert np.min(np.abs(w - wn)) == 0.0
+        assert np.min(np.abs(w / wn - 1)) < 1e-12
+    # the in-phase peak (damping ratio ~1e-4) is drawn at its exact height
+    exact = 20 * np.log10(la.resolved_response(plant, 0.5, 50.0, "z2", "F2").highest_peak().magnitude)
+    drawn = 20 * np.log10(np.abs(la.frequency_response(plant, w, "z2", "F2")).max())
+    assert drawn == pytest.approx(exact, abs=0.01)
     assert W0 in w
     zero = math.sqrt((P.k1 + P.k2) / P.M1)          # z22's undamped zero (eq. 4.9d)
     assert np.min(np.abs(w / zero - 1)) < 1e-3

@@ -53,7 +53,7 @@ _MAGNITUDE_AXES: "weakref.WeakSet" = weakref.WeakSet()
 _MARKS: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()
 
 _PIXELS = 1.5          # overlap below this many pixels is not an overlap
-_MARGIN = -2.0         # texts and legends may reach this many pixels beyond the canvas
+_MARGIN = 0.0          # texts and legends stay on the canvas
 
 
 _LINE = instance(Line2D, "a matplotlib Line2D")

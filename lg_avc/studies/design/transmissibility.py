@@ -16,7 +16,7 @@ import numpy as np
 from lg_avc.core.arguments import DECIBELS_RULE, STATE_SPACE_RULE
 from lg_avc.core.frequency import frequency_response, log_grid
 from lg_avc.core.parameters import OPERATING_CASE_RULE, AVCParameters
-from lg_avc.core.resonance import natural_frequencies
+from lg_avc.core.resolved import resolving_grid
 from lg_avc.core.validation import (
     NONNEGATIVE,
     POSITIVE,
@@ -27,7 +27,6 @@ from lg_avc.core.validation import (
     instance,
     integer,
     integers,
-    real,
     reject,
     sequence,
     text,
@@ -41,35 +40,31 @@ __all__ = ["resolved_grid", "open_loop_transfer", "closed_loop_transfer", "harmo
 
 
 @checked(w_min=POSITIVE, w_max=POSITIVE, points_per_decade=integer(ge=1),
-         systems=sequence(STATE_SPACE_RULE, nonempty=False), extra=array(ge=0, nonempty=False),
-         refine=integer(ge=1), width=real(gt=0, lt=1))
-def resolved_grid(w_min: float, w_max: float, points_per_decade: int, systems=(), extra=(),
-                  refine: int = 8, width: float = 1e-3) -> np.ndarray:
-    """A log grid with every resonance and anti-resonance of ``systems`` on it.
+         systems=sequence(STATE_SPACE_RULE, nonempty=False), extra=array(ge=0, nonempty=False))
+def resolved_grid(w_min: float, w_max: float, points_per_decade: int, systems=(),
+                  extra=()) -> np.ndarray:
+    """The resolving grid of ``systems`` over ``[w_min, w_max]`` (rad/s), with ``extra``.
 
-    The natural frequencies of the oscillatory poles and of the oscillatory
-    transmission zeros of each SISO channel (and the frequencies ``extra``,
-    rad/s, for example the harmonics of the cycle rate) are added, each with
-    ``refine`` points on either side within a relative ``width``, so that a
-    peak or notch of a lightly damped mode is drawn at its true height.
+    The roots are the poles of each system and the transmission zeros of each of
+    its SISO channels; the grid around them is :func:`lg_avc.core.resolved.resolving_grid`'s
+    (the grid of every Bode figure, :data:`lg_avc.assumptions.RESOLVED_GRID`) on a base of
+    ``points_per_decade``. The frequencies ``extra`` (rad/s, for example the harmonics
+    of the cycle rate) are added as they are.
     """
     if not w_max > w_min:
         reject("resolved_grid", "w_max", f"a finite real number > w_min = {w_min:g} (rad/s)", w_max)
-    w = [log_grid(w_min, w_max, points_per_decade)]
-    critical = [np.asarray(extra, dtype=float).ravel()]
+    roots = [np.zeros(0, dtype=complex)]
     for sys in systems:
-        critical.append(natural_frequencies(np.linalg.eigvals(sys.A)))
+        roots.append(np.linalg.eigvals(sys.A))
         for i in range(sys.noutputs):
             for j in range(sys.ninputs):
-                zeros = sys[i, j].zeros() if sys.nstates else []
-                zeros = np.asarray(zeros, dtype=complex)
-                critical.append(natural_frequencies(zeros[np.isfinite(zeros)]))
-    c = np.concatenate(critical) if critical else np.array([])
-    c = c[(c >= w_min) & (c <= w_max)]
-    offsets = np.concatenate([[0.0], np.geomspace(1e-7, width, refine)])
-    near = c[:, None] * (1.0 + np.concatenate([offsets, -offsets[1:]]))[None, :]
-    w.append(near.ravel())
-    return np.unique(np.concatenate(w))
+                zeros = np.asarray(sys[i, j].zeros() if sys.nstates else [], dtype=complex)
+                roots.append(zeros[np.isfinite(zeros)])
+    roots = np.concatenate(roots)
+    w = resolving_grid(roots, w_min, w_max, points_per_decade) if roots.size else \
+        log_grid(w_min, w_max, points_per_decade)
+    extra = np.asarray(extra, dtype=float).ravel()
+    return np.unique(np.concatenate([w, extra[(extra >= w_min) & (extra <= w_max)]]))
 
 
 @checked(p=OPERATING_CASE_RULE, omega=array(ge=0))
