@@ -229,14 +229,10 @@ async def execute(path: Path, nb, reports: Path, timeout: int = 600) -> float:
         reports.mkdir(parents=True, exist_ok=True)
         log = open(reports / f"{path.stem}.kernel.log", "wb")  # noqa: SIM115 - closed below
     start = time.perf_counter()
-    now = False
     try:
         await client.async_execute(stdout=log, stderr=log)
     except CellExecutionError:
         raise NotebookFailed(f"{shown(path)}: {_failed_cell(nb)}") from None
-    except asyncio.CancelledError:
-        now = True  # interrupted: stop the kernel at once
-        raise
     except NotebookFailed:
         raise
     except Exception as exc:  # noqa: BLE001 - a dead kernel, a timeout: name the notebook
@@ -245,8 +241,12 @@ async def execute(path: Path, nb, reports: Path, timeout: int = 600) -> float:
     finally:
         # nbclient registers an exit handler per client and may leave it when cancelled.
         atexit.unregister(client._cleanup_kernel)
-        if km.has_kernel:  # the client does not own a kernel manager it was given
-            await asyncio.shield(km.shutdown_kernel(now=now))
+        # The client does not own a kernel manager it was given. Every output has arrived
+        # (or the build is stopping): the kernel is stopped at once, as nbval stops its
+        # kernels. A polite shutdown request would often wait 2.5 s for an ipykernel that
+        # does not exit, then signal it, holding a slot idle meanwhile.
+        if km.has_kernel:
+            await asyncio.shield(km.shutdown_kernel(now=True))
         log.close()
     elapsed = time.perf_counter() - start
     if reports is None:

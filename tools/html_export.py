@@ -14,13 +14,18 @@ saying so (``text/html``), which is what the report shows.
 
 from __future__ import annotations
 
+import html
 import importlib.util
 import re
 import shutil
+import threading
 from pathlib import Path
 
 from jinja2 import DictLoader
 from nbconvert import HTMLExporter
+from nbconvert.exporters.templateexporter import TemplateExporter
+from nbconvert.filters.highlight import Highlight2HTML
+from nbconvert.filters.widgetsdatatypefilter import WidgetsDataTypeFilter
 
 __all__ = ["export_html", "notebook_title", "MATHJAX_DIR", "install_mathjax"]
 
@@ -72,29 +77,65 @@ def notebook_title(nb, default: str) -> str:
     return default
 
 
-def _relink(html: str, siblings: set[str]) -> str:
+def _relink(page: str, siblings: set[str]) -> str:
     """``href="NN_x.ipynb[#anchor]"`` -> ``href="NN_x.html[#anchor]"`` for exported notebooks."""
     def swap(match):
         name = match.group(2)
         return f'{match.group(1)}{name[:-6]}.html' if name in siblings else match.group(0)
-    return re.sub(r'(href=["\'](?:\./)?)([\w.-]+\.ipynb)(?=["\'#])', swap, html)
+    return re.sub(r'(href=["\'](?:\./)?)([\w.-]+\.ipynb)(?=["\'#])', swap, page)
+
+
+class _OfflineExporter(HTMLExporter):
+    """nbconvert's lab HTML exporter without its closing BeautifulSoup pass.
+
+    That pass parses the whole page again to add an ``alt`` text to images that have
+    none and tab stops to cells: half of the export time. :func:`_alt_texts` adds the
+    ``alt`` texts; the tab stops are left out. The filters are those
+    ``HTMLExporter.from_notebook_node`` registers (nbconvert 7, pinned).
+    """
+
+    def from_notebook_node(self, nb, resources=None, **kw):
+        langinfo = nb.metadata.get("language_info", {})
+        lexer = langinfo.get("pygments_lexer", langinfo.get("name", None))
+        self.register_filter("highlight_code", self.filters.get(
+            "highlight_code", Highlight2HTML(pygments_lexer=lexer, parent=self)))
+        resources = self._init_resources(resources)
+        self.register_filter("filter_data_type", WidgetsDataTypeFilter(
+            notebook_metadata=self._nb_metadata, parent=self, resources=resources))
+        return TemplateExporter.from_notebook_node(self, nb, resources, **kw)
+
+
+_EXPORTER: list[_OfflineExporter] = []
+_EXPORTER_LOCK = threading.Lock()   # one exporter (its templates compiled once), one page at a time
+
+
+def _exporter() -> _OfflineExporter:
+    if not _EXPORTER:
+        _EXPORTER.append(_OfflineExporter(
+            template_name="lab", extra_loaders=[DictLoader({"offline_index.html.j2": _TEMPLATE})],
+            template_file="offline_index.html.j2"))
+    return _EXPORTER[0]
+
+
+def _alt_texts(page: str, title: str) -> str:
+    """Give every ``<img>`` without an ``alt`` attribute one (a figure of the page)."""
+    alt = f'alt="A figure of {html.escape(title, quote=True)}" '
+    return re.sub(r"<img (?![^>]*\balt=)", lambda m: m.group(0) + alt, page)
 
 
 def export_html(nb, source: Path, reports: Path) -> Path:
     """Write the HTML copy of the executed notebook ``nb`` (read from ``source``) to ``reports``."""
     reports.mkdir(parents=True, exist_ok=True)
     install_mathjax(reports)
-    exporter = HTMLExporter(template_name="lab",
-                            extra_loaders=[DictLoader({"offline_index.html.j2": _TEMPLATE})],
-                            template_file="offline_index.html.j2")
     title = notebook_title(nb, source.stem)
     resources = {"metadata": {"name": title},
                  "offline_mathjax": _MATHJAX_CONFIG.replace(
                      "{url}", f"{MATHJAX_DIR}/MathJax.js?config=TeX-AMS-MML_HTMLorMML-full,Safe")}
-    html, _ = exporter.from_notebook_node(nb, resources=resources)
+    with _EXPORTER_LOCK:
+        page, _ = _exporter().from_notebook_node(nb, resources=resources)
     siblings = {p.name for p in source.parent.glob("*.ipynb")}
     target = reports / f"{source.stem}.html"
-    target.write_text(_relink(html, siblings), encoding="utf-8")
+    target.write_text(_relink(_alt_texts(page, title), siblings), encoding="utf-8")
     return target
 
 
