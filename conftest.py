@@ -74,6 +74,22 @@ def pytest_configure(config):
 _BEFORE = pytest.StashKey[dict]()
 
 
+#: Files run first, longest first (xdist hands out whole files in collection order, with
+#: ``--no-loadscope-reorder``): those that wait on a browser, a JupyterLab server or report
+#: builds, then the notebooks by size (outputs and figures: a proxy of their run time), then
+#: the quick unit tests, which fill in the end of the run on whichever worker is free.
+_FIRST = ("test_browser.py", "test_build_reports.py", "test_jupyterlab.py")
+
+
+def _rank(item) -> tuple[int, float]:
+    name = item.path.name
+    if name in _FIRST:
+        return 0, _FIRST.index(name)
+    if name.endswith(".ipynb"):
+        return 1, -item.path.stat().st_size
+    return 2, 0
+
+
 def pytest_collection_modifyitems(session, config, items):
     # nbval skips image outputs unless told otherwise: compare the PNGs too.
     for item in items:
@@ -81,6 +97,7 @@ def pytest_collection_modifyitems(session, config, items):
         skip = getattr(parent, "skip_compare", None)
         if skip is not None and "image/png" in skip:
             parent.skip_compare = tuple(k for k in skip if k != "image/png")
+    items.sort(key=_rank)     # stable: a file's items keep their order
 
 
 def pytest_sessionfinish(session, exitstatus):

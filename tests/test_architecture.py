@@ -9,6 +9,7 @@ imported at run time.
 from __future__ import annotations
 
 import ast
+import functools
 import importlib
 import json
 import re
@@ -131,6 +132,7 @@ def test_modules_are_small_and_say_what_they_hold():
         assert doc and len(doc.split()) >= 5, f"{module}: no opening docstring"
 
 
+@functools.cache
 def public_definitions() -> dict[str, list[str]]:
     """Public top-level name -> the modules that define it (re-exports excluded)."""
     where = defaultdict(list)
@@ -163,12 +165,13 @@ def test_no_public_name_has_two_homes():
 
 
 def test_every_public_name_is_in_its_modules_all():
+    definitions = public_definitions()
     for module, path in MODULES.items():
         if path.name == "__init__.py":
             continue
         declared = getattr(importlib.import_module(module), "__all__", None)
         assert declared is not None, f"{module} has no __all__"
-        defined = [n for n, mods in public_definitions().items() if module in mods]
+        defined = [n for n, mods in definitions.items() if module in mods]
         assert sorted(set(defined) - set(declared)) == [], module
         assert sorted(set(declared) - set(defined)) == [], module
 

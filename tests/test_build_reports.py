@@ -111,7 +111,7 @@ def test_ctrl_c_ends_the_build_quietly_and_shuts_the_kernels_down(tmp_path):
                    if "ipykernel" in " ".join(c.cmdline())]
         time.sleep(0.2)
     assert kernels, "no kernel started"
-    time.sleep(2.0)  # into its first cell
+    time.sleep(1.0)  # into its first cell (or still starting it: either way a quiet stop)
     os.killpg(proc.pid, signal.SIGINT)
     out, err = proc.communicate(timeout=60)
     assert proc.returncode == 130

@@ -40,7 +40,7 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
-from lg_avc.core.validation import POSITIVE, array, checked, instance, text
+from lg_avc.core.validation import POSITIVE, array, checked, flag, instance, text
 
 __all__ = ["lint_figure", "PEAK_TOLERANCE_DB", "register_curve", "registered_peaks",
            "register_magnitude_axes", "register_peak_mark", "COUNTING_UNITS", "has_unit"]
@@ -311,8 +311,8 @@ def _resonance_rules(fig) -> list[str]:
     return problems
 
 
-@checked(fig=instance(Figure, "a matplotlib Figure"))
-def lint_figure(fig) -> list[str]:
+@checked(fig=instance(Figure, "a matplotlib Figure"), saved=flag())
+def lint_figure(fig, saved: bool = False) -> list[str]:
     """Problems of ``fig`` under the rules of this module (empty if none).
 
     The figure is drawn once (without rendering to a file) at the resolution
@@ -322,6 +322,10 @@ def lint_figure(fig) -> list[str]:
     :func:`lg_avc.presentation.save_figure` does): after a draw the layout
     engine starts from its previous solution, so a figure changed and linted
     again can show a layout that a single draw of the final figure would not.
+
+    With ``saved=True`` the figure has just been saved with ``savefig`` at that
+    resolution (its layout and texts are placed as in the file) and is linted as
+    it stands, without drawing it again.
     """
     saved_dpi = mpl.rcParams["savefig.dpi"]
     dpi = fig.dpi if saved_dpi == "figure" else float(saved_dpi)
@@ -331,7 +335,8 @@ def lint_figure(fig) -> list[str]:
     positions = [(ax, ax.get_position(original=False).frozen()) for ax in _all_axes(fig)]
     fig.set_dpi(dpi)
     try:
-        fig.draw_without_rendering()
+        if not saved:
+            fig.draw_without_rendering()
         renderer = fig.canvas.get_renderer()
         problems = (_canvas_rules(fig, renderer) + _overlap_rules(fig, renderer) + _unit_rules(fig)
                     + _resonance_rules(fig))

@@ -156,13 +156,13 @@ def save_figure(fig, name: str, directory: str | os.PathLike | None = None,
         path_, shown = figures_folder() / f"{name}.png", f"figures/{name}.png"
     else:
         path_, shown = directory / f"{name}.png", f"{name}.png"
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="png", metadata={"Software": None})
     if os.environ.get("LG_AVC_FIGURE_LINT") == "1":
-        problems = lint_figure(fig)
+        problems = lint_figure(fig, saved=True)      # as just drawn into the file
         if problems:
             reject("save_figure", "fig", "a figure that passes the figure lint ("
                    + "; ".join(problems) + ")", name)
-    buffer = io.BytesIO()
-    fig.savefig(buffer, format="png", metadata={"Software": None})
     write_atomically(path_, buffer.getvalue())
     if close:
         plt.close(fig)
