@@ -1,7 +1,8 @@
 """The argument rules shared by the public functions besides the case
 (:data:`lg_avc.core.parameters.CASE_RULE`): a python-control system,
 frequencies and frequency grids, a frequency band, a signal of a system,
-sample times, a phasor, a level in decibels, an array of truth values.
+sample times, a phasor, a real number or a level in decibels that may be infinite, an
+array of truth values.
 
 They are :class:`lg_avc.core.validation.Rule` objects, used with
 :func:`lg_avc.core.validation.checked` (``@checked(sys=SYSTEM_RULE,
@@ -29,7 +30,8 @@ from lg_avc.core.validation import (
 )
 
 __all__ = ["SYSTEM_RULE", "STATE_SPACE_RULE", "FREQUENCIES_RULE", "GRID_RULE",
-           "BAND_RULE", "SIGNAL_RULE", "ROOTS_RULE", "TIMES_RULE", "PHASOR_RULE", "DECIBELS_RULE",
+           "BAND_RULE", "SIGNAL_RULE", "ROOTS_RULE", "TIMES_RULE", "PHASOR_RULE", "EXTENDED_REAL_RULE",
+           "DECIBELS_RULE",
            "TRUTH_VALUES_RULE"]
 
 
@@ -93,7 +95,7 @@ def _phasor(value) -> complex:
 PHASOR_RULE = Rule("a finite real or complex number (a phasor)", _phasor)
 
 
-def _decibels(value) -> float:
+def _extended_real(value) -> float:
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
         raise TypeError
     v = float(value)
@@ -102,9 +104,12 @@ def _decibels(value) -> float:
     return v
 
 
-#: A level or a reduction in dB: a real number, ``+-inf`` allowed (a response cancelled
-#: exactly, or an undamped resonance), NaN refused (returned as ``float``).
-DECIBELS_RULE = Rule("a real number of dB (+-inf allowed, not NaN)", _decibels)
+#: A computed real number, ``+-inf`` allowed (a response cancelled exactly, or an undamped
+#: resonance), NaN refused (returned as ``float``).
+EXTENDED_REAL_RULE = Rule("a real number (+-inf allowed, not NaN)", _extended_real)
+
+#: A level or a reduction in dB, as :data:`EXTENDED_REAL_RULE`.
+DECIBELS_RULE = Rule("a real number of dB (+-inf allowed, not NaN)", _extended_real)
 
 
 def _truth_values(value) -> np.ndarray:

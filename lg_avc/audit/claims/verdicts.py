@@ -20,15 +20,11 @@ computed from the evidence, never typed (:func:`verdict`):
 from __future__ import annotations
 
 import dataclasses
-import math
-import numbers
 from collections.abc import Callable
 
-import numpy as np
-
+from lg_avc.core.arguments import EXTENDED_REAL_RULE
 from lg_avc.core.validation import (
     ParameterSet,
-    Rule,
     checked,
     choice,
     flag,
@@ -48,17 +44,8 @@ _LOCATIONS = ("Abstract", "Section 4.5", "Section 6.2", "Section 7.3", "Section 
               "Section 7.6")
 
 
-def _value(value) -> float:
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
-        raise TypeError
-    v = float(value)
-    if math.isnan(v):
-        raise ValueError
-    return v
-
-
 #: A computed value: a real number (``inf`` allowed: a response cancelled exactly).
-_VALUE = Rule("a real number (inf allowed, not NaN)", _value)
+_VALUE = EXTENDED_REAL_RULE
 
 
 @checked(quantity=text(), value=optional(_VALUE), unit=text(nonempty=False), criterion=text(),
