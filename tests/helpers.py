@@ -1,10 +1,29 @@
-"""Helpers shared by the tests: one way to draw random AVC parameter sets."""
+"""Helpers shared by the tests: one way to draw random AVC parameter sets, and the mark of
+the tests that compare a kernel's metadata with the committed notebooks'."""
 
 from __future__ import annotations
 
+import json
+import platform
+from pathlib import Path
+
 import numpy as np
+import pytest
 
 import lg_avc as la
+
+_INDEX = Path(__file__).resolve().parents[1] / "notebooks" / "00_index.ipynb"
+
+#: The Python version the committed notebooks record (their kernel's ``language_info``).
+COMMITTED_PYTHON = json.loads(_INDEX.read_text(encoding="utf-8"))["metadata"]["language_info"]["version"]
+
+#: For a test that needs a kernel recording what the committed notebooks record: JupyterLab
+#: writes the kernel's Python version into a notebook it opens, so under another Python
+#: every committed notebook would rightly count as modified.
+same_python_as_the_notebooks = pytest.mark.skipif(
+    platform.python_version() != COMMITTED_PYTHON,
+    reason=f"the committed notebooks record Python {COMMITTED_PYTHON} (the pinned environment); "
+           f"this is {platform.python_version()}, which JupyterLab would write into them")
 
 FIELDS = ("M1", "M2", "k1", "k2", "k3", "c", "F1", "F2")
 

@@ -34,6 +34,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tools"))
 import bench_explorer as bench  # noqa: E402  (tools/ is not a package)
 from html_export import notebook_title  # noqa: E402
+from helpers import same_python_as_the_notebooks  # noqa: E402
 
 from lg_avc.presentation import explorers as ex  # noqa: E402
 
@@ -147,6 +148,7 @@ def status_text(root, ready, timeout: float = 5.0) -> str:
         time.sleep(0.02)
 
 
+@same_python_as_the_notebooks
 def test_explorers_in_jupyterlab(session):
     lab, _, page, before, status = session
     bench.open_notebook(page, lab, EXPLORE)
@@ -218,6 +220,7 @@ def test_explorers_in_jupyterlab(session):
     assert median < 1000, latencies
 
 
+@same_python_as_the_notebooks
 def test_opening_every_notebook_changes_nothing(session):
     lab, _, page, before, status = session
     if not page.url.startswith(lab.url):

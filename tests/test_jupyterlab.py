@@ -31,6 +31,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tools"))
 import bench_explorer as bench  # noqa: E402  (tools/ is not a package)
 import build_reports  # noqa: E402
+from helpers import same_python_as_the_notebooks  # noqa: E402
 
 STARTUP_TIMEOUT = bench.STARTUP_TIMEOUT
 
@@ -162,6 +163,7 @@ def test_the_settings_turn_off_news_and_the_update_check():
     assert notification == {"checkForUpdates": False, "fetchNews": "false"}
 
 
+@same_python_as_the_notebooks
 def test_committed_notebooks_carry_the_metadata_lab_writes():
     from ipykernel.ipkernel import IPythonKernel
 
