@@ -159,6 +159,18 @@ def test_printed_modal_model_has_a_rigid_body_pole_pair():
         np.testing.assert_allclose(E.mode_poles(printed.poles())[1], E.mode_poles(derived.poles())[1])
 
 
+def test_printed_modal_model_scales_its_inputs_as_the_derived_one():
+    # a unit "thesis" input is the Table 4.1 force: the newton model's columns times F1, F2,
+    # as for the derived modal model
+    for case in ("3BM", "5BM"):
+        p = la.TABLE_4_1[case]
+        newton, thesis = (E.printed_modal_state_space(case, input_scaling=s) for s in ("newton", "thesis"))
+        np.testing.assert_allclose(thesis.B, newton.B @ np.diag([p.F1, p.F2]), rtol=1e-13)
+        np.testing.assert_array_equal(thesis.A, newton.A)
+        derived = [la.modal_state_space(p, 0.05, s).B for s in ("newton", "thesis")]
+        np.testing.assert_allclose(derived[1], derived[0] @ np.diag([p.F1, p.F2]), rtol=1e-13)
+
+
 def test_eq_4_40_is_indefinite_for_any_m_and_k():
     for m, k in RNG.uniform(0.1, 100.0, (4, 2)):
         eig = E.eq_4_40_state_eigenvalues(m, k)

@@ -24,6 +24,7 @@ from lg_avc.audit.errata.printed_forms import (
 )
 from lg_avc.audit.symbolic import avc as symbolic
 from lg_avc.core.avc import (
+    INPUT_SCALINGS,
     before_avc_transfer_function,
     characteristic_polynomial,
     force_matrix,
@@ -37,6 +38,7 @@ from lg_avc.core.validation import (
     ParameterError,
     array,
     checked,
+    choice,
     flag,
     reject,
     sequence,
@@ -155,24 +157,27 @@ def printed_z22(p: AVCParameters | str) -> ct.TransferFunction:
                  inputs=["F2"], outputs=["z2"], name="printed_z22")
 
 
-def _modal_values(p: AVCParameters, zeta: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _modal_values(p: AVCParameters, input_scaling: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     modes = undamped_modes(p)
-    Fp = modes.shapes.T @ force_matrix(p, "newton")
+    Fp = modes.shapes.T @ force_matrix(p, input_scaling)
     return modes.frequencies, modes.shapes, Fp
 
 
-@checked(p=CASE_RULE, zeta=NONNEGATIVE)
-def printed_modal_state_space(p: AVCParameters | str, zeta: float = DAMPING_RATIO.value) -> ct.StateSpace:
+@checked(p=CASE_RULE, zeta=NONNEGATIVE, input_scaling=choice(INPUT_SCALINGS))
+def printed_modal_state_space(p: AVCParameters | str, zeta: float = DAMPING_RATIO.value,
+                              input_scaling: str = "newton") -> ct.StateSpace:
     """The printed eq. 4.44 at the model's parameters, back-transformed to ``z1, z2``.
 
     ``omega2`` is the model's second natural frequency, ``zeta2 = zeta``,
-    ``F_p = Phi^T f`` per newton of each input (so two input columns, the
+    ``F_p = Phi^T f`` per unit of each input (so two input columns, the
     printed ``-F_p1`` sign kept); the outputs are ``z = Phi x_p`` (the
     back-transformation eq. 4.45 omits), so the result compares with
-    :func:`lg_avc.core.modal.modal_state_space` (``input_scaling="newton"``).
+    :func:`lg_avc.core.modal.modal_state_space` of the same ``input_scaling``
+    (``"newton"``: inputs in newtons; ``"thesis"``: a unit input is the Table 4.1
+    force, eq. 4.13).
     """
     p = get_case(p)
-    w, Phi, Fp = _modal_values(p, zeta)
+    w, Phi, Fp = _modal_values(p, input_scaling)
     A_sym, B_sym = printed_eq_4_44()
     _, w2, _, z2, f1, f2 = modal_symbols()
     A = np.array(A_sym.subs({w2: w[1], z2: zeta}), dtype=float)

@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from lg_avc.core.arguments import DECIBELS_RULE, STATE_SPACE_RULE
-from lg_avc.core.frequency import frequency_response, log_grid
+from lg_avc.core.frequency import frequency_response
 from lg_avc.core.parameters import OPERATING_CASE_RULE, AVCParameters
 from lg_avc.core.resolved import resolving_grid
 from lg_avc.core.validation import (
@@ -55,14 +55,12 @@ def resolved_grid(w_min: float, w_max: float, points_per_decade: int, systems=()
         reject("resolved_grid", "w_max", f"a finite real number > w_min = {w_min:g} (rad/s)", w_max)
     roots = [np.zeros(0, dtype=complex)]
     for sys in systems:
-        roots.append(np.linalg.eigvals(sys.A))
+        roots.append(sys.poles())
         for i in range(sys.noutputs):
             for j in range(sys.ninputs):
                 zeros = np.asarray(sys[i, j].zeros() if sys.nstates else [], dtype=complex)
                 roots.append(zeros[np.isfinite(zeros)])
-    roots = np.concatenate(roots)
-    w = resolving_grid(roots, w_min, w_max, points_per_decade) if roots.size else \
-        log_grid(w_min, w_max, points_per_decade)
+    w = resolving_grid(np.concatenate(roots), w_min, w_max, points_per_decade)
     extra = np.asarray(extra, dtype=float).ravel()
     return np.unique(np.concatenate([w, extra[(extra >= w_min) & (extra <= w_max)]]))
 
