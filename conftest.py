@@ -6,7 +6,10 @@
   matplotlib is switched to Agg inside the test process only.
 * **Figures go to a temporary folder**: ``LG_AVC_FIGURES`` points
   ``save_figure`` (in nbval's kernels too) at a folder outside the checkout.
-  nbval compares the PNG outputs too (``image/png``, normally skipped), and
+* **Pictures are compared as pictures**: nbval compares the text outputs
+  exactly and skips PNGs; here every cell's PNG outputs are compared too, decoded,
+  within the tolerance of ``tools/pictures.py`` (anti-aliasing that another CPU's
+  numeric kernels change passes, a moved curve or a changed label fails), and
   ``tests/test_committed_figures.py`` checks that every committed
   ``figures/*.png`` is byte-for-byte the image its notebook's stored output
   shows; together a committed PNG that differs from what its notebook draws
@@ -33,6 +36,7 @@ import pytest
 ROOT = Path(__file__).resolve().parent
 sys.path.insert(0, str(ROOT / "tools"))
 from kernel_environment import pin  # noqa: E402  (tools/ is not a package)
+from pictures import png_outputs_differ  # noqa: E402
 
 pin()
 os.environ["LG_AVC_FIGURE_LINT"] = "1"   # save_figure checks every figure (nbval kernels inherit this)
@@ -90,13 +94,26 @@ def _rank(item) -> tuple[int, float]:
     return 2, 0
 
 
+def _comparing_pictures(item) -> None:
+    """Make an nbval cell compare its PNG outputs as pictures after nbval's own comparison
+    (which compares every other output exactly and skips PNGs)."""
+    exact = item.compare_outputs
+
+    def compare_outputs(test, ref, skip_compare=None):
+        if not exact(test, ref, skip_compare):
+            return False
+        why = png_outputs_differ(test, ref)
+        if why:
+            item.comparison_traceback.append(why)
+        return not why
+
+    item.compare_outputs = compare_outputs
+
+
 def pytest_collection_modifyitems(session, config, items):
-    # nbval skips image outputs unless told otherwise: compare the PNGs too.
     for item in items:
-        parent = item.parent
-        skip = getattr(parent, "skip_compare", None)
-        if skip is not None and "image/png" in skip:
-            parent.skip_compare = tuple(k for k in skip if k != "image/png")
+        if hasattr(item, "compare_outputs") and hasattr(item, "cell"):   # an nbval cell
+            _comparing_pictures(item)
     items.sort(key=_rank)     # stable: a file's items keep their order
 
 

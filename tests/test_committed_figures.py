@@ -7,7 +7,8 @@ stored output with what the notebook draws now (``conftest.py`` makes it compare
 write them to a temporary folder). So a committed PNG that is truncated, deleted, edited or
 stale fails a test, and the test run writes nothing into ``figures/``. The explorers'
 pictures are not embedded in their outputs (the output links to the file, shown without a
-kernel): each is drawn again from its explorer's default state and compared with the file.
+kernel): each is drawn again from its explorer's default state and compared with the file
+as a picture (``tools/pictures.py``).
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ import re
 from pathlib import Path
 
 import pytest
+from pictures import TOLERANCE, rms_difference   # tools/ (on the path from conftest.py)
 
 from lg_avc.presentation import explorers as ex
 from lg_avc.presentation.catalog import CATALOG
@@ -86,6 +88,7 @@ def test_an_explorer_picture_is_its_default_state(name):
     ex.ExplorerView(spec, name[:-4]).save_default_figure()      # into the tests' figure folder
     fresh = figures_folder() / name
     assert fresh.resolve() != (FIGURES / name).resolve(), "the tests must not write figures/"
-    assert (FIGURES / name).read_bytes() == fresh.read_bytes(), (
-        f"figures/{name} is not the default state of the {spec.key} explorer: run the report "
-        "command")
+    difference = rms_difference((FIGURES / name).read_bytes(), fresh.read_bytes())
+    assert difference <= TOLERANCE, (
+        f"figures/{name} is not the default state of the {spec.key} explorer (RMS pixel "
+        f"difference {difference:.3g} > {TOLERANCE}): run the report command")

@@ -22,6 +22,10 @@ per notebook with its wall time.
   cell raises, the build stops with one line naming the notebook and the cell,
   and leaves that notebook untouched.
 * **Quiet on Ctrl-C**: the kernels are shut down and one line says so.
+* **Pictures kept**: a figure (``figures/*.png``) or an image output that shows
+  the same picture as before, within the tolerance of :mod:`pictures` (the
+  anti-aliasing of another CPU's numeric kernels), keeps its committed bytes,
+  so a rebuild on another machine leaves the checkout as it was.
 * **Pinned**: the kernels run in the environment of
   :mod:`kernel_environment` (``MPLBACKEND``, ``PYTHONHASHSEED``, ...),
   whatever the user's shell has.
@@ -45,6 +49,7 @@ import atexit
 import copy
 import json
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -60,6 +65,7 @@ try:
 
     sys.path.insert(0, str(Path(__file__).resolve().parent))
     from kernel_environment import pin  # noqa: E402  (tools/ is not a package)
+    from pictures import same_picture  # noqa: E402
 except KeyboardInterrupt:  # Ctrl-C while starting up: nothing has run yet
     print("interrupted before any notebook ran", file=sys.stderr)
     sys.exit(INTERRUPTED)
@@ -149,6 +155,59 @@ def _merged_streams(outputs: list) -> list:
     return merged
 
 
+def _pictures(nb) -> dict[tuple[str, int], str]:
+    """The PNG outputs of a notebook: (cell id, index among the cell's PNGs) -> base64 text."""
+    out = {}
+    for cell in nb.cells:
+        pngs = [o for o in cell.get("outputs", []) if "image/png" in o.get("data", {})]
+        for index, output in enumerate(pngs):
+            out[cell.get("id"), index] = output.data["image/png"]
+    return out
+
+
+#: The text output of a figure saved by ``lg_avc``'s ``save_figure``: ``figures/<name>.png``.
+_SAVED = re.compile(r"^'?figures/([A-Za-z0-9_]+\.png)'?$")
+
+
+def keep_same_pictures(nb, stored: dict[tuple[str, int], str], figures: dict[Path, bytes]) -> None:
+    """Give every PNG output of ``nb`` that shows the picture it showed before the bytes it
+    had then (:func:`pictures.same_picture`): those of the same output (same cell, same
+    place) in ``stored``. An output that shows a saved figure (its text is
+    ``figures/<name>.png``) keeps them only together with the figure file: if the file held
+    those bytes before the build (``figures``), they are put back into it too.
+    """
+    import base64
+
+    for cell in nb.cells:
+        pngs = [o for o in cell.get("outputs", []) if "image/png" in o.get("data", {})]
+        for index, output in enumerate(pngs):
+            old, new = stored.get((cell.get("id"), index)), output.data["image/png"]
+            if old is None or old == new:
+                continue
+            old_bytes = base64.b64decode("".join(old))
+            saved = _SAVED.match("".join(output.data.get("text/plain", "")).strip())
+            path = FIGURES / saved[1] if saved else None
+            if path is not None and figures.get(path) != old_bytes:
+                continue                    # the file was removed or edited: draw it anew
+            if same_picture(old_bytes, base64.b64decode("".join(new))):
+                output.data["image/png"] = old
+                if path is not None:
+                    write_atomically(path, old_bytes)
+
+
+def keep_same_figures(before: dict[Path, bytes]) -> None:
+    """Put back the bytes a figure file had before the build where the new file shows the
+    same picture (:func:`pictures.same_picture`): the figures no output shows (the
+    explorers' pictures), after the build."""
+    for path, old in before.items():
+        try:
+            new = path.read_bytes()
+        except OSError:
+            continue
+        if new != old and same_picture(old, new):
+            write_atomically(path, old)
+
+
 def shown(path: Path) -> str:
     """``path`` relative to the project if it is inside it, else as given."""
     try:
@@ -206,7 +265,8 @@ def _failed_cell(nb) -> str:
     return "a cell raised (no error output recorded)"
 
 
-async def execute(path: Path, nb, reports: Path, timeout: int = 600) -> float:
+async def execute(path: Path, nb, reports: Path, figures: dict[Path, bytes],
+                  timeout: int = 600) -> float:
     """Execute one notebook and write it in place; return its wall time in seconds."""
     import zmq
     from jupyter_client.manager import AsyncKernelManager
@@ -214,6 +274,7 @@ async def execute(path: Path, nb, reports: Path, timeout: int = 600) -> float:
     from nbclient.exceptions import CellExecutionError
 
     # CurveZMQ between client and kernel where available (ipykernel >= 7.3 warns otherwise).
+    stored = _pictures(nb)
     km = AsyncKernelManager(kernel_name="python3",
                             transport_encryption="auto" if zmq.has("curve") else "disabled")
     _MANAGERS.append(km)
@@ -256,6 +317,7 @@ async def execute(path: Path, nb, reports: Path, timeout: int = 600) -> float:
         from html_export import export_html
 
         normalise(nb)
+        keep_same_pictures(nb, stored, figures)
         text = nbformat.writes(nb)
         write_atomically(path, (text if text.endswith("\n") else text + "\n").encode("utf-8"))
         if reports is not None:
@@ -322,7 +384,7 @@ def _estimates(paths: list[Path], reports: Path | None) -> dict[str, float]:
 
 
 async def build(notebooks: list[tuple[Path, object]], jobs: int, artifacts: bool,
-                reports: Path) -> tuple[dict[str, float], list[str]]:
+                reports: Path, figures: dict[Path, bytes]) -> tuple[dict[str, float], list[str]]:
     """Run the notebooks (and the derived files) on ``jobs`` slots, longest first."""
     estimate = _estimates([p for p, _ in notebooks], reports)
     queue = sorted(notebooks, key=lambda item: -estimate[shown(item[0])])
@@ -332,7 +394,7 @@ async def build(notebooks: list[tuple[Path, object]], jobs: int, artifacts: bool
 
     async def notebook(path, nb):
         async with slots:
-            elapsed = await execute(path, nb, reports)
+            elapsed = await execute(path, nb, reports, figures)
         times[shown(path)] = elapsed
         print(f"{shown(path):<52} {elapsed:6.1f} s", flush=True)
 
@@ -422,8 +484,14 @@ def main(argv: list[str] | None = None) -> int:
     start = time.perf_counter()
     try:
         notebooks = [(p, read_notebook(p)) for p in paths]
-        times, written = _run_in_thread(build(notebooks, args.jobs, not args.no_artifacts,
-                                              None if args.no_html else args.reports))
+        figures = {p: p.read_bytes() for p in sorted(FIGURES.glob("*.png"))}
+        try:
+            times, written = _run_in_thread(build(notebooks, args.jobs, not args.no_artifacts,
+                                                  None if args.no_html else args.reports, figures))
+        except NotebookFailed:
+            keep_same_figures(figures)
+            raise
+        keep_same_figures(figures)
     except NotebookFailed as exc:
         print(f"FAILED  {exc}", file=sys.stderr)
         return 1
