@@ -70,6 +70,23 @@ def _check_range(owner: str, w_min: float, w_max: float) -> tuple[float, float]:
     return w_min, w_max
 
 
+def _anchors(r: complex, finest: float) -> tuple[float, float, float]:
+    """``(Im r, |r|, |Re r|)`` rounded so that roots which agree to rounding (one model
+    computed twice, or on another CPU's numeric kernels) give the same offsets.
+
+    ``|Re r|`` is kept to two significant digits; ``Im r`` and ``|r|`` to a decimal
+    quantum of a tenth of the finest offset ``finest |Re r|`` (a power of ten), so each
+    anchor lies within 5 % of that offset of its root. An undamped root is rounded to a
+    tenth of its approach distance (:data:`lg_avc.assumptions.RESOLVED_GRID`).
+    """
+    wn = abs(r)
+    undamped = abs(r.real) <= _UNDAMPED * wn
+    sigma = RESOLVED_GRID["undamped_offset"] * wn / finest if undamped else abs(r.real)
+    sigma = float(f"{sigma:.2g}")
+    quantum = 10.0 ** math.floor(math.log10(0.1 * finest * sigma))
+    return round(r.imag / quantum) * quantum, round(wn / quantum) * quantum, sigma
+
+
 def _finite(roots) -> np.ndarray:
     """The finite roots (a transfer function may report zeros at infinity)."""
     roots = np.atleast_1d(np.asarray(roots, dtype=complex))
@@ -95,7 +112,10 @@ def resolving_grid(roots, w_min: float, w_max: float,
     (the half-power half-width of a lightly damped resonance, 1/s) and ``D``
     ``reach`` base-grid steps at ``Im r``, ``points_per_octave`` points per
     factor two of offset, plus ``Im r`` and ``|r|`` (the natural frequency
-    MATLAB's ``damp`` reports). An undamped root (``|Re r| <= 1e-13 |r|``)
+    MATLAB's ``damp`` reports). The offsets are taken from ``Im r`` and ``|Re r|``
+    rounded (to a twentieth of the finest offset, and to two digits), so that the grid
+    does not move with the last bits of the roots; ``Im r`` and ``|r|`` are exact.
+    An undamped root (``|Re r| <= 1e-13 |r|``)
     has an unbounded peak or a zero dip at ``Im r``: the grid approaches it to
     ``undamped_offset * |r|`` (:data:`lg_avc.assumptions.RESOLVED_GRID`) but
     leaves the singular point itself out.
@@ -126,11 +146,10 @@ def resolving_grid(roots, w_min: float, w_max: float,
     parts = [base]
     singular = []
     for r in _upper_roots(roots):
-        w0, wn = float(r.imag), float(abs(r))
+        w0, wn, sigma = _anchors(r, finest)
         if not (lo <= w0 <= hi or lo <= wn <= hi):
             continue
-        undamped = abs(r.real) <= _UNDAMPED * wn
-        sigma = RESOLVED_GRID["undamped_offset"] * wn / finest if undamped else abs(r.real)
+        undamped = abs(r.real) <= _UNDAMPED * abs(r)
         far = reach * step * w0
         if sigma * finest < far:
             n = int(math.ceil(math.log2(far / (sigma * finest)) * points_per_octave)) + 1
@@ -139,7 +158,7 @@ def resolving_grid(roots, w_min: float, w_max: float,
         if undamped:
             singular.append(w0)
         else:
-            parts.append(np.array([w0, wn]))
+            parts.append(np.array([r.imag, abs(r)]))    # the exact frequencies themselves
     grid = np.unique(np.concatenate(parts))
     grid = grid[(grid >= lo) & (grid <= hi)]
     for w0 in singular:
