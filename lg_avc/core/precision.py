@@ -7,9 +7,9 @@ import decimal
 
 import numpy as np
 
-from lg_avc.core.validation import FINITE, ParameterError, array, checked, integer, reject
+from lg_avc.core.validation import FINITE, POSITIVE, ParameterError, array, checked, integer, reject
 
-__all__ = ["round_significant", "significant_half_unit", "printed_resolution"]
+__all__ = ["round_significant", "significant_half_unit", "printed_resolution", "chop"]
 
 
 def _digits(digits) -> int:
@@ -55,3 +55,15 @@ def printed_resolution(value: float) -> float:
     exponent = decimal.Decimal(format(float(value), "g")).as_tuple().exponent
     return 0.5 * 10.0 ** exponent
 
+
+
+@checked(x=array(nonempty=False), tol=POSITIVE)
+def chop(x, tol: float = 1e-10):
+    """``x`` with every value of magnitude at most ``tol`` replaced by exactly 0.
+
+    As Mathematica's ``Chop``: for a quantity that is zero up to rounding (the
+    difference of two computations of one thing), whose digits would otherwise
+    change with the CPU's numeric kernels.
+    """
+    out = np.where(np.abs(np.asarray(x, dtype=float)) <= tol, 0.0, x)
+    return float(out) if out.ndim == 0 else out

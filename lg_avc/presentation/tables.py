@@ -59,7 +59,7 @@ def format_value(value, spec: str = ".4g") -> str:
         if math.isnan(x):
             return "n/a"
         text = f"{x:{spec}}"
-        return text[1:] if text.startswith("-") and _is_zero(text) else text  # no "-0.000"
+        return f"{0.0:{spec}}" if _is_zero(text) else text  # a zero is printed one way: no "-0.000"
     return str(value)
 
 

@@ -10,6 +10,7 @@ import numpy as np
 
 from lg_avc.audit.symbolic.quarter_car import printed_state_space
 from lg_avc.core.frequency import magnitude_db
+from lg_avc.core.precision import chop
 from lg_avc.studies.quarter_car.claim_quantities import CLAIM_T
 from lg_avc.studies.quarter_car.model_44 import (
     SUSPENSIONS_44,
@@ -35,6 +36,10 @@ from lg_avc.studies.quarter_car.responses import (
 )
 
 __all__ = ["ClaimCheck", "claim_checks"]
+
+#: A computed displacement this small (m) is zero up to rounding: the criteria below treat it
+#: as zero, and it is reported as 0 (its digits would move with the CPU's numeric kernels).
+_ZERO = 1e-12
 
 
 @dataclasses.dataclass(frozen=True)
@@ -85,18 +90,18 @@ def claim_checks() -> tuple[ClaimCheck, ...]:
 
     # [44]
     for road in ROADS:
-        y0 = road_step_response(passive_44(), t, "travel", road).y[0]
+        y0 = chop(road_step_response(passive_44(), t, "travel", road).y[0], _ZERO)
         add("Section 5.1.5", "the state-space approach always has a non-zero initial condition",
             f"suspension deflection x1 at t = 0, unit road-{road} step, passive", y0, "m",
-            "|x1(0)| > 0", bool(abs(y0) > 1e-12))
-    x1_final = steady_state(passive_44(), "zr_dot")["travel"]
+            "|x1(0)| > 0", bool(abs(y0) > _ZERO))
+    x1_final = chop(steady_state(passive_44(), "zr_dot")["travel"], _ZERO)
     add("Section 5.1.5", "the suspension deflection stays at zero without road disturbance",
         "steady-state x1 under a constant road velocity, passive", x1_final, "m per m/s",
-        "|x1(inf)| < 1e-12", bool(abs(x1_final) < 1e-12))
-    tyre_printed = steady_state(printed_state_space("[44] passive"), "zr_dot")["tyre_defl"]
+        "|x1(inf)| < 1e-12", bool(abs(x1_final) < _ZERO))
+    tyre_printed = chop(steady_state(printed_state_space("[44] passive"), "zr_dot")["tyre_defl"], _ZERO)
     add("Eq. 5.7", "(printed L) the model is at rest relative to a road rising at constant rate",
         "steady-state tyre deflection x3 with the printed L", tyre_printed, "m per m/s",
-        "|x3(inf)| < 1e-12", bool(abs(tyre_printed) < 1e-12))
+        "|x3(inf)| < 1e-12", bool(abs(tyre_printed) < _ZERO))
     ts = {k: settling_time(road_step_response(suspension_44(k), t, "travel", "velocity"))
           for k in SUSPENSIONS_44}
     add("Section 5.1.5", "a control loop around the suspension delays the response "
@@ -109,10 +114,10 @@ def claim_checks() -> tuple[ClaimCheck, ...]:
     loops = {name: closed_loop_45(name) for name in LQR_WEIGHTS}
     cl = loops["C"]
     pas = passive_45()
-    travel0 = road_step_response(pas, t[:11], "travel", "displacement").y[0]
+    travel0 = chop(road_step_response(pas, t[:11], "travel", "displacement").y[0], _ZERO)
     add("Section 5.2.1", "the time responses differ in the initial condition",
         "suspension travel at t = 0, unit road-displacement step, eq. 5.17 with Fu = 0",
-        travel0, "m", "|travel(0)| > 0", bool(abs(travel0) > 1e-12))
+        travel0, "m", "|travel(0)| > 0", bool(abs(travel0) > _ZERO))
     r = road_step_response(cl, t, "travel", "displacement")
     lo, hi = float(np.min(r.y)), float(np.max(r.y))
     add("Section 5.2.2", "the displacement range is the same for both approaches, -1 to 0.5",

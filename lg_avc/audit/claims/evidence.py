@@ -28,6 +28,7 @@ from lg_avc.core.avc import (
 from lg_avc.core.frequency import db_ratio, frequency_response, log_grid
 from lg_avc.core.modal import complex_modes, modal_damping_ratios
 from lg_avc.core.parameters import CASE_RULE, CASES, TABLE_4_1, get_case
+from lg_avc.core.precision import chop
 from lg_avc.core.resonance import oscillatory_roots, peak_search, resonance_frequencies
 from lg_avc.core.validation import FINITE, checked, choice, text
 from lg_avc.studies.cancellation.actuator import InertialActuator
@@ -99,14 +100,15 @@ def _phase_swings(sys) -> int:
 
 
 def _tf_against_ss() -> float:
-    """Largest relative difference between the transfer matrix and the state space (same scaling)."""
+    """Largest relative difference between the transfer matrix and the state space (same
+    scaling); 0 where it is rounding (below 1e-10: its digits move with the CPU)."""
     w = log_grid(0.1, 100.0, 200)
     worst = 0.0
     for case in CASES:
         H_tf = frequency_response(avc_transfer_matrix(case), w)
         H_ss = frequency_response(avc_state_space(case), w)
         worst = max(worst, float(np.max(np.abs(H_tf - H_ss) / np.abs(H_ss))))
-    return worst
+    return chop(worst)
 
 
 @functools.lru_cache(maxsize=None)
@@ -243,7 +245,8 @@ def _phase_evidence() -> Evidence:
 def _same_model_evidence() -> Evidence:
     diff = _tf_against_ss()
     return Evidence("largest relative difference between the transfer-function and the state-space "
-                    "responses at the same input scaling, every case, 0.1-100 rad/s", diff, "",
+                    "responses at the same input scaling, every case, 0.1-100 rad/s (0: below "
+                    "1e-10, rounding)", diff, "",
                     "the two approaches give different responses (> 1e-6)", diff > 1e-6, "",
                     f"{_NB04}, section 4.3.5")
 
@@ -251,7 +254,7 @@ def _same_model_evidence() -> Evidence:
 def _tf_forces_evidence() -> Evidence:
     diff = _tf_against_ss()
     return Evidence("largest relative difference between the force-scaled transfer matrix and the "
-                    "state space, every case", diff, "",
+                    "state space, every case (0: below 1e-10, rounding)", diff, "",
                     "the transfer-function approach cannot carry the force amplitudes "
                     "(differs from the state space once they are included)", diff > 1e-6, "",
                     f"{_NB04}, section 4.3.5")

@@ -215,11 +215,13 @@ def channel_time_response(sys: ct.StateSpace, t, output: str, input_: str,
         reject("channel_time_response", "sys", "a model with a diagonalisable, invertible state "
                "matrix (otherwise use control.step_response)", sys.name)
     lam, gains = modal
-    E = np.exp(np.outer(np.asarray(t, dtype=float), lam))
+    t = np.asarray(t, dtype=float)
+    E = np.exp(np.outer(t, lam))
     if kind == "step":
         return np.real(((E - 1.0) / lam) @ gains) + d
     if kind == "impulse":
-        return np.real(E @ gains)
+        # exp(A 0) = I: at t = 0 the response is c b exactly, not the modal sum's rounding.
+        return np.where(t == 0.0, float(c @ b), np.real(E @ gains))
     raise ParameterError(f"kind must be 'step' or 'impulse'; got {kind!r}")
 
 
