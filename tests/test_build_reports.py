@@ -97,13 +97,21 @@ def test_parallel_builds_are_byte_identical_whatever_the_shell_has(tmp_path):
 
 
 @pytest.mark.skipif(not hasattr(signal, "SIGINT") or sys.platform == "win32", reason="POSIX")
+def _sigint_as_a_terminal_has_it():
+    # A background job (``make test &``) starts with SIGINT ignored, and Python keeps an
+    # ignored SIGINT: the builder is started as from a terminal, with SIGINT at its default.
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def test_ctrl_c_ends_the_build_quietly_and_shuts_the_kernels_down(tmp_path):
-    slow = notebook(tmp_path / "slow.ipynb", "import time\ntime.sleep(60)")
+    # The cell outlasts every wait below: only the interrupt can end the build in time.
+    slow = notebook(tmp_path / "slow.ipynb", "import time\ntime.sleep(3600)")
     before = slow.read_bytes()
     # As a terminal does: SIGINT to the whole foreground process group.
     proc = subprocess.Popen(
-        [sys.executable, str(BUILDER), "--no-artifacts", "--no-html", str(slow)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-        start_new_session=True)
+        [sys.executable, str(BUILDER), "--no-artifacts", "--no-html", str(slow)],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True,
+        preexec_fn=_sigint_as_a_terminal_has_it)
     deadline = time.monotonic() + 60
     kernels = []
     while not kernels and time.monotonic() < deadline:   # wait until the kernel is up
@@ -113,7 +121,13 @@ def test_ctrl_c_ends_the_build_quietly_and_shuts_the_kernels_down(tmp_path):
     assert kernels, "no kernel started"
     time.sleep(1.0)  # into its first cell (or still starting it: either way a quiet stop)
     os.killpg(proc.pid, signal.SIGINT)
-    out, err = proc.communicate(timeout=60)
+    try:
+        out, err = proc.communicate(timeout=60)
+    except subprocess.TimeoutExpired:
+        for p in [psutil.Process(proc.pid), *kernels]:
+            p.kill()
+        proc.communicate()
+        pytest.fail("the build did not stop within 60 s of Ctrl-C")
     assert proc.returncode == 130
     lines = [line for line in err.splitlines() if line.strip()]
     assert len(lines) == 1 and lines[0].startswith("interrupted"), err
@@ -150,3 +164,20 @@ def test_consecutive_prints_to_one_stream_are_one_output():
     normalise(nb)
     assert [(o.name, o.text) for o in nb.cells[0].outputs] == [
         ("stdout", "1\n2\n"), ("stderr", "w\n"), ("stdout", "3\n")]
+
+
+def test_the_numeric_kernel_settings_reach_the_notebook_kernels(tmp_path):
+    """CI runs the suite once more under other numeric kernels (``OPENBLAS_CORETYPE``,
+    ``NPY_DISABLE_CPU_FEATURES``): the pinned kernel environment passes them on, so the
+    notebooks really run on those kernels."""
+    probe = notebook(tmp_path / "probe.ipynb", "\n".join([
+        "import numpy as np, threadpoolctl",
+        "from numpy._core._multiarray_umath import __cpu_features__",
+        "print(sorted({i['architecture'] for i in threadpoolctl.threadpool_info()"
+        " if i['internal_api'] == 'openblas'}), __cpu_features__['X86_V3'])"]))
+    out = build(tmp_path, probe, env={"OPENBLAS_CORETYPE": "Prescott",
+                                      "NPY_DISABLE_CPU_FEATURES": "X86_V3"})
+    assert out.returncode == 0, out.stderr
+    printed = nbformat.read(probe, 4).cells[0].outputs[0].text
+    # OpenBLAS calls its Prescott kernels Katmai; numpy's AVX2 (x86-64-v3) loops are off
+    assert printed.split() == ["['Katmai']", "False"], printed
