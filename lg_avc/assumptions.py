@@ -17,6 +17,7 @@ from types import MappingProxyType
 from typing import Any
 
 
+
 @dataclasses.dataclass(frozen=True)
 class Assumption:
     """One choice made where the thesis is silent.

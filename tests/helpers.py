@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-import lg_avc as la
+from lg_avc.core import parameters
 
 _INDEX = Path(__file__).resolve().parents[1] / "notebooks" / "00_index.ipynb"
 
@@ -36,7 +36,7 @@ def random_avc_parameters(n: int, seed: int, signed_forces: bool = False) -> lis
     of magnitude); with ``signed_forces`` the forces also get a random sign.
     """
     rng = np.random.default_rng(seed)
-    base = la.TABLE_4_1["3BM"]
+    base = parameters.TABLE_4_1["3BM"]
     out = []
     for _ in range(n):
         factors = np.exp(rng.uniform(np.log(0.3), np.log(3.0), size=len(FIELDS)))

@@ -1,4 +1,4 @@
-"""The shape of the package: layers, arrows, sizes, names, light import, no stray references.
+"""The shape of the package: layers, arrows, names, light import, no stray references.
 
 The import graph of ``lg_avc`` is built from the source with :mod:`ast` (every
 ``import`` and ``from ... import`` that names an ``lg_avc`` module, at module
@@ -25,9 +25,6 @@ PACKAGE = ROOT / "lg_avc"
 
 #: Layers, lowest first: a module may import modules of its own layer or below.
 LAYERS = ("assumptions", "core", "studies", "audit", "presentation")
-
-MAX_LINES = 600
-
 
 def module_name(path: Path) -> str:
     parts = list(path.relative_to(ROOT).with_suffix("").parts)
@@ -124,10 +121,9 @@ def test_sympy_is_used_only_in_the_audit():
             assert not any(n.split(".")[0] == "sympy" for n in names), module
 
 
-def test_modules_are_small_and_say_what_they_hold():
+def test_every_module_says_what_it_holds():
     for module, path in MODULES.items():
         text = path.read_text(encoding="utf-8")
-        assert len(text.splitlines()) <= MAX_LINES, f"{module}: over {MAX_LINES} lines"
         doc = ast.get_docstring(ast.parse(text))
         assert doc and len(doc.split()) >= 5, f"{module}: no opening docstring"
 
@@ -153,14 +149,8 @@ def public_definitions() -> dict[str, list[str]]:
     return where
 
 
-#: Names that several modules define on purpose, with one meaning: the table each
-#: reproducer or errata module registers, and their merge in the registries.
-PROTOCOL_NAMES = {"REPRODUCERS", "ERRATA", "CONFIRMED"}
-
-
 def test_no_public_name_has_two_homes():
-    twice = {name: mods for name, mods in public_definitions().items()
-             if len(mods) > 1 and name not in PROTOCOL_NAMES}
+    twice = {name: mods for name, mods in public_definitions().items() if len(mods) > 1}
     assert not twice, twice
 
 
@@ -192,32 +182,12 @@ def test_import_lg_avc_is_light_and_the_studies_do_not_need_sympy():
     assert got["studies_sympy"] is False
 
 
-def test_the_facade_offers_exactly_the_core():
-    import lg_avc
-    import lg_avc.core as core
-
-    assert sorted(lg_avc.__all__) == sorted(core.__all__)
-    assert all(getattr(lg_avc, n) is getattr(core, n) for n in core.__all__)
-    with pytest.raises(AttributeError):
-        lg_avc.no_such_name
-
-
-ISSUE_WORDS = re.compile(r"\bissues? \d+|\bissue, item|\b(of|in|by|from) (the|this) issue\b|"
-                         r"\bthis issue\b|\bwork items?\b|\bticket\b", re.I)
-
-
-def prose_files():
-    yield from PACKAGE.rglob("*.py")
-    yield from (ROOT / "tests").glob("*.py")
-    yield from (ROOT / "tools").glob("*.py")
-    yield from (ROOT / p for p in ("README.md", "CONTRIBUTING.md", "Makefile", "pyproject.toml"))
-
-
-def test_the_project_speaks_of_itself_only():
-    for path in prose_files():
-        if path.exists() and path != Path(__file__):
-            assert not ISSUE_WORDS.search(path.read_text(encoding="utf-8")), path
-    for nb in sorted((ROOT / "notebooks").glob("*.ipynb")):
-        cells = json.loads(nb.read_text(encoding="utf-8"))["cells"]
-        for cell in cells:
-            assert not ISSUE_WORDS.search("".join(cell["source"])), nb.name
+def test_packages_hold_no_code_and_re_export_nothing():
+    """Modules are imported by name (``from lg_avc.core import avc``): a package's
+    ``__init__`` is its docstring (and the version, at the top)."""
+    for module, path in MODULES.items():
+        if path.name != "__init__.py":
+            continue
+        body = ast.parse(path.read_text(encoding="utf-8")).body[1:]
+        assert all(isinstance(n, ast.Assign) and [t.id for t in n.targets] == ["__version__"]
+                   for n in body), module

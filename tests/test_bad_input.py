@@ -26,41 +26,53 @@ import pkgutil
 import numpy as np
 import pytest
 
-import lg_avc as la
-import lg_avc.studies.cancellation as cn
-from lg_avc import presentation as lp
-from lg_avc.audit import errata as E
-from lg_avc.audit.case_study import cells as acs
-from lg_avc.audit.claims import evidence as claim_evidence
-from lg_avc.audit.claims import thesis as claims_thesis
-from lg_avc.audit.claims import verdicts
-from lg_avc.audit.errata.registry import erratum
-from lg_avc.audit.hypothesis_register import hypothesis
-from lg_avc.audit.reproducers import bode_statements
-from lg_avc.audit.reproducers import quarter_car as quarter_car_reproducers
-from lg_avc.audit.symbolic import quarter_car as sq
+from lg_avc.core import avc
+from lg_avc.core import frequency as fr
+from lg_avc.core import logspace
+from lg_avc.core import lti
+from lg_avc.core import modal
+from lg_avc.core import parameters
+from lg_avc.core import resolved as rs
+from lg_avc.studies import actuator
+from lg_avc.studies import cancellation as cn
+from lg_avc.studies import feedback as fb
+from lg_avc.studies import fxlms as fx
+from lg_avc.studies import impact
+from lg_avc.presentation import style as lp
+from lg_avc.presentation import tables as tb
+from lg_avc.audit import consequences as cq
+from lg_avc.audit import case_cells as acs
+from lg_avc.audit import claims
+from lg_avc.audit.errata import erratum
+from lg_avc.audit.hypotheses import hypothesis
+from lg_avc.audit import reproducers as rp
+from lg_avc.audit import symbolic as sy
 from lg_avc.core.validation import ParameterError, ParameterSet, UnknownNameError
 from lg_avc.presentation import catalog
+from lg_avc.presentation import explorer_models as em
 from lg_avc.presentation import explorers as ex
-from lg_avc.presentation.artifacts import render
-from lg_avc.presentation.figure_lint import has_unit, lint_figure
-from lg_avc.presentation.findings import readme_with_findings
-from lg_avc.presentation.ledger_view import ledger_table, status_table, strength_table
+from lg_avc.presentation.catalog import render
+from lg_avc.presentation.style import has_unit, lint_figure
+from lg_avc.presentation.catalog import readme_with_findings
+from lg_avc.presentation.tables import ledger_table, status_table, strength_table
 from lg_avc.studies import case_study as cs
+from lg_avc.studies import absorber as ab
 from lg_avc.studies import design as ds
+from lg_avc.studies import transients as trn
 from lg_avc.studies import methodology as lm
 from lg_avc.studies import quarter_car as qc
+from lg_avc.studies import road as roads
 
 # Modules whose names the package also uses for functions (lg_avc.audit.ledger, ...).
 audit_ledger = importlib.import_module("lg_avc.audit.ledger")
 audit_printed = importlib.import_module("lg_avc.audit.printed")
-audit_evidence = importlib.import_module("lg_avc.audit.evidence")
-printed_forms = importlib.import_module("lg_avc.audit.errata.printed_forms")
+audit_evidence = importlib.import_module("lg_avc.audit.ledger")
+printed_forms = importlib.import_module("lg_avc.audit.printed_forms")
 
-P = la.TABLE_4_1["3BM"]
-W = la.log_grid(1.0, 10.0, 20)
-SS = la.avc_state_space("3BM")
-PROFILE = cn.impact_profile("3BM")
+P = parameters.TABLE_4_1["3BM"]
+W = fr.log_grid(1.0, 10.0, 20)
+SS = avc.avc_state_space("3BM")
+PROFILE = impact.impact_profile("3BM")
 UNDAMPED = cn.avc_plant(P.replace(c=0.0))
 
 
@@ -83,30 +95,30 @@ def _figure():
 CASES = [
     # --- what users met
     (lambda: cn.tracking_tolerance(20.0, omega=0), ParameterError, "tracking_tolerance.omega"),
-    (lambda: cn.lqr_design("3BM", omega=0), ParameterError, "lqr_design.omega"),
-    (lambda: cn.CancellationLQRWeights(internal_model_orders=1.5), ParameterError,
+    (lambda: fb.lqr_design("3BM", omega=0), ParameterError, "lqr_design.omega"),
+    (lambda: fb.CancellationLQRWeights(internal_model_orders=1.5), ParameterError,
      "CancellationLQRWeights.internal_model_orders"),
-    (lambda: cn.CancellationLQRWeights(internal_model_orders=0), ParameterError,
+    (lambda: fb.CancellationLQRWeights(internal_model_orders=0), ParameterError,
      "CancellationLQRWeights.internal_model_orders"),
     (lambda: qc.closed_loop_46("H2"), ParameterError, "closed_loop_46.design"),
-    (lambda: la.log_grid("1", 100), ParameterError, "log_grid.w_min"),
-    (lambda: la.sampled_extremum([], []), ParameterError, "sampled_extremum.omega"),
-    (lambda: la.peak_search(SS[1, 1], (1.0, 10.0), max_iter=0), ParameterError,
+    (lambda: fr.log_grid("1", 100), ParameterError, "log_grid.w_min"),
+    (lambda: rs.sampled_extremum([], []), ParameterError, "sampled_extremum.omega"),
+    (lambda: rs.peak_search(SS[1, 1], (1.0, 10.0), max_iter=0), ParameterError,
      "peak_search.max_iter"),
     (lambda: _periodic(orders=[1.7]), ParameterError, "simulate_periodic.orders"),
     (lambda: _periodic(UNDAMPED), ParameterError, "simulate_periodic.plant"),
-    (lambda: la.sampled_extremum([0.0, 1.0, 2.0], [1.0, 2.0, 1.0]), ParameterError,
+    (lambda: rs.sampled_extremum([0.0, 1.0, 2.0], [1.0, 2.0, 1.0]), ParameterError,
      "sampled_extremum.omega"),
-    (lambda: qc.resonance_band(qc.passive_44(), "travel", omega=[0.0, 1.0, 10.0]), ParameterError,
+    (lambda: roads.resonance_band(qc.passive_44(), "travel", omega=[0.0, 1.0, 10.0]), ParameterError,
      "resonance_band.omega"),
-    (lambda: qc.highest_peak(qc.passive_46(), "travel", omega=np.linspace(0.0, 100.0, 50)),
+    (lambda: roads.highest_peak(qc.passive_46(), "travel", omega=np.linspace(0.0, 100.0, 50)),
      ParameterError, "highest_peak.omega"),
-    (lambda: qc.road_frequency_response(qc.passive_44(), [0.0, 1.0], "travel"), ParameterError,
+    (lambda: roads.road_frequency_response(qc.passive_44(), [0.0, 1.0], "travel"), ParameterError,
      "road_frequency_response.omega"),
-    (lambda: cn.simulate_fxlms("3BM", PROFILE, cn.FXLMSSettings(step=0.8)), ParameterError,
+    (lambda: fx.simulate_fxlms("3BM", PROFILE, fx.FXLMSSettings(step=0.8)), ParameterError,
      "simulate_fxlms.settings"),
-    (lambda: cn.simulate_fxlms_batch([("3BM", None, 0.0, 1.0)], PROFILE,
-                                     cn.FXLMSSettings(step=1.5)), ParameterError,
+    (lambda: fx.simulate_fxlms_batch([("3BM", None, 0.0, 1.0)], PROFILE,
+                                     fx.FXLMSSettings(step=1.5)), ParameterError,
      "simulate_fxlms_batch.settings"),
     (lambda: P.replace(M1=1e-320), ParameterError, "AVCParameters.M1"),
     (lambda: P.replace(k3=1e200), ParameterError, "AVCParameters.k3"),
@@ -117,96 +129,96 @@ CASES = [
     (lambda: qc.TABLE_5_1.replace(ms=1e-320), ParameterError, "SmartSuspensionParameters.ms"),
     (lambda: P.replace(M3=1.0), ParameterError, "AVCParameters.replace.M3"),
     # --- the explorers
-    (lambda: ex.AVC_MODEL.evaluate(M3=1.0), ParameterError, "no control 'M3'"),
-    (lambda: ex.AVC_MODEL.evaluate(case="4BM"), ParameterError, "avc.case"),
-    (lambda: ex.cancellation_state("4BM", 0.22, "none", 0.0, 0.0), ParameterError,
+    (lambda: em.AVC_MODEL.evaluate(M3=1.0), ParameterError, "no control 'M3'"),
+    (lambda: em.AVC_MODEL.evaluate(case="4BM"), ParameterError, "avc.case"),
+    (lambda: em.cancellation_state("4BM", 0.22, "none", 0.0, 0.0), ParameterError,
      "cancellation_state.case"),
-    (lambda: ex.cancellation_state("3BM", 0.22, "cancel_all", 0.0, 0.0), ParameterError,
+    (lambda: em.cancellation_state("3BM", 0.22, "cancel_all", 0.0, 0.0), ParameterError,
      "cancellation_state.strategy"),
-    (lambda: ex.design_state("3BM", 0.0, 0.05, 1.0, 0.02, 0.05), ParameterError,
+    (lambda: em.design_state("3BM", 0.0, 0.05, 1.0, 0.02, 0.05), ParameterError,
      "design_state.mount_frequency_hz"),
-    (lambda: ex.design_state("3BM", 3.0, 0.05, 1.0, 0.02, 1.0), ParameterError,
+    (lambda: em.design_state("3BM", 3.0, 0.05, 1.0, 0.02, 1.0), ParameterError,
      "design_state.drift"),
     (lambda: ex.Renderer("avc"), ParameterError, "Renderer.spec"),
-    (lambda: ex.cancellation_state("3BM", 0.0, "thesis", 0.0, 0.0), ParameterError,
+    (lambda: em.cancellation_state("3BM", 0.0, "thesis", 0.0, 0.0), ParameterError,
      "cancellation_state.cycle_time"),
-    (lambda: ex.cancellation_state("3BM", 0.22, "thesis", -1.5, 0.0), ParameterError,
+    (lambda: em.cancellation_state("3BM", 0.22, "thesis", -1.5, 0.0), ParameterError,
      "cancellation_state.amplitude_error"),
-    (lambda: ex.design_state("4BM", 3.0, 0.05, 1.0, 0.02, 0.05), UnknownNameError,
+    (lambda: em.design_state("4BM", 3.0, 0.05, 1.0, 0.02, 0.05), UnknownNameError,
      "design_state.case"),
-    (lambda: ex.design_state("3BM", 3.0, 0.05, 0.0, 0.02, 0.05), ParameterError,
+    (lambda: em.design_state("3BM", 3.0, 0.05, 0.0, 0.02, 0.05), ParameterError,
      "design_state.tuning"),
-    (lambda: ex.avc_state("3BM"), ParameterError, "avc_state.p"),
+    (lambda: em.avc_state("3BM"), ParameterError, "avc_state.p"),
     (lambda: ex.Slider("M1", "M1 (kg)", 50.0, 0.0, 0.1), ParameterError, "Slider.hi"),
     (lambda: ex.Choice("case", "case", ("3BM", "5BM")), ParameterError, "Choice.options"),
-    (lambda: ex.AVC_MODEL.replace(figsize=(8.0, 0.0)), ParameterError, "ExplorerSpec.figsize"),
-    (lambda: ex.Explorer(ex.AVC_MODEL).select("M1", "3BM"), ParameterError,
+    (lambda: em.AVC_MODEL.replace(figsize=(8.0, 0.0)), ParameterError, "ExplorerSpec.figsize"),
+    (lambda: ex.Explorer(em.AVC_MODEL).select("M1", "3BM"), ParameterError,
      "Explorer.select.name"),
-    (lambda: ex.ExplorerView(ex.AVC_MODEL, "avc explorer"), ParameterError,
+    (lambda: ex.ExplorerView(em.AVC_MODEL, "avc explorer"), ParameterError,
      "ExplorerView.figure"),
     # --- core
-    (lambda: la.avc_state_space("3bm"), UnknownNameError, "avc_state_space.p"),
-    (lambda: la.avc_state_space("3BM", input_scaling="volts"), ParameterError,
+    (lambda: avc.avc_state_space("3bm"), UnknownNameError, "avc_state_space.p"),
+    (lambda: avc.avc_state_space("3BM", input_scaling="volts"), ParameterError,
      "avc_state_space.input_scaling"),
-    (lambda: la.avc_state_space("3BM", damping=np.eye(3)), ParameterError,
+    (lambda: avc.avc_state_space("3BM", damping=np.eye(3)), ParameterError,
      "avc_state_space.damping"),
-    (lambda: la.get_case(3), ParameterError, "get_case.case"),
-    (lambda: la.modal_state_space("3BM", zeta=-0.01), ParameterError, "modal_state_space.zeta"),
-    (lambda: la.modal_state_space("3BM", zeta=[0.1, 0.2, 0.3]), ParameterError,
+    (lambda: parameters.get_case(3), ParameterError, "get_case.case"),
+    (lambda: modal.modal_state_space("3BM", zeta=-0.01), ParameterError, "modal_state_space.zeta"),
+    (lambda: modal.modal_state_space("3BM", zeta=[0.1, 0.2, 0.3]), ParameterError,
      "modal_state_space.zeta"),
-    (lambda: la.frequency_response(SS, -1.0), ParameterError, "frequency_response.omega"),
-    (lambda: la.frequency_response(SS, W, "z3"), UnknownNameError, "frequency_response.output"),
-    (lambda: la.antiresonance_frequencies(SS, "z1", "F9"), UnknownNameError,
+    (lambda: fr.frequency_response(SS, -1.0), ParameterError, "frequency_response.omega"),
+    (lambda: fr.frequency_response(SS, W, "z3"), UnknownNameError, "frequency_response.output"),
+    (lambda: rs.antiresonance_frequencies(SS, "z1", "F9"), UnknownNameError,
      "antiresonance_frequencies.input"),
-    (lambda: la.peak_search(SS, (10.0, 1.0), output="z2", input="F2"), ParameterError,
+    (lambda: rs.peak_search(SS, (10.0, 1.0), output="z2", input="F2"), ParameterError,
      "peak_search.band"),
-    (lambda: la.sampled_extremum(W, W[:-1]), ParameterError, "sampled_extremum.H"),
-    (lambda: la.sampled_extremum(W, W, band=(20.0, 30.0)), ParameterError,
+    (lambda: rs.sampled_extremum(W, W[:-1]), ParameterError, "sampled_extremum.H"),
+    (lambda: rs.sampled_extremum(W, W, band=(20.0, 30.0)), ParameterError,
      "sampled_extremum.band"),
-    (lambda: la.log_grid(1.0, 1e9, 10 ** 7), ParameterError, "log_grid.points_per_decade"),
-    (lambda: la.log_grid(10.0, 1.0), ParameterError, "log_grid.w_max"),
-    (lambda: la.damping_sweep("3BM", [-1.0]), ParameterError, "damping_sweep.c_values"),
-    (lambda: la.poles_over_damping("3BM", [1e9]), ParameterError, "poles_over_damping.c_values"),
-    (lambda: la.fit_logspace([]), ParameterError, "fit_logspace.frequencies"),
-    (lambda: la.LogspaceGrid(0, 0, 5), ParameterError, "LogspaceGrid.b"),
-    (lambda: la.mechanical_state_space(np.eye(2), np.eye(2), np.eye(3), np.eye(2), inputs=["a", "b"],
+    (lambda: fr.log_grid(1.0, 1e9, 10 ** 7), ParameterError, "log_grid.points_per_decade"),
+    (lambda: fr.log_grid(10.0, 1.0), ParameterError, "log_grid.w_max"),
+    (lambda: avc.damping_sweep("3BM", [-1.0]), ParameterError, "damping_sweep.c_values"),
+    (lambda: avc.poles_over_damping("3BM", [1e9]), ParameterError, "poles_over_damping.c_values"),
+    (lambda: logspace.fit_logspace([]), ParameterError, "fit_logspace.frequencies"),
+    (lambda: logspace.LogspaceGrid(0, 0, 5), ParameterError, "LogspaceGrid.b"),
+    (lambda: lti.mechanical_state_space(np.eye(2), np.eye(2), np.eye(3), np.eye(2), inputs=["a", "b"],
                                        outputs=["x", "y"], states=["1", "2", "3", "4"], name="m"),
      ParameterError, "mechanical_state_space.K"),
-    (lambda: la.riccati_residual(np.eye(2), np.ones((2, 1)), np.eye(3), np.eye(1), np.eye(2)),
+    (lambda: lti.riccati_residual(np.eye(2), np.ones((2, 1)), np.eye(3), np.eye(1), np.eye(2)),
      ParameterError, "riccati_residual.Q"),
-    (lambda: la.round_significant(1.0, digits=0), ParameterError, "round_significant.digits"),
-    (lambda: la.significant_half_unit(0.0), ParameterError, "significant_half_unit.x"),
-    (lambda: la.complex_mode_motion(la.complex_modes(SS), 9, W), ParameterError,
+    (lambda: fr.round_significant(1.0, digits=0), ParameterError, "round_significant.digits"),
+    (lambda: fr.significant_half_unit(0.0), ParameterError, "significant_half_unit.x"),
+    (lambda: modal.complex_mode_motion(modal.complex_modes(SS), 9, W), ParameterError,
      "complex_mode_motion.mode"),
-    (lambda: la.free_response(SS, [0.0, 1.0], W), ParameterError, "free_response.x0"),
-    (lambda: la.ParameterTable(3, {}), ParameterError, "ParameterTable.name"),
-    (lambda: la.LogspaceGrid(0, 2, 200).contains_points_of((0, 2, 200)), ParameterError,
+    (lambda: modal.free_response(SS, [0.0, 1.0], W), ParameterError, "free_response.x0"),
+    (lambda: parameters.ParameterTable(3, {}), ParameterError, "ParameterTable.name"),
+    (lambda: logspace.LogspaceGrid(0, 2, 200).contains_points_of((0, 2, 200)), ParameterError,
      "LogspaceGrid.contains_points_of.other"),
     # --- core: resolved responses
-    (lambda: la.resolved_response(SS, 0.0, 10.0, "z2", "F2"), ParameterError,
+    (lambda: rs.resolved_response(SS, 0.0, 10.0, "z2", "F2"), ParameterError,
      "resolved_response.w_min"),
-    (lambda: la.resolved_response(SS, 10.0, 1.0, "z2", "F2"), ParameterError,
+    (lambda: rs.resolved_response(SS, 10.0, 1.0, "z2", "F2"), ParameterError,
      "resolved_response.w_max"),
-    (lambda: la.resolved_response(SS, 1.0, 10.0, "z3", "F2"), UnknownNameError,
+    (lambda: rs.resolved_response(SS, 1.0, 10.0, "z3", "F2"), UnknownNameError,
      "resolved_response.output"),
-    (lambda: la.sampled_response(SS, [1.0, 0.5], "logspace(0, 2, 200)", "z2", "F2"),
+    (lambda: rs.sampled_response(SS, [1.0, 0.5], "logspace(0, 2, 200)", "z2", "F2"),
      ParameterError, "sampled_response.omega"),
-    (lambda: la.resolved_matrix(SS, 1.0, float("inf")), ParameterError, "resolved_matrix.w_max"),
-    (lambda: la.resolving_grid(SS.poles(), 1.0, 10.0, points_per_decade=2.5), ParameterError,
+    (lambda: rs.resolved_matrix(SS, 1.0, float("inf")), ParameterError, "resolved_matrix.w_max"),
+    (lambda: rs.resolving_grid(SS.poles(), 1.0, 10.0, points_per_decade=2.5), ParameterError,
      "resolving_grid.points_per_decade"),
-    (lambda: la.refine_extrema(np.abs, [1.0], [2.0], "peak"), ParameterError,
+    (lambda: rs.refine_extrema(np.abs, [1.0], [2.0], "peak"), ParameterError,
      "refine_extrema.kind"),
-    (lambda: la.refine_gains([1.0, 0.5], lambda g: g[:, None], 0.1), ParameterError,
+    (lambda: rs.refine_gains([1.0, 0.5], lambda g: g[:, None], 0.1), ParameterError,
      "refine_gains.gains"),
-    (lambda: la.resolved_response(SS, 1.0, 10.0, "z2", "F2").scaled(0.0), ParameterError,
+    (lambda: rs.resolved_response(SS, 1.0, 10.0, "z2", "F2").scaled(0.0), ParameterError,
      "ResolvedResponse.scaled.frequency"),
-    (lambda: la.resolved_response(SS, 1.0, 10.0, "z2", "F2").scaled(gain=0.0), ParameterError,
+    (lambda: rs.resolved_response(SS, 1.0, 10.0, "z2", "F2").scaled(gain=0.0), ParameterError,
      "ResolvedResponse.scaled.gain"),
     # --- studies: cancellation
-    (lambda: cn.impact_profile(P.replace(cycle_time=None)), ParameterError, "impact_profile.p"),
-    (lambda: cn.harmonic_signal([1.0, 2.0], [1], 1.0, W), ParameterError,
+    (lambda: impact.impact_profile(P.replace(cycle_time=None)), ParameterError, "impact_profile.p"),
+    (lambda: impact.harmonic_signal([1.0, 2.0], [1], 1.0, W), ParameterError,
      "harmonic_signal.phasors"),
-    (lambda: cn.harmonic_content(np.ones(10), [1], 4), ParameterError, "harmonic_content.samples"),
+    (lambda: impact.harmonic_content(np.ones(10), [1], 4), ParameterError, "harmonic_content.samples"),
     (lambda: cn.cancelling_counter_force("3BM", PROFILE, orders=[20]), ParameterError,
      "cancelling_counter_force.orders"),
     (lambda: cn.cancelling_counter_force("3BM", PROFILE, orders="most"), ParameterError,
@@ -229,71 +241,71 @@ CASES = [
     (lambda: cn.tracking_residual_db([0.1, 0.2], [1.0, 2.0, 3.0]), ParameterError,
      "tracking_residual_db.phase_error_deg"),
     (lambda: cn.transmitted_force("3BM", [1.0, 2.0], [1.0]), ParameterError, "transmitted_force.z2"),
-    (lambda: cn.damped_plant("3BM", -1.0), ParameterError, "damped_plant.damping_gain"),
-    (lambda: cn.FXLMSSettings(orders=(1, 40)), ParameterError, "FXLMSSettings.samples_per_cycle"),
-    (lambda: cn.fxlms_step_bound("3BM", 3), ParameterError, "fxlms_step_bound.settings"),
-    (lambda: cn.simulate_fxlms_batch([("3BM", None, 0.0, -1.0)], PROFILE), ParameterError,
+    (lambda: fx.damped_plant("3BM", -1.0), ParameterError, "damped_plant.damping_gain"),
+    (lambda: fx.FXLMSSettings(orders=(1, 40)), ParameterError, "FXLMSSettings.samples_per_cycle"),
+    (lambda: fx.fxlms_step_bound("3BM", 3), ParameterError, "fxlms_step_bound.settings"),
+    (lambda: fx.simulate_fxlms_batch([("3BM", None, 0.0, -1.0)], PROFILE), ParameterError,
      "simulate_fxlms_batch.runs"),
-    (lambda: cn.simulate_fxlms("3BM", cn.impact_profile("5BM")), ParameterError,
+    (lambda: fx.simulate_fxlms("3BM", impact.impact_profile("5BM")), ParameterError,
      "simulate_fxlms.profile"),
-    (lambda: cn.loop_radius_over_phase("3BM", [float("nan")]), ParameterError,
+    (lambda: fx.loop_radius_over_phase("3BM", [float("nan")]), ParameterError,
      "loop_radius_over_phase.phases_deg"),
-    (lambda: cn.velocity_loop_damping("3BM", [-1.0]), ParameterError, "velocity_loop_damping.gains"),
-    (lambda: cn.error_filter(cn.FXLMSSettings(), 28.6, 1.0), ParameterError, "error_filter.dt"),
-    (lambda: cn.hinf_design("3BM", omega=-1.0), ParameterError, "hinf_design.omega"),
-    (lambda: cn.hinf_design("3BM", weights=cn.CancellationLQRWeights()), ParameterError,
+    (lambda: fx.velocity_loop_damping("3BM", [-1.0]), ParameterError, "velocity_loop_damping.gains"),
+    (lambda: fx.error_filter(fx.FXLMSSettings(), 28.6, 1.0), ParameterError, "error_filter.dt"),
+    (lambda: fb.hinf_design("3BM", omega=-1.0), ParameterError, "hinf_design.omega"),
+    (lambda: fb.hinf_design("3BM", weights=fb.CancellationLQRWeights()), ParameterError,
      "hinf_design.weights"),
-    (lambda: cn.lqr_residuals(None), ParameterError, "lqr_residuals.design"),
-    (lambda: cn.loop_margins(3), ParameterError, "loop_margins.loop"),
-    (lambda: cn.closed_loop_robustness("lqr"), ParameterError, "closed_loop_robustness.design"),
-    (lambda: cn.compare_strategies("3BM", PROFILE, fraction=0.0), ParameterError,
+    (lambda: fb.lqr_residuals(None), ParameterError, "lqr_residuals.design"),
+    (lambda: fb.loop_margins(3), ParameterError, "loop_margins.loop"),
+    (lambda: fb.closed_loop_robustness("lqr"), ParameterError, "closed_loop_robustness.design"),
+    (lambda: fb.compare_strategies("3BM", PROFILE, fraction=0.0), ParameterError,
      "compare_strategies.fraction"),
     (lambda: cn.closed_loop_harmonic_response(cn.avc_plant("3BM"), PROFILE), ParameterError,
      "closed_loop_harmonic_response.closed_loop"),
-    (lambda: cn.frequency_log_grid(0.0), ParameterError, "frequency_log_grid.w_min"),
-    (lambda: cn.forcer_mass(M1=0.0), ParameterError, "forcer_mass.M1"),
-    (lambda: cn.size_actuator([1.0], [0.0], [1], 0.0), ParameterError, "size_actuator.omega"),
-    (lambda: cn.size_actuator([1.0, 2.0], [0.0], [1], 1.0), ParameterError,
+    (lambda: fb.frequency_log_grid(0.0), ParameterError, "frequency_log_grid.w_min"),
+    (lambda: actuator.forcer_mass(M1=0.0), ParameterError, "forcer_mass.M1"),
+    (lambda: actuator.size_actuator([1.0], [0.0], [1], 0.0), ParameterError, "size_actuator.omega"),
+    (lambda: actuator.size_actuator([1.0, 2.0], [0.0], [1], 1.0), ParameterError,
      "size_actuator.body_displacement"),
-    (lambda: cn.InertialActuator(stroke_limit=0.0), ParameterError, "InertialActuator.stroke_limit"),
-    (lambda: cn.strategy_sizing({"F1": [1.0]}), ParameterError, "strategy_sizing.response"),
-    (lambda: cn.error_path(cn.secondary_path("3BM", cn.FXLMSSettings()), None, "z2"),
+    (lambda: actuator.InertialActuator(stroke_limit=0.0), ParameterError, "InertialActuator.stroke_limit"),
+    (lambda: actuator.strategy_sizing({"F1": [1.0]}), ParameterError, "strategy_sizing.response"),
+    (lambda: fx.error_path(fx.secondary_path("3BM", fx.FXLMSSettings()), None, "z2"),
      ParameterError, "error_path.Fe"),
     # --- studies: design
-    (lambda: ds.two_mass_response(**{**ds.model_arrays("3BM"), "M1": 0.0}, omega=1.0),
+    (lambda: ab.two_mass_response(**{**ab.model_arrays("3BM"), "M1": 0.0}, omega=1.0),
      ParameterError, "two_mass_response.M1"),
-    (lambda: ds.two_mass_poles(**{**ds.model_arrays("3BM"), "c": -1.0}), ParameterError,
+    (lambda: ab.two_mass_poles(**{**ab.model_arrays("3BM"), "c": -1.0}), ParameterError,
      "two_mass_poles.c"),
-    (lambda: ds.tuned_absorber("3BM", tuning=0.0), ParameterError, "tuned_absorber.tuning"),
-    (lambda: ds.Absorber(10.0, 0.0), ParameterError, "Absorber.stiffness"),
-    (lambda: ds.den_hartog(0), ParameterError, "den_hartog.mass_ratio"),
-    (lambda: ds.absorber_response("3BM", ds.den_hartog(0.1), 1.0), ParameterError,
+    (lambda: ab.tuned_absorber("3BM", tuning=0.0), ParameterError, "tuned_absorber.tuning"),
+    (lambda: ab.Absorber(10.0, 0.0), ParameterError, "Absorber.stiffness"),
+    (lambda: ab.den_hartog(0), ParameterError, "den_hartog.mass_ratio"),
+    (lambda: ab.absorber_response("3BM", ab.den_hartog(0.1), 1.0), ParameterError,
      "absorber_response.absorber"),
-    (lambda: ds.band_optimal_absorber("3BM", [0.0, 30.0]), ParameterError,
+    (lambda: ab.band_optimal_absorber("3BM", [0.0, 30.0]), ParameterError,
      "band_optimal_absorber.band"),
-    (lambda: ds.band_edges(W, W, 20.0, 0.0), ParameterError, "band_edges.center"),
-    (lambda: ds.with_mount("3BM", frequency=-1.0), ParameterError, "with_mount.frequency"),
-    (lambda: ds.with_mount("3BM", damping_ratio=-0.05), ParameterError,
+    (lambda: ab.band_edges(W, W, 20.0, 0.0), ParameterError, "band_edges.center"),
+    (lambda: ab.with_mount("3BM", frequency=-1.0), ParameterError, "with_mount.frequency"),
+    (lambda: ab.with_mount("3BM", damping_ratio=-0.05), ParameterError,
      "with_mount.damping_ratio"),
-    (lambda: ds.mount_sweep("3BM", [0.0, 1.0], [0.0]), ParameterError, "mount_sweep.frequencies"),
-    (lambda: ds.holding_ranges([1.0, 2.0], [True]), ParameterError, "holding_ranges.ok"),
+    (lambda: ab.mount_sweep("3BM", [0.0, 1.0], [0.0]), ParameterError, "mount_sweep.frequencies"),
+    (lambda: ab.holding_ranges([1.0, 2.0], [True]), ParameterError, "holding_ranges.ok"),
     (lambda: ds.DesignTarget(drift=1.0), ParameterError, "DesignTarget.drift"),
     (lambda: ds.design_chart("3BM", 1.0, [0.22], [2.0], target="20 dB"), ParameterError,
      "design_chart.target"),
     (lambda: ds.strategy_summary("3BM", 0.0), ParameterError,
      "strategy_summary.fundamental_per_omega2"),
-    (lambda: ds.fair_case("4BM", 5.0, 0.013), UnknownNameError, "fair_case.case"),
-    (lambda: ds.pulse_travel(PROFILE, 0.0), ParameterError, "pulse_travel.pra_mass"),
-    (lambda: ds.width_sweep(PROFILE, 5.0, 0.013, [0.1, 0.6]), ParameterError, "width_sweep.widths"),
-    (lambda: ds.DriftScenario(amplitude=1.5), ParameterError, "DriftScenario.amplitude"),
-    (lambda: ds.drifting_speed(ds.DriftScenario(), 28.6, [1.0, 0.5]), ParameterError,
+    (lambda: ab.fair_case("4BM", 5.0, 0.013), UnknownNameError, "fair_case.case"),
+    (lambda: trn.pulse_travel(PROFILE, 0.0), ParameterError, "pulse_travel.pra_mass"),
+    (lambda: trn.width_sweep(PROFILE, 5.0, 0.013, [0.1, 0.6]), ParameterError, "width_sweep.widths"),
+    (lambda: trn.DriftScenario(amplitude=1.5), ParameterError, "DriftScenario.amplitude"),
+    (lambda: trn.drifting_speed(trn.DriftScenario(), 28.6, [1.0, 0.5]), ParameterError,
      "drifting_speed.t"),
-    (lambda: ds.cycle_rms(np.ones(10), 0), ParameterError, "cycle_rms.samples_per_cycle"),
-    (lambda: ds.simulate_linear(cn.avc_plant("3BM"), [0.0, 1.0, 3.0], np.zeros((2, 3))),
+    (lambda: trn.cycle_rms(np.ones(10), 0), ParameterError, "cycle_rms.samples_per_cycle"),
+    (lambda: trn.simulate_linear(cn.avc_plant("3BM"), [0.0, 1.0, 3.0], np.zeros((2, 3))),
      ParameterError, "simulate_linear.t"),
-    (lambda: ds.misfire_force(PROFILE, W, 1.5), ParameterError, "misfire_force.cycle"),
-    (lambda: ds.misfire_force(PROFILE, W, 1, half=2), ParameterError, "misfire_force.half"),
-    (lambda: ds.speed_ramp(W, 10.0, 20.0, 0.0, 0.0), ParameterError, "speed_ramp.t_ramp"),
+    (lambda: trn.misfire_force(PROFILE, W, 1.5), ParameterError, "misfire_force.cycle"),
+    (lambda: trn.misfire_force(PROFILE, W, 1, half=2), ParameterError, "misfire_force.half"),
+    (lambda: trn.speed_ramp(W, 10.0, 20.0, 0.0, 0.0), ParameterError, "speed_ramp.t_ramp"),
     (lambda: ds.improves(float("nan"), 1.0), ParameterError, "improves.z2_reduction_db"),
     (lambda: ds.harmonic_ratio(cn.harmonic_response("3BM", PROFILE), "z3"), UnknownNameError,
      "harmonic_ratio.name"),
@@ -309,7 +321,7 @@ CASES = [
     (lambda: lm.resolved_cycle_rate_response("3BM", 0.0, 5.0), ParameterError,
      "resolved_cycle_rate_response.ratio_min"),
     (lambda: cs.feature_bands(SS[1, 1], "6.3"), UnknownNameError, "feature_bands.table"),
-    (lambda: cs.feature_bands(la.before_avc_state_space("3BM"), "6.2"), ParameterError,
+    (lambda: cs.feature_bands(avc.before_avc_state_space("3BM"), "6.2"), ParameterError,
      "feature_bands.sys"),
     (lambda: cs.sampled_feature(SS[1, 1], "6.2", "lg_pole", [100.0, 200.0]), ParameterError,
      "sampled_feature.omega"),
@@ -328,32 +340,32 @@ CASES = [
      "cycle_rate_response.ratio"),
     (lambda: lm.rule_parameters(P.replace(cycle_time=None)), ParameterError, "rule_parameters.case"),
     # --- studies: quarter car
-    (lambda: qc.claim_band("[45]"), UnknownNameError, "claim_band.model"),
-    (lambda: qc.claim_band("[44] passive", mx=1.0), ParameterError,
+    (lambda: roads.claim_band("[45]"), UnknownNameError, "claim_band.model"),
+    (lambda: roads.claim_band("[44] passive", mx=1.0), ParameterError,
      "SmartSuspensionParameters.replace.mx"),
-    (lambda: qc.settling_ratio_44({"ms": 240.0}, {"road": "velocity"}), ParameterError,
+    (lambda: roads.settling_ratio_44({"ms": 240.0}, {"road": "velocity"}), ParameterError,
      "settling_ratio_44.numerator"),
-    (lambda: qc.step_range_45(design="F"), UnknownNameError, "step_range_45.design"),
+    (lambda: roads.step_range_45(design="F"), UnknownNameError, "step_range_45.design"),
     (lambda: qc.plant_44(qc.TABLE_5_3), ParameterError, "plant_44.p"),
     (lambda: qc.sweep_44(qc.TABLE_5_1, [-1.0], [0.0]), ParameterError, "sweep_44.damping"),
     (lambda: qc.lqr_design_45("F"), UnknownNameError, "lqr_design_45.weights"),
     (lambda: qc.closed_loop_45(3), ParameterError, "closed_loop_45.design"),
-    (lambda: qc.road_step_response(qc.passive_45(), np.linspace(0.0, 1.0, 11), "travel",
+    (lambda: roads.road_step_response(qc.passive_45(), np.linspace(0.0, 1.0, 11), "travel",
                                    "velocity"), ParameterError, "road_step_response.road"),
-    (lambda: qc.road_step_response(qc.passive_45(), [1.0, 0.5], "travel", "displacement"),
+    (lambda: roads.road_step_response(qc.passive_45(), [1.0, 0.5], "travel", "displacement"),
      ParameterError, "road_step_response.t"),
-    (lambda: qc.channel_response(qc.passive_44(), W, "zs", "zr_dot"), UnknownNameError,
+    (lambda: roads.channel_response(qc.passive_44(), W, "zs", "zr_dot"), UnknownNameError,
      "channel_response.output"),
-    (lambda: qc.steady_state(qc.passive_44(), "F"), UnknownNameError, "steady_state.input_"),
-    (lambda: qc.decade_band([-1.0]), ParameterError, "decade_band.frequencies"),
+    (lambda: roads.steady_state(qc.passive_44(), "F"), UnknownNameError, "steady_state.input_"),
+    (lambda: roads.decade_band([-1.0]), ParameterError, "decade_band.frequencies"),
     (lambda: qc.body_wheel_modes(3), ParameterError, "body_wheel_modes.p"),
     (lambda: qc.gain_block([[1.0]], [], ["y"], "g"), ParameterError, "gain_block.inputs"),
     (lambda: qc.suspension_44("active"), UnknownNameError, "suspension_44.kind"),
-    (lambda: qc.road_channel(qc.passive_44(), "travel", "speed"), UnknownNameError,
+    (lambda: roads.road_channel(qc.passive_44(), "travel", "speed"), UnknownNameError,
      "road_channel.road"),
-    (lambda: qc.resolved_road_response(qc.passive_44(), 100.0, 1.0, "travel"), ParameterError,
+    (lambda: roads.resolved_road_response(qc.passive_44(), 100.0, 1.0, "travel"), ParameterError,
      "resolved_road_response.w_max"),
-    (lambda: qc.formulations_45(coordinates=("absolute", "relative")), UnknownNameError,
+    (lambda: roads.formulations_45(coordinates=("absolute", "relative")), UnknownNameError,
      "formulations_45.coordinates"),
     (lambda: qc.lqr_design_45("C", coordinates="relative"), UnknownNameError,
      "lqr_design_45.coordinates"),
@@ -366,24 +378,24 @@ CASES = [
     (lambda: audit_printed.printed_value("table_9_9.3bm.k1"), UnknownNameError, "printed_value.key"),
     (lambda: audit_ledger.ledger(registry={}), UnknownNameError, "ledger.registry"),
     (lambda: audit_ledger.status_counts([], by="colour"), UnknownNameError, "status_counts.by"),
-    (lambda: E.rhp_pole_count([0.0, 1.0]), ParameterError, "rhp_pole_count.coefficients"),
-    (lambda: E.eq_4_40_state_eigenvalues(m=-1.0), ParameterError, "eq_4_40_state_eigenvalues.m"),
-    (lambda: E.mode_poles([1.0, 2.0, 3.0]), ParameterError, "mode_poles.poles"),
+    (lambda: cq.rhp_pole_count([0.0, 1.0]), ParameterError, "rhp_pole_count.coefficients"),
+    (lambda: cq.eq_4_40_state_eigenvalues(m=-1.0), ParameterError, "eq_4_40_state_eigenvalues.m"),
+    (lambda: cq.mode_poles([1.0, 2.0, 3.0]), ParameterError, "mode_poles.poles"),
     (lambda: printed_forms.derived_numerator(2, 0), ParameterError, "derived_numerator.i"),
     (lambda: printed_forms.rule_value("4BM", "k1"), UnknownNameError, "rule_value.case"),
-    (lambda: sq.derived_matrices("[47]"), UnknownNameError, "derived_matrices.model"),
-    (lambda: sq.printed_state_space("[46]"), ParameterError, "printed_state_space.model"),
-    (lambda: verdicts.Claim("k", "Chapter IX", "t", lambda: None), UnknownNameError,
+    (lambda: sy.derived_matrices("[47]"), UnknownNameError, "derived_matrices.model"),
+    (lambda: sy.printed_state_space("[46]"), ParameterError, "printed_state_space.model"),
+    (lambda: claims.Claim("k", "Chapter IX", "t", lambda: None), UnknownNameError,
      "Claim.location"),
-    (lambda: verdicts.Evidence("q", float("nan"), "", "c", True, "", "w"), ParameterError,
+    (lambda: claims.Evidence("q", float("nan"), "", "c", True, "", "w"), ParameterError,
      "Evidence.value"),
-    (lambda: verdicts.Evidence("q", 1.0, "", "c", "yes", "", "w"), ParameterError,
+    (lambda: claims.Evidence("q", 1.0, "", "c", "yes", "", "w"), ParameterError,
      "Evidence.holds"),
-    (lambda: verdicts.verdict("holds"), ParameterError, "verdict.evidence"),
-    (lambda: claim_evidence.design_summary("4BM"), UnknownNameError, "design_summary.case"),
-    (lambda: claim_evidence.recomputed("cases", float("nan"), "06"), ParameterError,
+    (lambda: claims.verdict("holds"), ParameterError, "verdict.evidence"),
+    (lambda: claims.design_summary("4BM"), UnknownNameError, "design_summary.case"),
+    (lambda: claims.recomputed("cases", float("nan"), "06"), ParameterError,
      "recomputed.value"),
-    (lambda: claims_thesis.claims_csv(["holds"]), ParameterError, "claims_csv.verdicts"),
+    (lambda: claims.claims_csv(["holds"]), ParameterError, "claims_csv.verdicts"),
     (lambda: hypothesis("no such"), UnknownNameError, "hypothesis.hypothesis_id"),
     (lambda: audit_evidence.classify_strength("guessed", 1, 0, 1, 0), UnknownNameError,
      "classify_strength.how_found"),
@@ -392,19 +404,19 @@ CASES = [
     (lambda: audit_evidence.category_counts([], by="colour"), UnknownNameError,
      "category_counts.by"),
     (lambda: audit_ledger.ledger(known=3), ParameterError, "ledger.known"),
-    (lambda: quarter_car_reproducers.resonance_peak_frequencies(["[47] passive"]),
+    (lambda: rp.resonance_peak_frequencies(["[47] passive"]),
      UnknownNameError, "resonance_peak_frequencies.models"),
-    (lambda: bode_statements.continuous_phase_deg(SS[1, 1], [-1.0]), ParameterError,
+    (lambda: rp.continuous_phase_deg(SS[1, 1], [-1.0]), ParameterError,
      "continuous_phase_deg.omega"),
     # --- presentation
     (lambda: lp.save_figure(_figure(), "Figure 1"), ParameterError, "save_figure.name"),
     (lambda: lp.save_figure("figure", "ext0_01_test"), ParameterError, "save_figure.fig"),
     (lambda: lp.case_style("4BM"), UnknownNameError, "case_style.case"),
     (lambda: lp.bode_axes(figsize=(0.0, 5.0)), ParameterError, "bode_axes.figsize"),
-    (lambda: lp.Table(["a"], [[1, 2]]), ParameterError, "Table.rows"),
-    (lambda: lp.Table(["a", "b"], [[1, 2]], formats=["s"]), ParameterError, "Table.formats"),
-    (lambda: lp.choices_table("10_nothing"), UnknownNameError, "choices_table.notebook"),
-    (lambda: lp.format_value(1.0, spec=3), ParameterError, "format_value.spec"),
+    (lambda: tb.Table(["a"], [[1, 2]]), ParameterError, "Table.rows"),
+    (lambda: tb.Table(["a", "b"], [[1, 2]], formats=["s"]), ParameterError, "Table.formats"),
+    (lambda: tb.choices_table("10_nothing"), UnknownNameError, "choices_table.notebook"),
+    (lambda: tb.format_value(1.0, spec=3), ParameterError, "format_value.spec"),
     (lambda: lp.project_root(start=3), ParameterError, "project_root.start"),
     (lambda: ledger_table(3), ParameterError, "ledger_table.rows"),
     (lambda: status_table([], by="colour"), UnknownNameError, "status_table.by"),
@@ -430,7 +442,7 @@ CASES = [
 
 
 def la_assumptions():
-    import lg_avc.assumptions as assumptions
+    from lg_avc import assumptions
 
     return assumptions
 
@@ -459,24 +471,24 @@ def test_numpy_numbers_and_single_orders_are_accepted():
     t = np.linspace(0.0, 2.0, 201)
     sys = qc.passive_45()
     np.testing.assert_allclose(
-        qc.road_step_response(sys, t, "travel", "displacement", np.int64(2)).y,
-        2.0 * qc.road_step_response(sys, t, "travel", "displacement", 1.0).y)
-    assert cn.CancellationLQRWeights(internal_model_orders=1).internal_model_orders == (1,)
-    assert cn.FXLMSSettings(orders=1).orders == (1,)
-    assert cn.FXLMSSettings(orders=np.int64(1)).orders == (1,)
-    assert la.log_grid(np.float32(1.0), 10, np.int64(5)).size == 6
+        roads.road_step_response(sys, t, "travel", "displacement", np.int64(2)).y,
+        2.0 * roads.road_step_response(sys, t, "travel", "displacement", 1.0).y)
+    assert fb.CancellationLQRWeights(internal_model_orders=1).internal_model_orders == (1,)
+    assert fx.FXLMSSettings(orders=1).orders == (1,)
+    assert fx.FXLMSSettings(orders=np.int64(1)).orders == (1,)
+    assert fr.log_grid(np.float32(1.0), 10, np.int64(5)).size == 6
 
 
 def test_a_vanishing_coupling_is_not_an_extreme_value():
     """k2 -> 0 and c = 0 decouple the masses: the time scales stay alike, nothing is refused."""
     p = P.replace(k2=1e-12, c=0.0)
-    np.testing.assert_allclose(np.sort(np.abs(la.avc_state_space(p).poles()))[[0, 2]],
+    np.testing.assert_allclose(np.sort(np.abs(avc.avc_state_space(p).poles()))[[0, 2]],
                                np.sort([np.sqrt(p.k3 / p.M2), np.sqrt(p.k1 / p.M1)]), rtol=1e-9)
 
 
 def test_the_explorers_report_bad_slider_values_instead_of_raising():
-    for spec, field in ((ex.AVC_MODEL, "M1"), (ex.CANCELLATION, "cycle_time"),
-                        (ex.QUARTER_CAR, "ms"), (ex.DESIGN, "mount_frequency")):
+    for spec, field in ((em.AVC_MODEL, "M1"), (em.CANCELLATION, "cycle_time"),
+                        (em.QUARTER_CAR, "ms"), (em.DESIGN, "mount_frequency")):
         state = spec.evaluate(**{field: 0.0})
         assert isinstance(state, ex.Invalid) and "must be" in state.message, spec.key
 
@@ -484,14 +496,14 @@ def test_the_explorers_report_bad_slider_values_instead_of_raising():
 def test_the_fxlms_step_bound_is_where_the_equivalent_loop_loses_stability():
     """Just below the bound the LMS loop's poles are inside the unit circle, just above one is
     outside; the bound lies between the averaged value 2 and the default step."""
-    settings = cn.FXLMSSettings()
+    settings = fx.FXLMSSettings()
     for case in ("3BM", "5BM"):
-        bound = cn.fxlms_step_bound(case, settings)
+        bound = fx.fxlms_step_bound(case, settings)
         assert settings.step < bound < 2.0
-        assert cn.loop_radius(case, settings.replace(step=0.99 * bound)) < 1.0
-        assert cn.loop_radius(case, settings.replace(step=1.01 * bound)) > 1.0
+        assert fx.loop_radius(case, settings.replace(step=0.99 * bound)) < 1.0
+        assert fx.loop_radius(case, settings.replace(step=1.01 * bound)) > 1.0
     # the refused step diverges indeed; a step just below the bound converges
-    below = cn.simulate_fxlms("3BM", PROFILE, settings.replace(step=0.9 * cn.fxlms_step_bound("3BM")))
+    below = fx.simulate_fxlms("3BM", PROFILE, settings.replace(step=0.9 * fx.fxlms_step_bound("3BM")))
     assert below.attenuation_db("z2")[-1] > 20.0
 
 
@@ -513,7 +525,7 @@ def test_poles_within_the_spread_limit_are_accurate():
         exact = np.array([complex(r) for r in mpmath.polyroots(
             [M1 * M2, c * (M1 + M2), M1 * (k2 + k3) + M2 * (k1 + k2), c * (k1 + k3),
              k1 * k2 + k1 * k3 + k2 * k3], maxsteps=400, extraprec=400)])
-        numeric = np.linalg.eigvals(la.avc_state_space(p).A)
+        numeric = np.linalg.eigvals(avc.avc_state_space(p).A)
         worst = max(np.min(np.abs(numeric - r)) / abs(r) for r in exact)
         assert worst < 1e-6, (p, worst)
         checked += 1
@@ -553,7 +565,7 @@ BY_HAND = {"lg_avc.assumptions.assumption", "lg_avc.assumptions.for_notebook"}
 
 def public_callables():
     """(qualified name, object, function whose arguments count) for every public callable."""
-    for info in pkgutil.walk_packages(la.__path__, "lg_avc."):
+    for info in pkgutil.walk_packages(importlib.import_module("lg_avc").__path__, "lg_avc."):
         module = importlib.import_module(info.name)
         for name in getattr(module, "__all__", []):
             obj = getattr(module, name)
@@ -599,9 +611,9 @@ def test_every_argument_of_every_public_function_has_a_rule():
 
 
 #: Functions of any object (printing, comparing and converting sympy or numeric values).
-ANY_VALUE = {"audit.errata.compare.latex", "audit.errata.compare.shown_latex",
-             "audit.errata.compare.shown_text", "audit.errata.compare.plain_text",
-             "audit.symbolic.avc.first_order_form", "audit.symbolic.quarter_car.numeric_matrix"}
+ANY_VALUE = {"audit.errata.latex", "audit.errata.shown_latex",
+             "audit.errata.shown_text", "audit.errata.plain_text",
+             "audit.symbolic.first_order_form", "audit.symbolic.numeric_matrix"}
 
 
 class _Nothing:

@@ -8,11 +8,17 @@ import control as ct
 import numpy as np
 import pytest
 
-import lg_avc as la
-from lg_avc import audit as au
-from lg_avc.audit import PRINTED_VALUES, printed_values
-from lg_avc.audit import case_study as acs
-from lg_avc.audit.reproducers import case_study as rp_case_study
+from lg_avc.core import avc
+from lg_avc.core import frequency as fr
+from lg_avc.core import logspace
+from lg_avc.core import parameters
+from lg_avc.core import resolved as rs
+from lg_avc.core import validation
+from lg_avc.audit import ledger as ldg
+from lg_avc.audit import printed as prv
+from lg_avc.audit.printed import PRINTED_VALUES, printed_values
+from lg_avc.audit import case_cells as acs
+from lg_avc.audit import reproducers as rp
 from lg_avc.studies import case_study as cs
 
 TABLE_KEYS = [v.key for v in printed_values("table_6_1.") + printed_values("table_6_2.")]
@@ -20,7 +26,7 @@ TABLE_KEYS = [v.key for v in printed_values("table_6_1.") + printed_values("tabl
 
 @pytest.fixture(scope="module")
 def rows():
-    return {r.key: r for r in au.ledger(table_values(), rp_case_study.REPRODUCERS)}
+    return {r.key: r for r in ldg.ledger(table_values(), rp.REPRODUCERS)}
 
 
 def table_values(values=PRINTED_VALUES):
@@ -35,8 +41,8 @@ def modified(key, value):
 
 def test_every_table_cell_has_a_reproducer_and_a_ledger_row(rows):
     assert len(TABLE_KEYS) == 6 + 18
-    assert set(rp_case_study.REPRODUCERS) == set(TABLE_KEYS)
-    full = {r.key for r in au.ledger()}
+    assert {k for k in rp.REPRODUCERS if k.startswith("table_6")} == set(TABLE_KEYS)
+    full = {r.key for r in ldg.ledger()}
     assert set(TABLE_KEYS) <= full
     assert set(rows) == set(TABLE_KEYS)
 
@@ -54,17 +60,17 @@ def test_non_reproduced_rows_have_a_reason_naming_what_was_tried(rows):
 def test_changing_a_printed_value_changes_its_status(rows, key):
     assert rows[key].status == "explained"
     values = modified(key, rows[key].printed + 1.0)
-    (row,) = [r for r in au.ledger(table_values(values), rp_case_study.REPRODUCERS) if r.key == key]
+    (row,) = [r for r in ldg.ledger(table_values(values), rp.REPRODUCERS) if r.key == key]
     assert row.status == "not reproducible" and row.printed == rows[key].printed + 1.0
     # the other rows do not move
-    others = {r.key: r.status for r in au.ledger(table_values(values), rp_case_study.REPRODUCERS) if r.key in rows}
+    others = {r.key: r.status for r in ldg.ledger(table_values(values), rp.REPRODUCERS) if r.key in rows}
     assert all(others[k] == rows[k].status for k in rows if k != key)
 
 
 def test_a_printed_value_equal_to_the_model_is_reproduced(rows):
     key = "table_6_2.3bm.lg_zero_frequency"
     exact = rows[key].reproduced
-    (row,) = [r for r in au.ledger(table_values(modified(key, round(exact, 3))), rp_case_study.REPRODUCERS) if r.key == key]
+    (row,) = [r for r in ldg.ledger(table_values(modified(key, round(exact, 3))), rp.REPRODUCERS) if r.key == key]
     assert row.status == "reproduced"
 
 
@@ -74,7 +80,7 @@ def test_zero_frequencies_agree_only_under_the_grid_hypothesis(rows):
     values, far outside it; the plotted dip on logspace(0, 2, 200) lies inside it."""
     for case in ("3bm", "3bc", "5bm"):
         r = rows[f"table_6_2.{case}.lg_zero_frequency"]
-        p = la.TABLE_4_1[case.upper()]
+        p = parameters.TABLE_4_1[case.upper()]
         assert r.tolerance == pytest.approx(0.0005)
         assert r.reproduced == pytest.approx(math.sqrt((p.k1 + p.k2) / p.M1), rel=1e-12)
         assert abs(r.reproduced - r.printed) > 10 * r.tolerance
@@ -110,7 +116,7 @@ def test_undamped_peaks_are_unbounded_and_table_6_1_is_the_grid_value(rows):
 
 
 def test_force_scaling_shifts_every_3bc_cell_by_the_force_ratio():
-    shift = 20 * math.log10(la.TABLE_4_1["3BC"].F2 / la.TABLE_4_1["3BM"].F2)
+    shift = 20 * math.log10(parameters.TABLE_4_1["3BC"].F2 / parameters.TABLE_4_1["3BM"].F2)
     for table in ("6.1", "6.2"):
         by = {(c.case, c.feature): c for c in acs.comparisons(table) if c.quantity == "magnitude"}
         for (case, feature), c in by.items():
@@ -130,12 +136,12 @@ def test_one_logspace_grid_holds_every_printed_frequency():
     assert np.all(fit.indices >= 0)
     grid = acs.matlab_grid()
     assert np.all(np.abs(grid.omega[fit.indices] - fit.frequencies)
-                  <= la.significant_half_unit(fit.frequencies, 4))
+                  <= fr.significant_half_unit(fit.frequencies, 4))
     assert acs.grid_consistency(grid) == 12
     assert all(g.contains_points_of(grid) for g in fit.full)
-    assert not la.LogspaceGrid(-1, 1, 200).contains_points_of(grid)
+    assert not logspace.LogspaceGrid(-1, 1, 200).contains_points_of(grid)
     # a finer lattice through the same points puts the plotted peaks elsewhere
-    assert acs.grid_consistency(la.LogspaceGrid(0, 2, 399)) < 12
+    assert acs.grid_consistency(logspace.LogspaceGrid(0, 2, 399)) < 12
 
 
 def test_hypotheses_reproduce_the_3bm_and_3bc_table_6_2_magnitudes():
@@ -143,17 +149,17 @@ def test_hypotheses_reproduce_the_3bm_and_3bc_table_6_2_magnitudes():
     for case in ("3BM", "3BC"):
         for feature in cs.FEATURES["6.2"]:
             key = f"table_6_2.{case.lower()}.{feature}_magnitude"
-            printed = au.printed_value(key).value
+            printed = prv.printed_value(key).value
             got = acs.feature_values("6.2", case, feature, final).sampled.magnitude_db
             assert abs(got - printed) <= acs.table_tolerance(printed)
 
 
 def test_dropping_either_coupling_entry_gives_the_same_z22():
     w = acs.matlab_grid().omega
-    for case in la.CASES:
+    for case in parameters.CASES:
         lg = dataclasses.replace(acs.HYPOTHESES[1], dropped_coupling="lg").after_avc(case)
         lm = dataclasses.replace(acs.HYPOTHESES[1], dropped_coupling="lm").after_avc(case)
-        np.testing.assert_allclose(la.frequency_response(lg[1, 1], w, 0, 0), la.frequency_response(lm[1, 1], w, 0, 0),
+        np.testing.assert_allclose(fr.frequency_response(lg[1, 1], w, 0, 0), fr.frequency_response(lm[1, 1], w, 0, 0),
                                    rtol=1e-10)
         assert lg.A[3, 1] == 0 and lm.A[1, 3] == 0 and lg.A[1, 3] != 0
 
@@ -163,8 +169,8 @@ def test_hypothesis_parameters():
     assert h.parameters("3BM").k2 == pytest.approx(101.17 + 165.29)
     assert h.parameters("3BM").c == 3.26            # the rule reproduces the printed value
     assert h.parameters("5BM").c == 5.13
-    assert acs.AS_PRINTED.parameters("3BM") == la.TABLE_4_1["3BM"]
-    with pytest.raises(la.ParameterError, match="dropped_coupling"):
+    assert acs.AS_PRINTED.parameters("3BM") == parameters.TABLE_4_1["3BM"]
+    with pytest.raises(validation.ParameterError, match="dropped_coupling"):
         acs.ModelHypothesis("x", "x", dropped_coupling="both")
 
 
@@ -175,13 +181,13 @@ def test_damping_fit_finds_half_the_coupling():
 
 
 def test_bad_keys_tables_and_features_fail_clearly():
-    with pytest.raises(la.ParameterError, match="Table 6.1/6.2 cell"):
+    with pytest.raises(validation.ParameterError, match="Table 6.1/6.2 cell"):
         acs.compare_cell(dataclasses.replace(PRINTED_VALUES[0]))
-    with pytest.raises(la.ParameterError, match="table must be"):
+    with pytest.raises(validation.ParameterError, match="table must be"):
         acs.comparisons("6.3")
-    with pytest.raises(la.ParameterError, match="Table 6.2.feature must be one of"):
+    with pytest.raises(validation.ParameterError, match="Table 6.2.feature must be one of"):
         acs.feature_values("6.2", "3BM", "pole")
-    with pytest.raises(la.ParameterError, match="feature_values.case must be a Table 4.1 case name"):
+    with pytest.raises(validation.ParameterError, match="feature_values.case must be a Table 4.1 case name"):
         acs.feature_values("6.2", "4BM", "lg_pole")
 
 
@@ -194,22 +200,22 @@ def one_dof(m=2.0, c=0.4, k=50.0):
 def test_resonance_is_the_pole_modulus_and_damping_ratio_is_exact():
     m, c, k = 2.0, 0.4, 50.0
     sys = one_dof(m, c, k)
-    (w,) = la.resonance_frequencies(sys)
-    (z,) = la.damping_ratios(sys.poles())
+    (w,) = rs.resonance_frequencies(sys)
+    (z,) = rs.damping_ratios(sys.poles())
     assert w == pytest.approx(math.sqrt(k / m), rel=1e-12)
     assert z == pytest.approx(c / (2 * math.sqrt(k * m)), rel=1e-12)
     # damped frequency = Im of the root
-    (r,) = la.oscillatory_roots(sys.poles())
+    (r,) = rs.oscillatory_roots(sys.poles())
     assert r.imag == pytest.approx(w * math.sqrt(1 - z * z), rel=1e-12)
-    assert la.natural_frequencies([-1.0, -2.0]).size == 0      # real roots: no resonance
+    assert rs.natural_frequencies([-1.0, -2.0]).size == 0      # real roots: no resonance
 
 
 def test_antiresonance_equals_the_zero_of_z22():
-    for case in la.CASES:
-        p = la.TABLE_4_1[case].replace(c=0.0)
-        (wz,) = la.antiresonance_frequencies(la.avc_state_space(p), "z2", "F2")
+    for case in parameters.CASES:
+        p = parameters.TABLE_4_1[case].replace(c=0.0)
+        (wz,) = rs.antiresonance_frequencies(avc.avc_state_space(p), "z2", "F2")
         assert wz == pytest.approx(math.sqrt((p.k1 + p.k2) / p.M1), rel=1e-10)
-        dip = la.peak_search(la.avc_state_space(p), (wz / 1.5, wz * 1.5), "min", "z2", "F2")
+        dip = rs.peak_search(avc.avc_state_space(p), (wz / 1.5, wz * 1.5), "min", "z2", "F2")
         assert dip.magnitude == 0.0 and dip.frequency == pytest.approx(wz, rel=1e-10)
 
 
@@ -218,58 +224,58 @@ def test_peak_search_converges_to_the_analytic_peak(zeta):
     m, k = 2.0, 50.0
     wn = math.sqrt(k / m)
     sys = one_dof(m, 2 * zeta * math.sqrt(k * m), k)
-    peak = la.peak_search(sys, (1.0, 20.0))
+    peak = rs.peak_search(sys, (1.0, 20.0))
     assert peak.frequency == pytest.approx(wn * math.sqrt(1 - 2 * zeta**2), rel=1e-8)
     assert peak.magnitude == pytest.approx(1 / (2 * zeta * math.sqrt(1 - zeta**2) * k), rel=1e-9)
-    grid = la.log_grid(1.0, 20.0, 50)
-    sampled = la.sampled_extremum(grid, la.frequency_response(sys, grid, 0, 0))
+    grid = fr.log_grid(1.0, 20.0, 50)
+    sampled = rs.sampled_extremum(grid, fr.frequency_response(sys, grid, 0, 0))
     assert sampled.magnitude <= peak.magnitude and sampled.index is not None
 
 
 def test_undamped_peak_is_unbounded():
-    peak = la.peak_search(one_dof(c=0.0), (1.0, 20.0))
+    peak = rs.peak_search(one_dof(c=0.0), (1.0, 20.0))
     assert math.isinf(peak.magnitude) and peak.frequency == pytest.approx(5.0)
     assert peak.magnitude_db == math.inf
 
 
 def test_lag_phase():
     w = np.geomspace(0.5, 50, 300)
-    ph = la.lag_phase_deg(la.frequency_response(la.before_avc_state_space("3BM"), w, 0, 0))
+    ph = fr.lag_phase_deg(fr.frequency_response(avc.before_avc_state_space("3BM"), w, 0, 0))
     assert np.all((ph > -270) & (ph <= 90)) and set(np.round(ph)) == {0.0, -180.0}
 
 
 def test_printed_precision_helpers():
-    np.testing.assert_allclose(la.significant_half_unit([2.583, 6.08, 10.84, -33.65, -1.144]),
+    np.testing.assert_allclose(fr.significant_half_unit([2.583, 6.08, 10.84, -33.65, -1.144]),
                                [5e-4, 5e-4, 5e-3, 5e-3, 5e-4])
-    assert la.round_significant(2.58262, 4) == 2.583
-    assert la.round_significant(-1.14445, 4) == -1.144
-    with pytest.raises(la.ParameterError):
-        la.significant_half_unit(0.0)
+    assert fr.round_significant(2.58262, 4) == 2.583
+    assert fr.round_significant(-1.14445, 4) == -1.144
+    with pytest.raises(validation.ParameterError):
+        fr.significant_half_unit(0.0)
 
 
 def test_logspace_grid_and_fit_recover_a_synthetic_grid():
-    g = la.LogspaceGrid(-1, 1, 61)
+    g = logspace.LogspaceGrid(-1, 1, 61)
     np.testing.assert_array_equal(g.omega, np.logspace(-1, 1, 61))
     picks = g.omega[[3, 17, 30, 44, 58]]
     assert list(g.nearest_index(picks * 1.0001)) == [3, 17, 30, 44, 58]
-    fit = la.fit_logspace(la.round_significant(picks, 4), 4, range(-2, 1), range(0, 3), range(2, 200))
+    fit = logspace.fit_logspace(fr.round_significant(picks, 4), 4, range(-2, 1), range(0, 3), range(2, 200))
     assert (fit.best.a, fit.best.b, fit.best.n) == (-1, 1, 61)
     for bad in ({"a": 1, "b": 1, "n": 5}, {"a": 0, "b": 1, "n": 1}, {"a": math.nan, "b": 1, "n": 5}):
-        with pytest.raises(la.ParameterError):
-            la.LogspaceGrid(**bad)
-    with pytest.raises(la.ParameterError):
-        la.fit_logspace([-1.0])
+        with pytest.raises(validation.ParameterError):
+            logspace.LogspaceGrid(**bad)
+    with pytest.raises(validation.ParameterError):
+        logspace.fit_logspace([-1.0])
 
 
 def test_bands_and_kinds_are_validated():
     sys = one_dof()
     for band in ((2.0, 1.0), (0.0, 1.0), (1.0, math.inf), "ab"):
-        with pytest.raises(la.ParameterError, match="band"):
-            la.peak_search(sys, band)
-    with pytest.raises(la.ParameterError, match="kind"):
-        la.peak_search(sys, (1.0, 2.0), kind="peak")
-    with pytest.raises(la.ParameterError, match="no grid point"):
-        la.sampled_extremum([1.0, 2.0], [1.0, 1.0], (3.0, 4.0))
+        with pytest.raises(validation.ParameterError, match="band"):
+            rs.peak_search(sys, band)
+    with pytest.raises(validation.ParameterError, match="kind"):
+        rs.peak_search(sys, (1.0, 2.0), kind="peak")
+    with pytest.raises(validation.ParameterError, match="no grid point"):
+        rs.sampled_extremum([1.0, 2.0], [1.0, 1.0], (3.0, 4.0))
 
 
 # --- item 4: ranking; item 5: Appendix A ------------------------------------------------
@@ -294,7 +300,7 @@ def test_h2_norm_of_a_one_dof_oscillator():
 
 def test_rms_criterion_is_the_h2_norm_from_the_lyapunov_equation():
     import scipy.linalg
-    sys = la.avc_state_space("3BM")[1, 1]
+    sys = avc.avc_state_space("3BM")[1, 1]
     P = scipy.linalg.solve_continuous_lyapunov(sys.A, -sys.B @ sys.B.T)
     h2 = math.sqrt((sys.C @ P @ sys.C.T).item())
     assert cs.case_response("3BM").rms_db == pytest.approx(20 * math.log10(h2), abs=1e-9)
@@ -309,28 +315,28 @@ def test_normalised_responses_collapse():
 
 def test_appendix_a_modal_form_built_properly_is_eq_a3():
     w = np.geomspace(0.5, 20, 200)
-    for case in la.CASES:
-        p = la.TABLE_4_1[case]
+    for case in parameters.CASES:
+        p = parameters.TABLE_4_1[case]
         modal = cs.before_avc_modal_state_space(p)
-        np.testing.assert_allclose(la.frequency_response(modal, w, 0, 0),
-                                   la.frequency_response(la.before_avc_transfer_function(p), w, 0, 0),
+        np.testing.assert_allclose(fr.frequency_response(modal, w, 0, 0),
+                                   fr.frequency_response(avc.before_avc_transfer_function(p), w, 0, 0),
                                    rtol=1e-10)
         damped = cs.before_avc_modal_state_space(p, 0.02)
-        assert la.damping_ratios(damped.poles())[0] == pytest.approx(0.02)
-        assert la.resonance_frequencies(damped)[0] == pytest.approx(math.sqrt(p.k3 / p.M2))
+        assert rs.damping_ratios(damped.poles())[0] == pytest.approx(0.02)
+        assert rs.resonance_frequencies(damped)[0] == pytest.approx(math.sqrt(p.k3 / p.M2))
         printed = acs.thesis_before_avc_modal_state_space(p)
         np.testing.assert_array_equal(printed.poles(), [0.0, 0.0])  # k3 has disappeared
         stiffer = acs.thesis_before_avc_modal_state_space(p.replace(k3=10 * p.k3))
         np.testing.assert_array_equal(stiffer.A, printed.A)
-    with pytest.raises(la.ParameterError, match="zeta"):
+    with pytest.raises(validation.ParameterError, match="zeta"):
         cs.before_avc_modal_state_space("3BM", zeta=-0.1)
 
 
 def test_resolved_normalised_response_is_the_normalised_response_on_a_resolving_grid():
     r = cs.resolved_time_scaled_response("5BM", 0.2, 20.0)
     np.testing.assert_allclose(np.abs(r.response), cs.time_scaled_response("5BM", r.frequency), rtol=1e-12)
-    T = la.TABLE_4_1["5BM"].cycle_time
-    (w1, _) = la.resonance_frequencies(la.avc_state_space("5BM")[1, 1])
+    T = parameters.TABLE_4_1["5BM"].cycle_time
+    (w1, _) = rs.resonance_frequencies(avc.avc_state_space("5BM")[1, 1])
     assert r.peaks[0].frequency == pytest.approx(w1 * T, rel=1e-3)
     # the first peak is the exact one, not what a 3000-point grid shows
     grid = np.geomspace(0.2, 20.0, 3000)

@@ -5,7 +5,7 @@ from pathlib import Path
 import nbformat
 import pytest
 
-from lg_avc.audit import ledger
+from lg_avc.audit.ledger import ledger
 from lg_avc.presentation import catalog
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -77,7 +77,7 @@ def test_readme_markers_are_required():
 
 
 def test_every_committed_artifact_is_what_the_package_renders():
-    from lg_avc.presentation.artifacts import render
+    from lg_avc.presentation.catalog import render
 
     root = Path(__file__).resolve().parents[1]
     read = lambda rel: (root / rel).read_text(encoding="utf-8") if (root / rel).exists() else ""  # noqa: E731

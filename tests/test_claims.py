@@ -9,15 +9,14 @@ import io
 
 import pytest
 
-from lg_avc.audit.claims import evidence as claim_evidence
-from lg_avc.audit.claims import thesis
-from lg_avc.audit.claims.verdicts import VERDICTS, Claim, Evidence, judge_claim, verdict
-from lg_avc.presentation.findings import findings_markdown, readme_with_findings
+from lg_avc.audit import claims
+from lg_avc.audit.claims import VERDICTS, Claim, Evidence, judge_claim, verdict
+from lg_avc.presentation.catalog import findings_markdown, readme_with_findings
 
 
 @pytest.fixture(scope="module")
 def verdicts():
-    return thesis.claim_verdicts()
+    return claims.claim_verdicts()
 
 
 def evidence(holds, caveat=""):
@@ -62,7 +61,7 @@ def test_the_headline_verdicts(verdicts):
 
 
 def test_a_claim_whose_evidence_changes_changes_its_verdict():
-    base = thesis.CLAIMS[0]
+    base = claims.CLAIMS[0]
     flipped = dataclasses.replace(base, evidence=lambda: evidence(False))
     assert judge_claim(flipped).verdict == "does not hold"
     with pytest.raises(ValueError, match="Claim.location"):
@@ -70,12 +69,12 @@ def test_a_claim_whose_evidence_changes_changes_its_verdict():
 
 
 def test_mode_1_carries_most_of_the_h2_norm():
-    share = claim_evidence.mode_1_h2_share("3BM")
+    share = claims.mode_1_h2_share("3BM")
     assert 0.5 < share < 1.0
 
 
 def test_the_csv_and_the_readme_come_from_the_same_verdicts(verdicts):
-    rows = list(csv.DictReader(io.StringIO(thesis.claims_csv(verdicts))))
+    rows = list(csv.DictReader(io.StringIO(claims.claims_csv(verdicts))))
     assert [r["key"] for r in rows] == [v.claim.key for v in verdicts]
     assert [r["verdict"] for r in rows] == [v.verdict for v in verdicts]
     md = findings_markdown(verdicts)

@@ -21,9 +21,10 @@ from pathlib import Path
 import pytest
 from pictures import TOLERANCE, rms_difference   # tools/ (on the path from conftest.py)
 
+from lg_avc.presentation import explorer_models as em
 from lg_avc.presentation import explorers as ex
 from lg_avc.presentation.catalog import CATALOG
-from lg_avc.presentation.figures import figures_folder
+from lg_avc.presentation.style import figures_folder
 
 ROOT = Path(__file__).resolve().parents[1]
 FIGURES = ROOT / "figures"
@@ -51,7 +52,7 @@ COMMITTED = sorted(p.name for p in FIGURES.glob("*.png"))
 #: The explorers' default pictures: file name -> explorer key (from the catalogue's order).
 EXPLORER_PICTURES = {
     f"{figure}.png": key for key, figure in zip(
-        ex.EXPLORERS, sorted(f[:-4] for e in CATALOG if e.notebook == "09_explore.ipynb"
+        em.EXPLORERS, sorted(f[:-4] for e in CATALOG if e.notebook == "09_explore.ipynb"
                              for f in e.files if f.endswith(".png")))}
 
 
@@ -84,7 +85,7 @@ def test_no_temporary_file_is_left_in_figures():
 
 @pytest.mark.parametrize("name", sorted(EXPLORER_PICTURES))
 def test_an_explorer_picture_is_its_default_state(name):
-    spec = ex.EXPLORERS[EXPLORER_PICTURES[name]]
+    spec = em.EXPLORERS[EXPLORER_PICTURES[name]]
     ex.ExplorerView(spec, name[:-4]).save_default_figure()      # into the tests' figure folder
     fresh = figures_folder() / name
     assert fresh.resolve() != (FIGURES / name).resolve(), "the tests must not write figures/"

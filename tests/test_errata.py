@@ -9,12 +9,15 @@ import pytest
 import sympy as sp
 from helpers import random_avc_parameters
 
-import lg_avc as la
-from lg_avc import ParameterError
-from lg_avc.audit import errata as E
-from lg_avc.audit import ledger, printed_value
-from lg_avc.audit.errata import avc_model as E_model
-from lg_avc.presentation import formulas as fm
+from lg_avc.core import avc
+from lg_avc.core import modal
+from lg_avc.core import parameters
+from lg_avc.core.validation import ParameterError
+from lg_avc.audit import consequences as cq
+from lg_avc.audit import errata as er
+from lg_avc.audit.ledger import ledger
+from lg_avc.audit.printed import printed_value
+from lg_avc.presentation import tables as tb
 from lg_avc.studies import methodology as lm
 
 RNG = np.random.default_rng(2009)
@@ -32,45 +35,43 @@ def at(expr, values):
 
 @pytest.fixture(scope="module")
 def derived():
-    return {e.id: e.derived() for e in E_model.ERRATA + E_model.CONFIRMED}
+    return {e.id: e.derived() for e in er.ERRATA + er.CONFIRMED}
 
 
 def by_id(id_):
-    return E.erratum(id_)
+    return er.erratum(id_)
 
 
 # ---------------------------------------------------------------- the list itself
 
 def test_every_erratum_holds_and_every_confirmation_agrees():
-    assert len(E_model.ERRATA) >= 20
-    for e in E_model.ERRATA:
+    assert len(er.ERRATA) >= 20
+    for e in er.ERRATA:
         assert e.holds(), e.id
-    for c in E_model.CONFIRMED:
+    for c in er.CONFIRMED:
         assert c.agrees(), c.id
 
 
 def test_ids_unique_and_fields_valid():
-    entries = E.all_errata() + E.all_confirmed()
+    entries = er.all_errata() + er.all_confirmed()
     ids = [e.id for e in entries]
     assert len(ids) == len(set(ids))
-    for e in E_model.ERRATA + E_model.CONFIRMED:
-        assert e.impact in E.IMPACTS and e.impact != "unassessed", e.id
-        assert e.chapter in ("Abstract", "III", "IV", "VI", "VII", "Appendix A"), e.id
+    for e in er.ERRATA + er.CONFIRMED:
+        assert e.impact in er.IMPACTS and e.impact != "unassessed", e.id
+        assert e.chapter in ("Abstract", "III", "IV", "V", "VI", "VII", "Appendix A", "Appendix E"), e.id
         assert e.location and e.title and e.check and e.consequence
 
 
 def test_audit_covers_the_required_equations():
-    located = " ".join(e.location for e in E_model.ERRATA + E_model.CONFIRMED)
+    located = " ".join(e.location for e in er.ERRATA + er.CONFIRMED)
     for required in ("Eq. 4.8", "Eq. 4.9", "Eq. 4.13", "Eq. 4.40", "Eq. 4.44", "Table 4.1",
                      "Eq. A.8", "Section 6.1", "Abstract", "Eq. 3.2"):
         assert required in located, required
 
 
 def test_all_errata_collects_chapter_v():
-    own = {e.id for e in E_model.ERRATA}
-    assert own <= {e.id for e in E.all_errata()}
-    from lg_avc.audit.errata import quarter_car as E_qc
-    assert {e.id for e in E_qc.ERRATA} <= {e.id for e in E.all_errata()}
+    chapters = {e.chapter for e in er.all_errata()}
+    assert {"IV", "V"} <= chapters
 
 
 # ---------------------------------------------------------------- Chapter IV, numerically
@@ -79,9 +80,9 @@ def test_transfer_function_entries_equal_the_numeric_model(derived):
     ids = {(0, 0): "eq4_9a_z11", (0, 1): "eq4_9b_z12_sign", (1, 0): "eq4_9c_z21",
            (1, 1): "eq4_9d_z22"}
     for p in random_parameters():
-        G = la.avc_transfer_matrix(p, "newton")
-        den = np.poly1d(la.characteristic_polynomial(p))
-        values = E.parameter_values(p)
+        G = avc.avc_transfer_matrix(p, "newton")
+        den = np.poly1d(avc.characteristic_polynomial(p))
+        values = cq.parameter_values(p)
         for s0 in (0.4 + 2.0j, -0.1 + 7.0j):
             Gs = np.asarray(G(s0))
             for (i, j), id_ in ids.items():
@@ -90,11 +91,11 @@ def test_transfer_function_entries_equal_the_numeric_model(derived):
 
 
 def test_printed_transfer_functions_differ_numerically():
-    p = la.TABLE_4_1["3BM"]
-    G = la.avc_transfer_matrix(p, "newton")
-    den = np.poly1d(la.characteristic_polynomial(p))
+    p = parameters.TABLE_4_1["3BM"]
+    G = avc.avc_transfer_matrix(p, "newton")
+    den = np.poly1d(avc.characteristic_polynomial(p))
     s0 = 0.3 + 3.0j
-    values = dict(E.parameter_values(p), s=s0, Den=den(s0))
+    values = dict(cq.parameter_values(p), s=s0, Den=den(s0))
     Gs = np.asarray(G(s0))
     for (i, j), id_ in {(0, 0): "eq4_9a_z11", (0, 1): "eq4_9b_z12_sign",
                         (1, 1): "eq4_9d_z22"}.items():
@@ -103,8 +104,8 @@ def test_printed_transfer_functions_differ_numerically():
 
 def test_characteristic_polynomial_entries(derived):
     for p in random_parameters():
-        coeffs = la.characteristic_polynomial(p)
-        values = E.parameter_values(p)
+        coeffs = avc.characteristic_polynomial(p)
+        values = cq.parameter_values(p)
         assert float(at(derived["eq4_8_constant_term"], values)) == pytest.approx(coeffs[-1])
         np.testing.assert_allclose(np.array(at(derived["eq4_8_s4_to_s1"], values), dtype=float).ravel(),
                                    coeffs[:4], rtol=1e-12)
@@ -115,8 +116,8 @@ def test_characteristic_polynomial_entries(derived):
 
 def test_state_matrix_entries(derived):
     for p in random_parameters(n=2):
-        ss = la.avc_state_space(p, "thesis")
-        values = E.parameter_values(p)
+        ss = avc.avc_state_space(p, "thesis")
+        values = cq.parameter_values(p)
         AB = np.array(at(derived["eq4_16_state_matrices"], values), dtype=float)
         np.testing.assert_allclose(AB, np.hstack([ss.A, ss.B]), rtol=1e-12)
         np.testing.assert_allclose(np.array(derived["eq4_15_direct_transmission"], dtype=float), ss.D)
@@ -129,12 +130,12 @@ def test_state_matrix_entries(derived):
 
 def test_modal_entries_equal_the_modal_model(derived):
     for p in random_parameters(n=3):
-        modes = la.undamped_modes(p)
+        modes = modal.undamped_modes(p)
         w = modes.frequencies
-        assert float(at(derived["eq4_42a_rigid_body_mode"], E.parameter_values(p))) == \
+        assert float(at(derived["eq4_42a_rigid_body_mode"], cq.parameter_values(p))) == \
             pytest.approx(np.prod(w**2), rel=1e-12)
         zeta = 0.02
-        mss = la.modal_state_space(p, zeta)
+        mss = modal.modal_state_space(p, zeta)
         AB = at(derived["eq4_44_modal_state_space"],
                 {"omega1": w[0], "omega2": w[1], "zeta1": zeta, "zeta2": zeta, "F_p1": 0.0,
                  "F_p2": 0.0})
@@ -150,30 +151,30 @@ def test_modal_entries_equal_the_modal_model(derived):
 
 def test_printed_modal_model_has_a_rigid_body_pole_pair():
     for case in ("3BM", "5BM"):
-        printed = E.printed_modal_state_space(case)
+        printed = cq.printed_modal_state_space(case)
         poles = np.sort(np.abs(printed.poles()))
         assert poles[0] == 0.0 and poles[1] == 0.0
-        derived = E.derived_modal_z22(case)
+        derived = cq.derived_modal_z22(case)
         assert np.min(np.abs(derived.poles())) > 1.0
         # mode 2 is the same in both
-        np.testing.assert_allclose(E.mode_poles(printed.poles())[1], E.mode_poles(derived.poles())[1])
+        np.testing.assert_allclose(cq.mode_poles(printed.poles())[1], cq.mode_poles(derived.poles())[1])
 
 
 def test_printed_modal_model_scales_its_inputs_as_the_derived_one():
     # a unit "thesis" input is the Table 4.1 force: the newton model's columns times F1, F2,
     # as for the derived modal model
     for case in ("3BM", "5BM"):
-        p = la.TABLE_4_1[case]
-        newton, thesis = (E.printed_modal_state_space(case, input_scaling=s) for s in ("newton", "thesis"))
+        p = parameters.TABLE_4_1[case]
+        newton, thesis = (cq.printed_modal_state_space(case, input_scaling=s) for s in ("newton", "thesis"))
         np.testing.assert_allclose(thesis.B, newton.B @ np.diag([p.F1, p.F2]), rtol=1e-13)
         np.testing.assert_array_equal(thesis.A, newton.A)
-        derived = [la.modal_state_space(p, 0.05, s).B for s in ("newton", "thesis")]
+        derived = [modal.modal_state_space(p, 0.05, s).B for s in ("newton", "thesis")]
         np.testing.assert_allclose(derived[1], derived[0] @ np.diag([p.F1, p.F2]), rtol=1e-13)
 
 
 def test_eq_4_40_is_indefinite_for_any_m_and_k():
     for m, k in RNG.uniform(0.1, 100.0, (4, 2)):
-        eig = E.eq_4_40_state_eigenvalues(m, k)
+        eig = cq.eq_4_40_state_eigenvalues(m, k)
         real = eig[np.abs(eig.imag) < 1e-12]
         assert np.count_nonzero(real.real > 0) == 1
         assert np.max(real.real) == pytest.approx(math.sqrt((math.sqrt(45) - 5) / 2 * k / m))
@@ -196,8 +197,8 @@ def test_time_domain_entries(derived):
 
 def test_appendix_a_entries(derived):
     for p in random_parameters(n=2):
-        ss = la.before_avc_state_space(p, "thesis")
-        values = dict(E.parameter_values(p), zeta=0.0, x1=1.0, x2=0.0)
+        ss = avc.before_avc_state_space(p, "thesis")
+        values = dict(cq.parameter_values(p), zeta=0.0, x1=1.0, x2=0.0)
         AB = np.array(at(derived["eqA_6_state_matrices"], values), dtype=float)
         np.testing.assert_allclose(AB, np.hstack([ss.A, ss.B]), rtol=1e-12)
         np.testing.assert_allclose(float(at(derived["eqA_7_output_equation"], values)[0]),
@@ -207,7 +208,7 @@ def test_appendix_a_entries(derived):
                                    np.sort_complex(ss.poles()), rtol=1e-12)
         # mass-normalised shape times the modal force = the physical input column
         assert Ap[1, 2] / math.sqrt(p.M2) == pytest.approx(ss.B[1, 0])
-    poles = E.before_avc_modal_poles("3BM")
+    poles = cq.before_avc_modal_poles("3BM")
     assert np.all(poles["eq. A.11 as printed"] == 0)
     assert np.all(np.abs(poles["derived"].imag) > 1.0)
 
@@ -241,19 +242,19 @@ def test_table_4_1_entries(derived):
 
 def test_before_avc_stability_entry(derived):
     assert derived["sec6_1_unstable_before_avc"] == 0
-    for case in la.CASES:
-        poles = la.before_avc_state_space(case).poles()
+    for case in parameters.CASES:
+        poles = avc.before_avc_state_space(case).poles()
         assert np.all(np.abs(poles.real) < 1e-12)
         # the dB shift between input units is 20 log10 F2 at any frequency
-        p = la.TABLE_4_1[case]
+        p = parameters.TABLE_4_1[case]
         for w in (0.5, 3.0, 40.0):
-            assert E.input_scaling_shift_db(case, w) == pytest.approx(20 * math.log10(p.F2))
+            assert cq.input_scaling_shift_db(case, w) == pytest.approx(20 * math.log10(p.F2))
 
 
 # ---------------------------------------------------------------- the RHP verdict
 
 def test_rhp_verdict_for_every_case():
-    for row in E.rhp_verdict():
+    for row in cq.rhp_verdict():
         assert row["derived_rhp"] == 0 and row["derived_real_rhp"] == 0
         assert row["printed_rhp"] == 1 and row["printed_real_rhp"] == 1
         assert row["printed_constant"] < 0 and row["printed_positive_root"] > 0
@@ -262,10 +263,10 @@ def test_rhp_verdict_for_every_case():
 
 def test_derived_polynomial_has_no_rhp_root_for_random_parameters():
     for p in random_parameters(n=10, seed=7):
-        assert E.rhp_pole_count(la.characteristic_polynomial(p)) == 0
-        printed = E.printed_polynomials(p)["eq. 4.8 as printed"]
+        assert cq.rhp_pole_count(avc.characteristic_polynomial(p)) == 0
+        printed = cq.printed_polynomials(p)["eq. 4.8 as printed"]
         if printed[-1] < 0:  # one sign change (Descartes): exactly one positive real root
-            assert E.rhp_pole_count(printed, real_only=True) == 1
+            assert cq.rhp_pole_count(printed, real_only=True) == 1
 
 
 def test_derived_rhp_count_is_symbolic(derived):
@@ -276,10 +277,10 @@ def test_derived_rhp_count_is_symbolic(derived):
 
 def test_printed_z22_has_rhp_zeros():
     for case in ("3BM", "5BM"):
-        p = la.TABLE_4_1[case]
-        zeros = E.printed_z22(p).zeros()
+        p = parameters.TABLE_4_1[case]
+        zeros = cq.printed_z22(p).zeros()
         np.testing.assert_allclose(zeros.real, p.c / (2 * p.M2), rtol=1e-9)
-        derived_zero = np.max(np.abs(la.avc_transfer_matrix(p, "newton")[1, 1].zeros()))
+        derived_zero = np.max(np.abs(avc.avc_transfer_matrix(p, "newton")[1, 1].zeros()))
         table = printed_value(f"table_6_2.{case.lower()}.lg_zero_frequency").value
         # Table 6.2's zero is nearer the derived numerator than the printed one
         assert abs(table - derived_zero) < abs(table - np.max(np.abs(zeros)))
@@ -304,7 +305,7 @@ def test_stability_ledger_rows_follow_the_printed_values():
 
 def test_eq_4_40_has_one_real_rhp_pole_for_any_positive_m_and_k():
     for m, k in ((1.0, 1.0), (25.0, 165.29), (10.0, 1e4)):
-        eig = E.eq_4_40_state_eigenvalues(m, k)
+        eig = cq.eq_4_40_state_eigenvalues(m, k)
         real = eig[np.abs(eig.imag) < 1e-9 * np.abs(eig).max()]
         assert np.sum(real.real > 0) == 1
         # det K = -5 k^2: the real pair is +-sqrt(lambda k/m) with lambda the negative
@@ -316,48 +317,48 @@ def test_eq_4_40_has_one_real_rhp_pole_for_any_positive_m_and_k():
 
 def test_differs():
     x = sp.Symbol("x", real=True)
-    assert not E.differs(sp.sin(x)**2 + sp.cos(x)**2, 1)
-    assert E.differs(sp.Matrix([1, 2]), sp.Matrix([[1, 2]]))
-    assert E.differs(266.16, 266.4577, abs_tol=0.005)
-    assert not E.differs(101.17, 101.1684, abs_tol=0.005)
-    assert E.differs(sp.Eq(sp.im(x), 0), sp.re(x) > 0)
-    assert not E.differs((x + 1)**2, x**2 + 2 * x + 1)
-    assert E.differs(sp.Matrix([x]), x)
+    assert not er.differs(sp.sin(x)**2 + sp.cos(x)**2, 1)
+    assert er.differs(sp.Matrix([1, 2]), sp.Matrix([[1, 2]]))
+    assert er.differs(266.16, 266.4577, abs_tol=0.005)
+    assert not er.differs(101.17, 101.1684, abs_tol=0.005)
+    assert er.differs(sp.Eq(sp.im(x), 0), sp.re(x) > 0)
+    assert not er.differs((x + 1)**2, x**2 + 2 * x + 1)
+    assert er.differs(sp.Matrix([x]), x)
 
 
 def test_erratum_validation():
     fields = dict(id="x", location="Eq. 1", chapter="IV", title="t", printed=lambda: 1,
                   derived=lambda: 2, check="c", consequence="q")
-    assert E.Erratum(**fields).holds()
-    assert E.Erratum(**fields).impact == "unassessed"
+    assert er.Erratum(**fields).holds()
+    assert er.Erratum(**fields).impact == "unassessed"
     for change, match in (({"impact": "severe"}, "impact"), ({"id": ""}, "id"),
                           ({"printed": 1}, "printed"), ({"tolerance": -1.0}, "tolerance"),
                           ({"tolerance": float("nan")}, "tolerance")):
         with pytest.raises(ParameterError, match=match):
-            E.Erratum(**dict(fields, **change))
+            er.Erratum(**dict(fields, **change))
 
 
 def test_reports_render():
     e = by_id("eq4_8_constant_term")
-    md = fm.ErratumReport(e)._repr_markdown_()
+    md = tb.ErratumReport(e)._repr_markdown_()
     assert md.count("$$") == 4 and e.id in md and "differs" in md
-    assert e.id in repr(fm.ErratumReport(e))
-    big = E.Erratum("big", "Eq. 0", "IV", "t", lambda: sp.Matrix(30, 30, lambda i, j: i * j + 1),
+    assert e.id in repr(tb.ErratumReport(e))
+    big = er.Erratum("big", "Eq. 0", "IV", "t", lambda: sp.Matrix(30, 30, lambda i, j: i * j + 1),
                     lambda: 0, "c", "q")
-    assert "characters" in repr(fm.ErratumReport(big)) and "characters" in fm.ErratumReport(big)._repr_markdown_()
-    assert "Δ" in repr(fm.Formulas([("Δ", 1)]))
+    assert "characters" in repr(tb.ErratumReport(big)) and "characters" in tb.ErratumReport(big)._repr_markdown_()
+    assert "Δ" in repr(tb.Formulas([("Δ", 1)]))
 
 
 def test_bad_inputs_raise():
     with pytest.raises(KeyError, match="known"):
-        E.erratum("eq9_9")
+        er.erratum("eq9_9")
     with pytest.raises(ParameterError, match="coefficients"):
-        E.rhp_pole_count([0.0, 1.0])
+        cq.rhp_pole_count([0.0, 1.0])
     with pytest.raises(ParameterError, match="coefficients"):
-        E.rhp_pole_count([1.0, float("nan")])
+        cq.rhp_pole_count([1.0, float("nan")])
     with pytest.raises(ParameterError, match="m must"):
-        E.eq_4_40_state_eigenvalues(m=-1.0)
+        cq.eq_4_40_state_eigenvalues(m=-1.0)
     with pytest.raises(ParameterError, match="even"):
-        E.mode_poles([1.0, 2.0, 3.0])
+        cq.mode_poles([1.0, 2.0, 3.0])
     with pytest.raises(ParameterError, match="rhp_verdict.cases must be a non-empty sequence of"):
-        E.rhp_verdict(("4BM",))
+        cq.rhp_verdict(("4BM",))

@@ -21,9 +21,13 @@ import numpy as np
 import pytest
 from helpers import random_avc_parameters
 
-import lg_avc as la
-from lg_avc import presentation as lp
-from lg_avc.presentation.figure_lint import PEAK_TOLERANCE_DB, has_unit, lint_figure, register_curve
+from lg_avc.core import avc
+from lg_avc.core import frequency as fr
+from lg_avc.core import parameters
+from lg_avc.core import resolved as rs
+from lg_avc.core import validation
+from lg_avc.presentation import style as lp
+from lg_avc.presentation.style import PEAK_TOLERANCE_DB, has_unit, lint_figure, register_curve
 from lg_avc.studies import methodology as lm
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -39,7 +43,7 @@ def one_dof(m=2.0, c=0.02, k=50.0):
 def test_resolved_peak_of_one_dof_is_the_closed_form(zeta):
     m, k = 2.0, 50.0
     wn = math.sqrt(k / m)
-    r = la.resolved_response(one_dof(m, 2 * zeta * math.sqrt(k * m), k), 1.0, 20.0)
+    r = rs.resolved_response(one_dof(m, 2 * zeta * math.sqrt(k * m), k), 1.0, 20.0)
     (peak,) = r.peaks
     # a maximum is flat to second order: its frequency is known to about sqrt(eps)
     assert peak.frequency == pytest.approx(wn * math.sqrt(1 - 2 * zeta**2), rel=1e-7)
@@ -47,24 +51,24 @@ def test_resolved_peak_of_one_dof_is_the_closed_form(zeta):
     # the drawn curve passes through the exact peak: its maximum is the peak
     assert np.max(np.abs(r.response)) == pytest.approx(peak.magnitude, rel=1e-12)
     # and the half-power band (|Re p| either side of Im p) holds many points
-    (p,) = la.oscillatory_roots(one_dof(m, 2 * zeta * math.sqrt(k * m), k).poles())
+    (p,) = rs.oscillatory_roots(one_dof(m, 2 * zeta * math.sqrt(k * m), k).poles())
     inside = np.abs(r.frequency - p.imag) <= abs(p.real)
     assert inside.sum() >= 20
 
 
-@pytest.mark.parametrize("case", la.CASES)
+@pytest.mark.parametrize("case", parameters.CASES)
 def test_grid_contains_every_root_frequency_and_the_z22_peaks_are_exact(case):
-    sys = la.avc_transfer_matrix(case, "newton")
-    r = la.resolved_response(sys, 1.0, 100.0, "z2", "F2")
+    sys = avc.avc_transfer_matrix(case, "newton")
+    r = rs.resolved_response(sys, 1.0, 100.0, "z2", "F2")
     siso = sys[1, 1]
-    for root in la.oscillatory_roots(np.concatenate([siso.poles(), siso.zeros()])):
+    for root in rs.oscillatory_roots(np.concatenate([siso.poles(), siso.zeros()])):
         for w in (root.imag, abs(root)):
             assert np.min(np.abs(r.frequency - w)) <= 1e-12 * w
     assert [e.frequency for e in r.peaks] == sorted(e.frequency for e in r.peaks)
     assert len(r.peaks) == 2 and len(r.dips) == 1
     # each exact peak against an independent search (peak_search, its own refinement)
     for e, band in zip(r.peaks, ((1.0, r.dips[0].frequency), (r.dips[0].frequency, 100.0))):
-        ref = la.peak_search(siso, band)
+        ref = rs.peak_search(siso, band)
         assert e.frequency == pytest.approx(ref.frequency, rel=1e-8)
         assert e.magnitude_db == pytest.approx(ref.magnitude_db, abs=1e-8)
     first = {"3BM": 23.185, "3BC": 23.185, "5BM": 15.369}[case]
@@ -73,15 +77,15 @@ def test_grid_contains_every_root_frequency_and_the_z22_peaks_are_exact(case):
 
 def test_resolved_peaks_equal_a_brute_force_search():
     for p in random_avc_parameters(3, seed=11):
-        sys = la.avc_state_space(p)
-        r = la.resolved_response(sys, 0.3, 300.0, "z2", "F2")
+        sys = avc.avc_state_space(p)
+        r = rs.resolved_response(sys, 0.3, 300.0, "z2", "F2")
         exact = np.array([[e.frequency, e.magnitude_db] for e in r.peaks])
-        for pole in la.oscillatory_roots(sys.poles()):
+        for pole in rs.oscillatory_roots(sys.poles()):
             if not 0.5 < pole.imag < 200.0:
                 continue
             half = min(10 * abs(pole.real), 0.5 * pole.imag)
             w = pole.imag + half * np.linspace(-1, 1, 40001)
-            mag = la.magnitude_db(la.frequency_response(sys, w, "z2", "F2"))
+            mag = fr.magnitude_db(fr.frequency_response(sys, w, "z2", "F2"))
             k = np.flatnonzero((mag[1:-1] > mag[:-2]) & (mag[1:-1] >= mag[2:])) + 1
             for wk, mk in zip(w[k], mag[k]):          # every brute-force peak is an exact one
                 j = np.argmin(np.abs(exact[:, 0] - wk))
@@ -90,35 +94,35 @@ def test_resolved_peaks_equal_a_brute_force_search():
 
 
 def test_undamped_roots_give_unbounded_peaks_and_zero_dips():
-    r = la.resolved_response(one_dof(c=0.0), 1.0, 20.0)
+    r = rs.resolved_response(one_dof(c=0.0), 1.0, 20.0)
     (peak,) = r.peaks
     assert math.isinf(peak.magnitude) and peak.frequency == pytest.approx(5.0)
     assert np.all(np.isfinite(r.response)) and np.min(np.abs(r.frequency - 5.0)) > 0
-    zero = la.resolved_response(ct.tf([1.0, 0.0, 25.0], [1.0, 2.0, 1.0]), 1.0, 20.0)
+    zero = rs.resolved_response(ct.tf([1.0, 0.0, 25.0], [1.0, 2.0, 1.0]), 1.0, 20.0)
     (dip,) = zero.dips
     assert dip.magnitude == 0.0 and dip.frequency == pytest.approx(5.0)
 
 
 def test_sampled_response_keeps_the_grid_and_the_exact_extrema():
-    sys = la.avc_state_space("3BM")
+    sys = avc.avc_state_space("3BM")
     grid = np.logspace(0, 2, 200)
-    s = la.sampled_response(sys, grid, "logspace(0, 2, 200)", "z2", "F2")
-    r = la.resolved_response(sys, 1.0, 100.0, "z2", "F2")
+    s = rs.sampled_response(sys, grid, "logspace(0, 2, 200)", "z2", "F2")
+    r = rs.resolved_response(sys, 1.0, 100.0, "z2", "F2")
     assert not s.resolved and r.resolved
     np.testing.assert_array_equal(s.frequency, grid)
     assert [e.magnitude for e in s.peaks] == pytest.approx([e.magnitude for e in r.peaks], rel=1e-12)
     assert np.max(s.magnitude_db) < r.peaks[0].magnitude_db - 30      # the grid misses the peak
-    with pytest.raises(la.ParameterError, match="grid"):
-        la.sampled_response(sys, grid, "resolved")
+    with pytest.raises(validation.ParameterError, match="grid"):
+        rs.sampled_response(sys, grid, "resolved")
 
 
 def test_scaling_moves_frequencies_and_levels():
-    r = la.resolved_response(la.avc_state_space("5BM"), 1.0, 100.0, "z2", "F2")
+    r = rs.resolved_response(avc.avc_state_space("5BM"), 1.0, 100.0, "z2", "F2")
     hz = r.scaled(1 / (2 * math.pi), 10.0, "Hz")
     assert hz.frequency_unit == "Hz"
     np.testing.assert_allclose(hz.frequency, r.frequency / (2 * math.pi))
     assert hz.peaks[0].magnitude_db == pytest.approx(r.peaks[0].magnitude_db + 20.0)
-    with pytest.raises(la.ParameterError):
+    with pytest.raises(validation.ParameterError):
         r.scaled(0.0)
 
 
@@ -127,45 +131,45 @@ def test_cycle_rate_response_resolved_is_k3_z22_on_the_scaled_axis():
     assert r.frequency_unit == "1"
     # (the ratio times 2 pi/T rounds back to the grid frequency; near the sharp peak that shows)
     np.testing.assert_allclose(r.response, lm.cycle_rate_response("3BM", r.frequency), rtol=1e-6)
-    w1 = la.resonance_frequencies(la.avc_state_space("3BM")[1, 1])[0]
-    assert r.peaks[0].frequency == pytest.approx(w1 / la.TABLE_4_1["3BM"].operating_frequency, rel=1e-3)
+    w1 = rs.resonance_frequencies(avc.avc_state_space("3BM")[1, 1])[0]
+    assert r.peaks[0].frequency == pytest.approx(w1 / parameters.TABLE_4_1["3BM"].operating_frequency, rel=1e-3)
 
 
 def test_resolved_matrix_and_bad_ranges():
-    m = la.resolved_matrix(la.avc_transfer_matrix("3BM", "newton"), 1.0, 100.0)
+    m = rs.resolved_matrix(avc.avc_transfer_matrix("3BM", "newton"), 1.0, 100.0)
     assert len(m) == 2 and len(m[0]) == 2
     # z12 and z21 are the same function (reciprocity, inputs in N)
     assert m[0][1].peaks[0].magnitude == pytest.approx(m[1][0].peaks[0].magnitude, rel=1e-12)
     for bad in ((0.0, 1.0), (2.0, 1.0), (1.0, math.inf)):
-        with pytest.raises(la.ParameterError, match="w_min"):
-            la.resolved_response(one_dof(), *bad)
-    with pytest.raises(la.ParameterError, match="kind"):
-        la.refine_extrema(np.abs, [1.0], [2.0], "peak")
+        with pytest.raises(validation.ParameterError, match="w_min"):
+            rs.resolved_response(one_dof(), *bad)
+    with pytest.raises(validation.ParameterError, match="kind"):
+        rs.refine_extrema(np.abs, [1.0], [2.0], "peak")
 
 
 def test_refined_gains_follow_the_breakaway():
-    p = la.TABLE_4_1["3BM"]
+    p = parameters.TABLE_4_1["3BM"]
     coarse = np.concatenate([[0.0], np.logspace(-2, 2.5, 60)])
-    gains = la.refine_gains(coarse, lambda g: la.poles_over_damping(p, g), 0.1)
+    gains = rs.refine_gains(coarse, lambda g: avc.poles_over_damping(p, g), 0.1)
     assert set(coarse) <= set(gains) and np.all(np.diff(gains) > 0)
-    poles = la.poles_over_damping(p, gains)
+    poles = avc.poles_over_damping(p, gains)
     d = np.abs(poles[:-1, :, None] - poles[1:, None, :]).min(axis=2).max(axis=1)
     assert d.max() <= 0.1 + 1e-12
     # the steps crowd where the anti-phase pair meets the real axis
     step = np.diff(np.log(gains[1:]))
     assert step.min() < 1e-3 * step.max()
-    with pytest.raises(la.ParameterError, match="ascending"):
-        la.refine_gains([1.0, 0.5], lambda g: g[:, None], 0.1)
+    with pytest.raises(validation.ParameterError, match="ascending"):
+        rs.refine_gains([1.0, 0.5], lambda g: g[:, None], 0.1)
 
 
 def test_lag_phase_convention_is_continuous_and_starts_in_its_interval():
-    w = la.resolved_response(la.avc_state_space("3BM"), 1.0, 100.0, "z1", "F2").frequency
-    H = la.frequency_response(la.avc_state_space("3BM"), w)
-    phase = la.lag_phase_deg(H)
+    w = rs.resolved_response(avc.avc_state_space("3BM"), 1.0, 100.0, "z1", "F2").frequency
+    H = fr.frequency_response(avc.avc_state_space("3BM"), w)
+    phase = fr.lag_phase_deg(H)
     assert np.all((phase[..., 0] > -270) & (phase[..., 0] <= 90))
     assert np.max(np.abs(np.diff(phase, axis=-1))) < 180.0          # no wrap anywhere
     assert phase[1, 0, -1] < -360.0                                  # z21 goes on lagging
-    undamped = la.lag_phase_deg(la.frequency_response(la.before_avc_state_space("3BM"), w, 0, 0))
+    undamped = fr.lag_phase_deg(fr.frequency_response(avc.before_avc_state_space("3BM"), w, 0, 0))
     assert set(np.round(undamped)) == {0.0, -180.0}                  # the half turn taken as a lag
 
 
@@ -180,7 +184,7 @@ def _style_and_cleanup():
 
 def _resolved_bode():
     fig, axes = lp.bode_axes("dB re 1 m/N", title="z22")
-    lp.plot_bode(axes, la.resolved_response(la.avc_transfer_matrix("3BM", "newton"), 1, 100, "z2", "F2"),
+    lp.plot_bode(axes, rs.resolved_response(avc.avc_transfer_matrix("3BM", "newton"), 1, 100, "z2", "F2"),
                  **lp.case_style("3BM"))
     axes[0].legend()
     return fig, axes
@@ -221,12 +225,12 @@ def test_the_lint_leaves_the_saved_file_unchanged():
 
 
 def test_a_curve_on_a_coarse_grid_fails_the_peak_rule():
-    sys = la.avc_transfer_matrix("3BM", "newton")
-    exact = la.resolved_response(sys, 1, 100, "z2", "F2")
+    sys = avc.avc_transfer_matrix("3BM", "newton")
+    exact = rs.resolved_response(sys, 1, 100, "z2", "F2")
     fig, ax = plt.subplots()
     ax.set_xscale("log")
     grid = np.logspace(0, 2, 200)
-    line, = ax.plot(grid, la.magnitude_db(la.frequency_response(sys, grid, "z2", "F2")), label="coarse")
+    line, = ax.plot(grid, fr.magnitude_db(fr.frequency_response(sys, grid, "z2", "F2")), label="coarse")
     register_curve(line, [e.frequency for e in exact.peaks], [e.magnitude_db for e in exact.peaks])
     ax.set_xlabel("Frequency (rad/s)")
     ax.set_ylabel("Magnitude (dB re 1 m/N)")
@@ -239,7 +243,7 @@ def test_a_curve_on_a_coarse_grid_fails_the_peak_rule():
 def test_an_unregistered_curve_on_a_magnitude_axis_fails():
     fig, axes = lp.bode_axes("dB re 1 m/N")
     w = np.logspace(0, 2, 50)
-    lp.plot_bode(axes, w, la.frequency_response(la.avc_state_space("3BM"), w, "z2", "F2"), label="raw")
+    lp.plot_bode(axes, w, fr.frequency_response(avc.avc_state_space("3BM"), w, "z2", "F2"), label="raw")
     assert any("not a registered frequency response" in p for p in lint_figure(fig))
 
 
@@ -255,14 +259,14 @@ def test_an_off_axis_peak_needs_its_mark():
 
 def test_an_undamped_peak_is_marked_as_unbounded():
     fig, axes = lp.bode_axes("dB re 1 m/N")
-    lp.plot_bode(axes, la.resolved_response(la.before_avc_transfer_function("3BM", "newton"), 1, 100))
+    lp.plot_bode(axes, rs.resolved_response(avc.before_avc_transfer_function("3BM", "newton"), 1, 100))
     lp.set_magnitude_limits(axes[0], -100, 0)
     assert lint_figure(fig) == [] and any("∞" in t.get_text() for t in axes[0].texts)
 
 
 def test_a_sampled_curve_must_name_its_grid():
-    sys = la.avc_state_space("3BM")
-    s = la.sampled_response(sys, np.logspace(0, 2, 200), "logspace(0, 2, 200)", "z2", "F2")
+    sys = avc.avc_state_space("3BM")
+    s = rs.sampled_response(sys, np.logspace(0, 2, 200), "logspace(0, 2, 200)", "z2", "F2")
     for title, passes in ((None, False), ("on logspace(0, 2, 200)", True)):
         fig, axes = lp.bode_axes(title=title)
         lp.plot_bode(axes, s, label="3BM")

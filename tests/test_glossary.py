@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from lg_avc.presentation.glossary import GLOSSARY, GLOSSARY_LINK, glossary_markdown
+from lg_avc.presentation.tables import GLOSSARY, GLOSSARY_LINK, glossary_markdown
 
 NOTEBOOKS = sorted((Path(__file__).resolve().parents[1] / "notebooks").glob("[0-9][0-9]_*.ipynb"))
 

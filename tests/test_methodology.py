@@ -7,12 +7,14 @@ import numpy as np
 import pytest
 import sympy as sp
 
-import lg_avc as la
-from lg_avc import ParameterError
-from lg_avc import audit as au
-from lg_avc.audit import PRINTED_VALUES, ledger, printed_values
-from lg_avc.audit.reproducers import methodology as rp_methodology
-from lg_avc.audit.symbolic import avc as sy
+from lg_avc.core import avc
+from lg_avc.core import frequency as fr
+from lg_avc.core import parameters
+from lg_avc.core.validation import ParameterError
+from lg_avc.audit import reproducers as rp
+from lg_avc.audit.printed import PRINTED_VALUES, printed_values
+from lg_avc.audit.ledger import ledger
+from lg_avc.audit import symbolic as sy
 from lg_avc.studies import methodology as lm
 
 #: Printed Table 4.1 values that do not follow the unrounded rule.
@@ -20,7 +22,7 @@ BREAKS = {"table_4_1.3bm.k2", "table_4_1.3bc.k2", "table_4_1.5bm.k2", "table_4_1
 
 
 def test_rule_reproduces_the_printed_digits_except_the_known_breaks():
-    checks = au.table_4_1_check()
+    checks = rp.table_4_1_check()
     assert len(checks) == 12
     assert {c.key for c in checks if not c.follows_rule} == BREAKS
     for c in checks:
@@ -38,7 +40,7 @@ def test_rule_reproduces_the_printed_digits_except_the_known_breaks():
 def test_a_changed_printed_value_is_detected():
     changed = tuple(dataclasses.replace(v, value=101.27) if v.key == "table_4_1.3bm.k1" else v
                     for v in PRINTED_VALUES)
-    flagged = {c.key for c in au.table_4_1_check(changed) if not c.follows_rule}
+    flagged = {c.key for c in rp.table_4_1_check(changed) if not c.follows_rule}
     assert flagged == BREAKS | {"table_4_1.3bm.k1"}
     row = ledger([v for v in changed if v.key == "table_4_1.3bm.k1"])[0]
     assert row.status == "not reproducible"
@@ -75,8 +77,8 @@ def test_rule_scales_with_the_cycle_time():
 
 def test_rule_models_are_time_scaled_copies():
     p3, p5 = lm.rule_parameters("3BM"), lm.rule_parameters("5BM")
-    poles3 = np.sort_complex(la.avc_state_space(p3).poles()) * p3.cycle_time
-    poles5 = np.sort_complex(la.avc_state_space(p5).poles()) * p5.cycle_time
+    poles3 = np.sort_complex(avc.avc_state_space(p3).poles()) * p3.cycle_time
+    poles5 = np.sort_complex(avc.avc_state_space(p5).poles()) * p5.cycle_time
     np.testing.assert_allclose(poles3, poles5, rtol=1e-10)
     ratio = np.logspace(-1.5, 0.5, 50)
     np.testing.assert_allclose(lm.cycle_rate_response(p3, ratio),
@@ -87,9 +89,9 @@ def test_rule_models_are_time_scaled_copies():
 
 
 def test_frequency_picture_physics():
-    for case in la.CASES:
+    for case in parameters.CASES:
         f = lm.frequency_picture(case)
-        p = la.TABLE_4_1[case]
+        p = parameters.TABLE_4_1[case]
         assert f.operating_frequency == pytest.approx(2 * math.pi / p.cycle_time)
         np.testing.assert_allclose(f.ratios, f.natural_frequencies / f.operating_frequency)
         assert np.all(f.ratios < 0.3)  # both resonances well below the cycle rate
@@ -99,9 +101,9 @@ def test_frequency_picture_physics():
 
 
 def test_normalised_response_static_limit():
-    p = la.TABLE_4_1["3BM"]
+    p = parameters.TABLE_4_1["3BM"]
     static = lm.cycle_rate_response(p, np.array([1e-6]))[0]
-    K = la.stiffness_matrix(p)
+    K = avc.stiffness_matrix(p)
     assert static.real == pytest.approx(p.k3 * np.linalg.inv(K)[1, 1], rel=1e-6)
 
 
@@ -158,19 +160,20 @@ def test_secant_stiffness_lies_between_tangent_stiffnesses():
     s = lm.TABLE_A_1_AIR_SPRING
     assert lm.air_spring_stiffness(s.trapped_length) < sec < lm.air_spring_stiffness(x_in)
     assert x_in == pytest.approx(0.0045)
-    assert sec > 100 * la.TABLE_4_1["5BM"].k3  # far stiffer than any k3 of Table 4.1
+    assert sec > 100 * parameters.TABLE_4_1["5BM"].k3  # far stiffer than any k3 of Table 4.1
 
 
 def test_printed_resolution():
-    assert la.printed_resolution(5.113) == pytest.approx(0.0005)
-    assert la.printed_resolution(266.16) == pytest.approx(0.005)
-    assert la.printed_resolution(75.0) == pytest.approx(0.5)
-    assert la.printed_resolution(87.5) == pytest.approx(0.05)
+    assert fr.printed_resolution(5.113) == pytest.approx(0.0005)
+    assert fr.printed_resolution(266.16) == pytest.approx(0.005)
+    assert fr.printed_resolution(75.0) == pytest.approx(0.5)
+    assert fr.printed_resolution(87.5) == pytest.approx(0.05)
 
 
 def test_reproducers_are_registered_for_every_owned_key():
     keys = {v.key for v in printed_values("table_4_1.") + printed_values("section_3_3.")}
-    assert set(rp_methodology.REPRODUCERS) == keys
+    assert keys <= set(rp.REPRODUCERS)
+    assert {k for k in rp.REPRODUCERS if k.startswith(("table_4_1.", "section_3_3."))} == keys
 
 
 @pytest.mark.parametrize("bad", [0.0, -0.22, float("nan"), float("inf"), "0.22", True, None])
@@ -212,6 +215,6 @@ def test_other_bad_inputs_raise():
     with pytest.raises(ParameterError, match="ratio"):
         lm.cycle_rate_response("3BM", np.array([-1.0, 1.0]))
     with pytest.raises(ParameterError, match="cycle_time"):
-        lm.rule_parameters(la.TABLE_4_1["3BM"].replace(cycle_time=None))
+        lm.rule_parameters(parameters.TABLE_4_1["3BM"].replace(cycle_time=None))
     with pytest.raises(ParameterError, match="frequency_picture.case must be a Table 4.1 case name"):
         lm.frequency_picture("4BM")

@@ -4,61 +4,65 @@ import control as ct
 import numpy as np
 import pytest
 
-import lg_avc as la
+from lg_avc.core import avc
+from lg_avc.core import modal
+from lg_avc.core import parameters
+from lg_avc.core import resolved as rs
+from lg_avc.core import validation
 
-CASES = la.CASES
+CASES = parameters.CASES
 
 
 def upper_by_frequency(poles):
     """Poles in the upper half plane, sorted by frequency."""
-    return la.oscillatory_roots(poles)
+    return rs.oscillatory_roots(poles)
 
 
 @pytest.mark.parametrize("case", CASES)
 def test_modes_are_mass_normalised_and_diagonalise_k(case):
-    p = la.TABLE_4_1[case]
-    modes = la.undamped_modes(p)
+    p = parameters.TABLE_4_1[case]
+    modes = modal.undamped_modes(p)
     Phi, w = modes.shapes, modes.frequencies
-    np.testing.assert_allclose(Phi.T @ la.mass_matrix(p) @ Phi, np.eye(2), atol=1e-12)   # eq. 4.30
-    np.testing.assert_allclose(Phi.T @ la.stiffness_matrix(p) @ Phi, np.diag(w ** 2),
+    np.testing.assert_allclose(Phi.T @ avc.mass_matrix(p) @ Phi, np.eye(2), atol=1e-12)   # eq. 4.30
+    np.testing.assert_allclose(Phi.T @ avc.stiffness_matrix(p) @ Phi, np.diag(w ** 2),
                                rtol=1e-10, atol=1e-9)                                       # eq. 4.31
     assert np.all(np.diff(w) > 0) and np.all(Phi[1] > 0)
     # each mode solves the undamped eigenproblem
-    K, M = la.stiffness_matrix(p), la.mass_matrix(p)
+    K, M = avc.stiffness_matrix(p), avc.mass_matrix(p)
     for k in range(2):
         np.testing.assert_allclose(K @ Phi[:, k], w[k] ** 2 * M @ Phi[:, k], rtol=1e-10)
 
 
 @pytest.mark.parametrize("case", CASES)
 def test_modal_model_without_damping_equals_the_exact_undamped_model(case):
-    p = la.TABLE_4_1[case].replace(c=0.0)
+    p = parameters.TABLE_4_1[case].replace(c=0.0)
     s = np.array([0.7j, 2.0j, 5.5j, 9.0j, 30.0j])
-    np.testing.assert_allclose(la.modal_state_space(p, zeta=0.0)(s), la.avc_state_space(p)(s),
+    np.testing.assert_allclose(modal.modal_state_space(p, zeta=0.0)(s), avc.avc_state_space(p)(s),
                                rtol=1e-9)
 
 
 @pytest.mark.parametrize("case", CASES)
 def test_modal_model_has_the_assumed_damping(case):
-    p = la.TABLE_4_1[case]
-    upper = upper_by_frequency(la.modal_state_space(p, zeta=[0.02, 0.05]).poles())
+    p = parameters.TABLE_4_1[case]
+    upper = upper_by_frequency(modal.modal_state_space(p, zeta=[0.02, 0.05]).poles())
     zeta = -upper.real / np.abs(upper)
-    np.testing.assert_allclose(np.sort(np.abs(upper)), la.undamped_modes(p).frequencies, rtol=1e-12)
+    np.testing.assert_allclose(np.sort(np.abs(upper)), modal.undamped_modes(p).frequencies, rtol=1e-12)
     np.testing.assert_allclose(zeta, [0.02, 0.05], rtol=1e-10)
 
 
 def test_real_damper_is_not_proportional():
-    zeta, coupling = la.modal_damping_ratios("3BM")
+    zeta, coupling = modal.modal_damping_ratios("3BM")
     assert abs(coupling) > 1e-3              # C is not diagonalised by the undamped modes
     assert zeta[0] < 1e-3 < 0.02 < zeta[1]   # in-phase mode nearly undamped
     # light damping: the modal damping ratios predict the exact poles' damping to first order
-    upper = upper_by_frequency(la.avc_state_space("3BM").poles())
+    upper = upper_by_frequency(avc.avc_state_space("3BM").poles())
     np.testing.assert_allclose(-upper.real / np.abs(upper), zeta, rtol=0.05)
 
 
 @pytest.mark.parametrize("case", CASES)
 def test_complex_modes_are_the_poles_and_solve_the_ode(case):
-    ss = la.avc_state_space(case)
-    modes = la.complex_modes(ss)
+    ss = avc.avc_state_space(case)
+    modes = modal.complex_modes(ss)
     np.testing.assert_allclose(modes.eigenvalues, upper_by_frequency(ss.poles()), rtol=1e-10)
     for k in range(2):
         v, lam = modes.eigenvectors[:, k], modes.eigenvalues[k]
@@ -68,29 +72,29 @@ def test_complex_modes_are_the_poles_and_solve_the_ode(case):
         t = np.linspace(0.0, 3.0, 31)
         x0 = 2.0 * v.real
         expected = ct.initial_response(ss, T=t, X0=x0).outputs
-        np.testing.assert_allclose(2.0 * la.complex_mode_motion(modes, k, t).real, expected,
+        np.testing.assert_allclose(2.0 * modal.complex_mode_motion(modes, k, t).real, expected,
                                    atol=1e-6)
 
 
 @pytest.mark.parametrize("case", CASES)
 def test_free_response_equals_simulation(case):
-    ss = la.avc_state_space(case)
+    ss = avc.avc_state_space(case)
     t = np.linspace(0.0, 10.0, 201)
     x0 = np.array([0.01, -0.02, 0.03, 0.0])
-    np.testing.assert_allclose(la.free_response(ss, x0, t), ct.initial_response(ss, T=t, X0=x0).outputs,
+    np.testing.assert_allclose(modal.free_response(ss, x0, t), ct.initial_response(ss, T=t, X0=x0).outputs,
                                atol=1e-7)
 
 
 def test_modal_free_response_is_exact_when_damping_is_zero():
-    p = la.TABLE_4_1["5BM"].replace(c=0.0)
+    p = parameters.TABLE_4_1["5BM"].replace(c=0.0)
     t = np.linspace(0.0, 8.0, 161)
     z0 = np.array([0.002, 0.01, -0.004, 0.0])
-    np.testing.assert_allclose(la.modal_free_response(p, z0, t, zeta=0.0),
-                               la.free_response(la.avc_state_space(p), z0, t), atol=1e-12)
+    np.testing.assert_allclose(modal.modal_free_response(p, z0, t, zeta=0.0),
+                               modal.free_response(avc.avc_state_space(p), z0, t), atol=1e-12)
 
 
 def test_complex_modes_reject_overdamped_systems():
-    with pytest.raises(la.ParameterError, match="conjugate pair"):
-        la.complex_modes(la.avc_state_space(la.TABLE_4_1["3BM"].replace(c=1e4)))
-    with pytest.raises(la.ParameterError, match="mode"):
-        la.complex_mode_motion(la.complex_modes(la.avc_state_space("3BM")), 2, [0.0])
+    with pytest.raises(validation.ParameterError, match="conjugate pair"):
+        modal.complex_modes(avc.avc_state_space(parameters.TABLE_4_1["3BM"].replace(c=1e4)))
+    with pytest.raises(validation.ParameterError, match="mode"):
+        modal.complex_mode_motion(modal.complex_modes(avc.avc_state_space("3BM")), 2, [0.0])

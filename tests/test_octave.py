@@ -18,8 +18,8 @@ from pathlib import Path
 
 import pytest
 
-from lg_avc.audit import ledger
-from lg_avc.audit.hypothesis_register import HYPOTHESIS_REGISTER
+from lg_avc.audit.ledger import ledger
+from lg_avc.audit.hypotheses import HYPOTHESIS_REGISTER
 
 ROOT = Path(__file__).resolve().parents[1]
 SCRIPTED = [h for h in HYPOTHESIS_REGISTER if h.script]

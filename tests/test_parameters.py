@@ -6,45 +6,48 @@ import math
 import numpy as np
 import pytest
 
-import lg_avc as la
-from lg_avc import ParameterError
-from lg_avc import presentation as lp
+from lg_avc.core import avc
+from lg_avc.core import frequency as fr
+from lg_avc.core import modal
+from lg_avc.core import parameters
+from lg_avc.core.validation import ParameterError
+from lg_avc.presentation import style as lp
 
-GOOD = dict(la.TABLE_4_1["3BM"].__dict__)
+GOOD = dict(parameters.TABLE_4_1["3BM"].__dict__)
 
 
 def test_table_4_1_exactly_as_printed():
-    t = la.TABLE_4_1
+    t = parameters.TABLE_4_1
     assert list(t) == ["3BM", "5BM", "3BC"]
     assert (t["3BM"].k1, t["3BM"].k2, t["3BM"].k3, t["3BM"].c) == (101.17, 266.16, 165.29, 3.26)
     assert (t["5BM"].k1, t["5BM"].k2, t["5BM"].k3, t["5BM"].c) == (249.82, 657.98, 408.16, 5.113)
     assert t["3BC"] == t["3BM"].replace(F1=212.5, F2=212.5)
-    assert [t[c].F2 for c in la.CASES] == [75.0, 87.5, 212.5]
-    assert all(t[c].F1 == t[c].F2 for c in la.CASES)
-    assert [t[c].cycle_time for c in la.CASES] == [0.22, 0.14, 0.22]
-    assert all((t[c].M1, t[c].M2) == (10.0, 25.0) for c in la.CASES)
+    assert [t[c].F2 for c in parameters.CASES] == [75.0, 87.5, 212.5]
+    assert all(t[c].F1 == t[c].F2 for c in parameters.CASES)
+    assert [t[c].cycle_time for c in parameters.CASES] == [0.22, 0.14, 0.22]
+    assert all((t[c].M1, t[c].M2) == (10.0, 25.0) for c in parameters.CASES)
 
 
 def test_table_is_read_only_and_frozen():
     with pytest.raises(TypeError):
-        la.TABLE_4_1["3BM"] = la.TABLE_4_1["5BM"]  # type: ignore[index]
+        parameters.TABLE_4_1["3BM"] = parameters.TABLE_4_1["5BM"]  # type: ignore[index]
     with pytest.raises(dataclasses.FrozenInstanceError):
-        la.TABLE_4_1["3BM"].M1 = 1.0  # type: ignore[misc]
+        parameters.TABLE_4_1["3BM"].M1 = 1.0  # type: ignore[misc]
 
 
 def test_unknown_case_lists_valid_names():
     with pytest.raises(KeyError) as err:
-        la.TABLE_4_1["4BM"]
+        parameters.TABLE_4_1["4BM"]
     for name in ("3BM", "5BM", "3BC"):
         assert name in str(err.value)
     with pytest.raises(ParameterError, match="avc_state_space.p must be a Table 4.1 case name"):
-        la.avc_state_space("3bm")
+        avc.avc_state_space("3bm")
 
 
 def test_operating_frequency():
-    assert math.isclose(la.TABLE_4_1["5BM"].operating_frequency, 2 * math.pi / 0.14)
+    assert math.isclose(parameters.TABLE_4_1["5BM"].operating_frequency, 2 * math.pi / 0.14)
     with pytest.raises(ParameterError, match="cycle_time"):
-        la.TABLE_4_1["3BM"].replace(cycle_time=None).operating_frequency
+        parameters.TABLE_4_1["3BM"].replace(cycle_time=None).operating_frequency
 
 
 @pytest.mark.parametrize(
@@ -68,7 +71,7 @@ def test_operating_frequency():
 )
 def test_bad_parameters_raise_naming_the_field(field, value, words):
     with pytest.raises(ParameterError) as err:
-        la.AVCParameters(**dict(GOOD, **{field: value}))
+        parameters.AVCParameters(**dict(GOOD, **{field: value}))
     message = str(err.value)
     assert f"AVCParameters.{field}" in message
     assert words in message
@@ -77,31 +80,31 @@ def test_bad_parameters_raise_naming_the_field(field, value, words):
 
 def test_replace_validates_too():
     with pytest.raises(ParameterError, match="AVCParameters.M1"):
-        la.TABLE_4_1["3BM"].replace(M1=-1.0)
+        parameters.TABLE_4_1["3BM"].replace(M1=-1.0)
 
 
 def test_numbers_are_normalised_to_float():
-    p = la.AVCParameters(**dict(GOOD, M1=np.float32(10), k1=101))
+    p = parameters.AVCParameters(**dict(GOOD, M1=np.float32(10), k1=101))
     assert type(p.M1) is float and type(p.k1) is float
     assert p.c == 3.26 and p.F1 == 75.0
 
 
 def test_c_zero_is_allowed():
-    assert la.TABLE_4_1["3BM"].replace(c=0).c == 0.0
+    assert parameters.TABLE_4_1["3BM"].replace(c=0).c == 0.0
 
 
 @pytest.mark.parametrize(
     "call, words",
     [
-        (lambda: la.avc_state_space("3BM", input_scaling="volts"), "input_scaling"),
-        (lambda: la.modal_state_space("3BM", zeta=-0.01), "zeta"),
-        (lambda: la.modal_state_space("3BM", zeta=math.nan), "zeta"),
-        (lambda: la.log_grid(10.0, 1.0), "w_min"),
-        (lambda: la.log_grid(0.0, 1.0), "w_min"),
-        (lambda: la.log_grid(1.0, 10.0, points_per_decade=0), "points_per_decade"),
-        (lambda: la.poles_over_damping("3BM", np.array([-1.0])), "c_values"),
-        (lambda: la.get_case(3), "case"),
-        (lambda: la.free_response(la.avc_state_space("3BM"), [0.0, 1.0], [0.0]), "x0"),
+        (lambda: avc.avc_state_space("3BM", input_scaling="volts"), "input_scaling"),
+        (lambda: modal.modal_state_space("3BM", zeta=-0.01), "zeta"),
+        (lambda: modal.modal_state_space("3BM", zeta=math.nan), "zeta"),
+        (lambda: fr.log_grid(10.0, 1.0), "w_min"),
+        (lambda: fr.log_grid(0.0, 1.0), "w_min"),
+        (lambda: fr.log_grid(1.0, 10.0, points_per_decade=0), "points_per_decade"),
+        (lambda: avc.poles_over_damping("3BM", np.array([-1.0])), "c_values"),
+        (lambda: parameters.get_case(3), "case"),
+        (lambda: modal.free_response(avc.avc_state_space("3BM"), [0.0, 1.0], [0.0]), "x0"),
         (lambda: lp.case_style("4BM"), "4BM"),
         (lambda: lp.save_figure(None, "Figure 1"), "figure name"),
     ],

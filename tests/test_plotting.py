@@ -5,9 +5,10 @@ import hashlib
 import matplotlib.pyplot as plt
 import numpy as np
 
-import lg_avc as la
-from lg_avc import presentation as lp
-from lg_avc.presentation import Table
+from lg_avc.core import avc
+from lg_avc.core import resolved as rs
+from lg_avc.presentation import style as lp
+from lg_avc.presentation.tables import Table
 
 
 def test_thesis_line_conventions():
@@ -21,7 +22,7 @@ def test_thesis_line_conventions():
 def _bode_figure():
     lp.use_style()
     fig, axes = lp.bode_axes()
-    lp.plot_bode(axes, la.resolved_response(la.avc_state_space("3BM"), 1.0, 10.0, "z2", "F2"),
+    lp.plot_bode(axes, rs.resolved_response(avc.avc_state_space("3BM"), 1.0, 10.0, "z2", "F2"),
                  **lp.case_style("3BM"))
     axes[0].legend()
     return fig

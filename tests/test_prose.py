@@ -22,7 +22,7 @@ from pathlib import Path
 
 import pytest
 
-from lg_avc.audit import PRINTED_VALUES
+from lg_avc.audit.printed import PRINTED_VALUES
 
 NOTEBOOKS = sorted((Path(__file__).resolve().parents[1] / "notebooks").glob("[0-9][0-9]_*.ipynb"))
 

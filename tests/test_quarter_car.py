@@ -6,18 +6,22 @@ import control as ct
 import numpy as np
 import pytest
 
-import lg_avc as la
-from lg_avc import ParameterError
-from lg_avc import audit as au
-from lg_avc.audit import Reproduction, ledger, printed_values
-from lg_avc.audit import errata as E
-from lg_avc.audit.claims import chapter_5 as claims5
-from lg_avc.audit.errata import quarter_car as E_qc
-from lg_avc.audit.errata.compare import differs
-from lg_avc.audit.errata.registry import all_errata
-from lg_avc.audit.reproducers import quarter_car as rp_quarter_car
-from lg_avc.audit.symbolic import quarter_car as sq
+from lg_avc.core import frequency as fr
+from lg_avc.core import lti
+from lg_avc.core import validation
+from lg_avc.core.validation import ParameterError
+from lg_avc.audit import reproduction
+from lg_avc.audit.reproduction import Reproduction
+from lg_avc.audit.ledger import ledger
+from lg_avc.audit.printed import printed_values
+from lg_avc.audit import errata as er
+from lg_avc.audit import claims
+from lg_avc.audit.errata import differs
+from lg_avc.audit.errata import all_errata
+from lg_avc.audit import reproducers as rp
+from lg_avc.audit import symbolic as sy
 from lg_avc.studies import quarter_car as qc
+from lg_avc.studies import road as roads
 
 RNG = np.random.default_rng(20090705)
 P44, P45, P46 = qc.TABLE_5_1, qc.TABLE_5_2, qc.TABLE_5_3
@@ -116,19 +120,19 @@ def test_46_state_derivative_and_outputs_equal_eom():
 ])
 def test_numeric_model_equals_sympy_derivation(model, sys_fn, names):
     sys = sys_fn()
-    derived = sq.derived_matrices(model)
+    derived = sy.derived_matrices(model)
     p = {"[45]": P45, "[46]": P46}.get(model, P44)
     for sym_name, target in names.items():
-        expected = sq.numeric_matrix(derived[sym_name], p)
+        expected = sy.numeric_matrix(derived[sym_name], p)
         actual = sys.A if target == "A" else sys.B[:, target[1]]
         np.testing.assert_allclose(actual, expected, rtol=1e-12, atol=1e-12)
 
 
 def test_46_output_matrices_equal_sympy_derivation():
-    derived = sq.derived_matrices("[46]")
+    derived = sy.derived_matrices("[46]")
     sys = qc.plant_46(P46)
-    np.testing.assert_allclose(sys.C[:2], sq.numeric_matrix(derived["C"], P46), rtol=1e-12)
-    np.testing.assert_allclose(sys.D[:2, [1]], sq.numeric_matrix(derived["D"], P46), rtol=1e-12)
+    np.testing.assert_allclose(sys.C[:2], sy.numeric_matrix(derived["C"], P46), rtol=1e-12)
+    np.testing.assert_allclose(sys.D[:2, [1]], sy.numeric_matrix(derived["D"], P46), rtol=1e-12)
 
 
 # ------------------------------------------------------------------------- LQR
@@ -138,7 +142,7 @@ def test_lqr_closed_loops_are_stable_and_solve_the_riccati_equation(name):
     plant = qc.plant_45(P45)
     A, B = plant.A, plant.B[:, [0]]
     d = qc.lqr_design_45(name, P45)
-    assert la.riccati_residual(A, B, d.Q, d.R, d.S) < 1e-10
+    assert lti.riccati_residual(A, B, d.Q, d.R, d.S) < 1e-10
     np.testing.assert_allclose(d.K, np.linalg.solve(d.R, B.T @ d.S), rtol=1e-9)
     assert np.all(np.linalg.eigvalsh(d.S) > 0)
     loop = qc.closed_loop_45(d, P45)
@@ -168,7 +172,7 @@ def test_lqr_is_optimal_against_perturbed_gains():
 
 
 def test_unknown_lqr_weighting_raises():
-    with pytest.raises(la.ParameterError, match="lqr_design_45.weights must be one of .'A'"):
+    with pytest.raises(validation.ParameterError, match="lqr_design_45.weights must be one of .'A'"):
         qc.lqr_design_45("F")
 
 
@@ -177,7 +181,7 @@ def test_h2_design_solves_riccati_and_is_stable(ct_):
     p = P46.replace(ct=ct_)
     plant = qc.plant_46(p)
     d = qc.h2_design_46(qc.DEFAULT_H2_WEIGHTS, p)
-    assert la.riccati_residual(plant.A, plant.B[:, [1]], d.Q, d.R, d.S, d.N) < 1e-10
+    assert lti.riccati_residual(plant.A, plant.B[:, [1]], d.Q, d.R, d.S, d.N) < 1e-10
     loop = qc.closed_loop_46(d, p)
     assert np.all(loop.poles().real < 0)
     np.testing.assert_allclose(loop.A, plant.A - plant.B[:, [1]] @ d.K, rtol=1e-12, atol=1e-9)
@@ -188,10 +192,10 @@ def test_46_invariant_point_without_tyre_damping_only():
     for ct_, invariant in ((0.0, True), (P46.ct, False)):
         p = P46.replace(ct=ct_)
         w = np.array([qc.invariant_frequencies_46(p)["travel"]])
-        force_to_travel = qc.channel_response(qc.plant_46(p), w, "travel", "u")
+        force_to_travel = roads.channel_response(qc.plant_46(p), w, "travel", "u")
         assert bool(abs(force_to_travel[0]) < 1e-12) is invariant
-        pas = qc.road_frequency_response(qc.passive_46(p), w, "travel")
-        act = qc.road_frequency_response(qc.closed_loop_46(None, p), w, "travel")
+        pas = roads.road_frequency_response(qc.passive_46(p), w, "travel")
+        act = roads.road_frequency_response(qc.closed_loop_46(None, p), w, "travel")
         assert bool(np.isclose(abs(act[0]), abs(pas[0]), rtol=1e-9)) is invariant
 
 
@@ -199,7 +203,7 @@ def test_46_invariant_point_without_tyre_damping_only():
 
 def test_44_road_velocity_step_leaves_no_deflection():
     for kind in qc.SUSPENSIONS_44:
-        final = qc.steady_state(qc.suspension_44(kind), "zr_dot")
+        final = roads.steady_state(qc.suspension_44(kind), "zr_dot")
         assert final["travel"] == pytest.approx(0.0, abs=1e-12)
         assert final["tyre_defl"] == pytest.approx(0.0, abs=1e-12)
         assert final["zs_dot"] == pytest.approx(1.0)
@@ -209,25 +213,25 @@ def test_44_road_velocity_step_leaves_no_deflection():
 def test_44_road_displacement_step_returns_to_rest():
     t = np.linspace(0.0, 20.0, 4001)
     for out in ("travel", "tyre_defl"):
-        r = qc.road_step_response(qc.passive_44(), t, out, "displacement")
+        r = roads.road_step_response(qc.passive_44(), t, out, "displacement")
         assert r.final == 0.0
         assert abs(r.y[-1]) < 1e-6 * np.max(np.abs(r.y))
     # the tyre deflects by the full step at t = 0+, the suspension not at all
-    assert qc.road_step_response(qc.passive_44(), t, "tyre_defl", "displacement").y[0] == pytest.approx(-1.0)
-    assert qc.road_step_response(qc.passive_44(), t, "travel", "displacement").y[0] == 0.0
+    assert roads.road_step_response(qc.passive_44(), t, "tyre_defl", "displacement").y[0] == pytest.approx(-1.0)
+    assert roads.road_step_response(qc.passive_44(), t, "travel", "displacement").y[0] == 0.0
 
 
 def test_44_printed_road_column_breaks_the_static_behaviour():
-    final = qc.steady_state(sq.printed_state_space("[44] passive"), "zr_dot")
+    final = roads.steady_state(sy.printed_state_space("[44] passive"), "zr_dot")
     assert final["tyre_defl"] == pytest.approx(2 * P44.bt / P44.kt)
     assert final["zs_dot"] == pytest.approx(-1.0)
 
 
 def test_45_and_46_road_step_leaves_no_suspension_deflection():
-    final45 = qc.steady_state(qc.passive_45(), "zt")
+    final45 = roads.steady_state(qc.passive_45(), "zt")
     assert final45["travel"] == pytest.approx(0.0, abs=1e-12)
     assert final45["zs"] == pytest.approx(1.0) and final45["zu"] == pytest.approx(1.0)
-    final46 = qc.steady_state(qc.passive_46(), "w_dot")
+    final46 = roads.steady_state(qc.passive_46(), "w_dot")
     assert final46["travel"] == pytest.approx(0.0, abs=1e-12)
     assert final46["tyre_defl"] == pytest.approx(0.0, abs=1e-12)
 
@@ -249,20 +253,20 @@ def test_natural_frequencies_solve_the_undamped_eigenproblem():
 def test_fast_responses_equal_python_control():
     sys = qc.passive_44()
     w = np.logspace(-1, 3, 50)
-    np.testing.assert_allclose(qc.channel_response(sys, w, "travel", "zr_dot"),
+    np.testing.assert_allclose(roads.channel_response(sys, w, "travel", "zr_dot"),
                                sys(1j * w)[0, 0], rtol=1e-10)
     t = np.linspace(0.0, 3.0, 301)
     sub = sys[["travel"], ["zr_dot"]]
     for kind, fn in (("step", ct.step_response), ("impulse", ct.impulse_response)):
         ref = np.asarray(fn(sub, t).outputs).ravel()
-        np.testing.assert_allclose(qc.channel_time_response(sys, t, "travel", "zr_dot", kind),
+        np.testing.assert_allclose(roads.channel_time_response(sys, t, "travel", "zr_dot", kind),
                                    ref, atol=1e-9 * np.max(np.abs(ref)))
 
 
 def test_road_displacement_response_is_jw_times_velocity_response():
     sys, w = qc.passive_46(), np.logspace(0, 2, 7)
-    np.testing.assert_allclose(qc.road_frequency_response(sys, w, "travel", "displacement"),
-                               1j * w * qc.road_frequency_response(sys, w, "travel", "velocity"))
+    np.testing.assert_allclose(roads.road_frequency_response(sys, w, "travel", "displacement"),
+                               1j * w * roads.road_frequency_response(sys, w, "travel", "velocity"))
 
 
 def test_sweep_matches_the_interconnected_models():
@@ -270,8 +274,8 @@ def test_sweep_matches_the_interconnected_models():
     for i, v1 in enumerate((0.0, 1500.0)):
         for j, v2 in enumerate((0.0, 6000.0)):
             sys = qc.smart_44(P44, v1, v2)
-            exact = qc.resolved_road_response(sys, 0.5, 500.0, "travel").highest_peak()
-            H = qc.road_frequency_response(sys, la.log_grid(0.5, 500.0, 400), "travel")
+            exact = roads.resolved_road_response(sys, 0.5, 500.0, "travel").highest_peak()
+            H = roads.road_frequency_response(sys, fr.log_grid(0.5, 500.0, 400), "travel")
             # the sweep's peak is the exact one, never below what the grid shows
             assert sweep["peak_db"][i, j] == pytest.approx(exact.magnitude_db, abs=1e-9)
             assert sweep["peak_hz"][i, j] == pytest.approx(exact.frequency / (2 * np.pi), rel=1e-6)
@@ -286,17 +290,17 @@ def test_45_physical_plant_is_the_same_car():
     np.testing.assert_allclose(np.sort_complex(absolute.poles()), np.sort_complex(physical.poles()), rtol=1e-10)
     w = np.logspace(-1, 3, 9)
     for out in ("travel", "zs_ddot"):
-        np.testing.assert_allclose(qc.road_frequency_response(qc.passive_45(P45, "physical"), w, out, "displacement"),
-                                   qc.road_frequency_response(qc.passive_45(P45), w, out, "displacement"),
+        np.testing.assert_allclose(roads.road_frequency_response(qc.passive_45(P45, "physical"), w, out, "displacement"),
+                                   roads.road_frequency_response(qc.passive_45(P45), w, out, "displacement"),
                                    rtol=1e-9)
-        np.testing.assert_allclose(qc.channel_response(physical, w, out, "Fu"),
-                                   qc.channel_response(absolute, w, out, "Fu"), rtol=1e-9)
+        np.testing.assert_allclose(roads.channel_response(physical, w, out, "Fu"),
+                                   roads.channel_response(absolute, w, out, "Fu"), rtol=1e-9)
 
 
 def test_45_physical_lqr_settles_to_zero_travel_and_absolute_lqr_keeps_an_offset():
     for name in qc.LQR_WEIGHTS:
         phys = qc.closed_loop_45(qc.lqr_design_45(name, P45, "physical"), P45)
-        r = qc.road_step_response(phys, qc.CLAIM_T, "travel", "displacement")
+        r = roads.road_step_response(phys, roads.CLAIM_T, "travel", "displacement")
         assert r.final == 0.0 and abs(r.y[-1]) < 1e-4          # the slowest pole of LQR C: -0.63 1/s
         d = qc.lqr_design_45(name, P45)
         absolute = qc.closed_loop_45(d, P45)
@@ -304,13 +308,13 @@ def test_45_physical_lqr_settles_to_zero_travel_and_absolute_lqr_keeps_an_offset
         # at rest zu = zt = 1 (tyre), and Fu = -K x = -(K_zs zs + K_zu) must equal -ks (zs - 1)
         K = d.K.ravel()
         zs = (P45.ks + K[3]) / (P45.ks - K[1])
-        assert qc.steady_state(absolute, "zt")["travel"] == pytest.approx(zs - 1.0, rel=1e-9)
+        assert roads.steady_state(absolute, "zt")["travel"] == pytest.approx(zs - 1.0, rel=1e-9)
     with pytest.raises(ParameterError, match="coordinates"):
         qc.plant_45(P45, "relative")
 
 
 def test_45_formulations_table():
-    rows = {(r.model, r.coordinates): r for r in qc.formulations_45(P45)}
+    rows = {(r.model, r.coordinates): r for r in roads.formulations_45(P45)}
     assert len(rows) == 2 * (1 + len(qc.LQR_WEIGHTS))
     for name in ("Fu = 0", *(f"LQR {n}" for n in qc.LQR_WEIGHTS)):
         a, p = rows[(name, "absolute")], rows[(name, "physical")]
@@ -325,24 +329,24 @@ def test_road_channel_is_the_resolved_response_of_the_road_input():
     sys = qc.passive_46()
     w = np.logspace(0, 2, 7)
     for road in ("velocity", "displacement"):
-        np.testing.assert_allclose(la.frequency_response(qc.road_channel(sys, "travel", road), w, 0, 0),
-                                   qc.road_frequency_response(sys, w, "travel", road), rtol=1e-10)
-    r = qc.resolved_road_response(sys, 1.0, 500.0, "travel", "displacement")
+        np.testing.assert_allclose(fr.frequency_response(roads.road_channel(sys, "travel", road), w, 0, 0),
+                                   roads.road_frequency_response(sys, w, "travel", road), rtol=1e-10)
+    r = roads.resolved_road_response(sys, 1.0, 500.0, "travel", "displacement")
     assert r.resolved and r.highest_peak().magnitude >= np.max(np.abs(
-        qc.road_frequency_response(sys, la.log_grid(1.0, 500.0, 400), "travel", "displacement")))
+        roads.road_frequency_response(sys, fr.log_grid(1.0, 500.0, 400), "travel", "displacement")))
     with pytest.raises(ParameterError, match="road"):
-        qc.road_channel(qc.passive_45(), "travel", "velocity")
+        roads.road_channel(qc.passive_45(), "travel", "velocity")
 
 
 def test_decade_band_and_settling_time():
-    assert qc.decade_band([1.3, 3.4]) == (1.0, 10.0)
-    assert qc.decade_band([7.9, 21.6]) == (1.0, 100.0)
-    assert all(math.isnan(x) for x in qc.decade_band([]))
+    assert roads.decade_band([1.3, 3.4]) == (1.0, 10.0)
+    assert roads.decade_band([7.9, 21.6]) == (1.0, 100.0)
+    assert all(math.isnan(x) for x in roads.decade_band([]))
     t = np.linspace(0.0, 10.0, 10001)
-    r = qc.RoadResponse(t, np.exp(-t), 0.0)
-    assert qc.settling_time(r) == pytest.approx(-np.log(0.02), abs=2e-3)
+    r = roads.RoadResponse(t, np.exp(-t), 0.0)
+    assert roads.settling_time(r) == pytest.approx(-np.log(0.02), abs=2e-3)
     with pytest.raises(ParameterError, match="not settled"):
-        qc.settling_time(qc.RoadResponse(t[:100], np.exp(-t[:100]), 0.0))
+        roads.settling_time(roads.RoadResponse(t[:100], np.exp(-t[:100]), 0.0))
 
 
 # ------------------------------------------------------------------ bad input
@@ -381,32 +385,32 @@ def test_bad_choices_raise():
     with pytest.raises(ParameterError, match="passive"):
         qc.suspension_44("active")
     with pytest.raises(ParameterError, match="road"):
-        qc.road_frequency_response(qc.passive_44(), [1.0], "travel", "acceleration")
+        roads.road_frequency_response(qc.passive_44(), [1.0], "travel", "acceleration")
     with pytest.raises(ParameterError, match="ramp"):
-        qc.road_step_response(qc.passive_45(), [0.0, 1.0], "travel", "velocity")
+        roads.road_step_response(qc.passive_45(), [0.0, 1.0], "travel", "velocity")
     with pytest.raises(ParameterError, match="outputs"):
-        qc.channel_response(qc.passive_44(), [1.0], "zs", "zr_dot")
+        roads.channel_response(qc.passive_44(), [1.0], "zs", "zr_dot")
     with pytest.raises(ParameterError, match="SmartSuspensionParameters"):
         qc.plant_44(P46)
     with pytest.raises(ParameterError, match="model must be"):
-        sq.derived_matrices("[47]")
+        sy.derived_matrices("[47]")
 
 
 # ------------------------------------------------------------------- the audit
 
 def test_every_erratum_holds_and_is_collected():
-    ids = [e.id for e in E_qc.ERRATA]
+    ids = [e.id for e in er.ERRATA]
     assert len(ids) == len(set(ids))
     collected = {e.id for e in all_errata()}
-    for e in E_qc.ERRATA:
+    for e in er.ERRATA:
         assert e.holds(), e.id
         assert e.id in collected
 
 
 def test_printed_matrices_differ_exactly_where_an_erratum_says_so():
-    matrix_errata = [e for e in E_qc.ERRATA if e.location.startswith("Eq. 5.")]
+    matrix_errata = [e for e in er.ERRATA if e.location.startswith("Eq. 5.")]
     disagreeing = []
-    for m in E.MATRIX_AUDIT:
+    for m in er.MATRIX_AUDIT:
         agrees = m.agrees()
         assert agrees is (not differs(m.printed(), m.derived()))   # cancel = simplify
         if not agrees:
@@ -418,7 +422,7 @@ def test_printed_matrices_differ_exactly_where_an_erratum_says_so():
 
 
 def test_eq_5_17_differs_only_in_the_sprung_damping_entry():
-    d = sq.derived_matrices("[45]")["A"] - sq.printed_matrices("[45]")["A"]
+    d = sy.derived_matrices("[45]")["A"] - sy.printed_matrices("[45]")["A"]
     nonzero = [(i, j) for i in range(4) for j in range(4) if not (d[i, j]).equals(0)]
     assert nonzero == [(0, 0)]
 
@@ -427,18 +431,18 @@ def test_eq_5_17_differs_only_in_the_sprung_damping_entry():
 
 def test_every_chapter_5_value_has_a_reproducer():
     keys = {pv.key for pv in printed_values("section_5")}
-    assert keys and keys <= set(rp_quarter_car.REPRODUCERS)
-    assert set(rp_quarter_car.REPRODUCERS) <= keys
+    assert keys and keys <= set(rp.REPRODUCERS)
+    assert {k for k in rp.REPRODUCERS if k.startswith("section_5")} == keys
 
 
 def test_chapter_5_ledger_rows_are_computed():
     pv = printed_values("section_5_2_2.[45].resonance")[0]
-    assert isinstance(rp_quarter_car.REPRODUCERS[pv.key](pv), Reproduction)
+    assert isinstance(rp.REPRODUCERS[pv.key](pv), Reproduction)
     rows = {r.key: r for r in ledger(printed_values("section_5"))}
     for r in rows.values():
         assert math.isfinite(r.reproduced)
         assert r.tolerance > 0 or r.form != "number"
-        assert r.status in au.STATUSES
+        assert r.status in reproduction.STATUSES
     # the paper's [44] band holds the plant's two resonances, computed independently
     nf = qc.body_wheel_modes(P44)
     low = rows["section_5_1_5.[44].paper_resonance_band_low"]
@@ -446,7 +450,7 @@ def test_chapter_5_ledger_rows_are_computed():
 
 
 def test_claim_checks_evaluate_their_criterion():
-    checks = claims5.claim_checks()
+    checks = claims.claim_checks()
     assert len(checks) > 10
     by_quantity = {c.quantity: c for c in checks}
     lqr = by_quantity["largest real part of the LQR C closed-loop poles"]

@@ -5,21 +5,16 @@ import csv
 import dataclasses
 import io
 import math
-import types
 
 import pytest
 
-from lg_avc import audit as au
-from lg_avc.audit import PRINTED_VALUES, PrintedValue, registry
-from lg_avc.audit import evidence as ev
-from lg_avc.audit.hypothesis_register import (
-    HYPOTHESIS_IDS,
-    HYPOTHESIS_REGISTER,
-    RULE_SEARCH,
-    hypothesis,
-    rule_search,
-)
-from lg_avc.presentation import ledger_view as lv
+from lg_avc.audit import ledger as ldg
+from lg_avc.audit import printed as prv
+from lg_avc.audit import reproduction
+from lg_avc.audit import reproducers as rp
+from lg_avc.audit.printed import PRINTED_VALUES, PrintedValue
+from lg_avc.audit.hypotheses import HYPOTHESIS_IDS, HYPOTHESIS_REGISTER, RULE_SEARCH, hypothesis, rule_search
+from lg_avc.presentation import tables as tb
 
 KNOWN = ("h", "typo", "grid", "a", "b")
 
@@ -30,64 +25,64 @@ def pv(value, key="x.case.q", unit="dB", form="number", group="", source=""):
 
 
 def E(reason, value, hypothesis=None, **kw):
-    return au.Explanation(reason, value, hypothesis, **kw)
+    return reproduction.Explanation(reason, value, hypothesis, **kw)
 
 
 # --- the status of one value ------------------------------------------------------------
 
 def test_status_follows_the_values_not_a_label():
-    rep_ = au.Reproduction(10.0, 0.5, (E("grid", 12.0, "grid"), E("typo", 14.0, "typo")))
-    assert au.judge(pv(10.4), rep_).status == "reproduced"
-    v = au.judge(pv(11.6), rep_)
+    rep_ = reproduction.Reproduction(10.0, 0.5, (E("grid", 12.0, "grid"), E("typo", 14.0, "typo")))
+    assert reproduction.judge(pv(10.4), rep_).status == "reproduced"
+    v = reproduction.judge(pv(11.6), rep_)
     assert (v.status, v.reason, v.hypothesis, v.explained) == ("explained", "grid", "grid", 12.0)
-    assert au.judge(pv(13.9), rep_).hypothesis == "typo"
-    v = au.judge(pv(20.0), rep_)
+    assert reproduction.judge(pv(13.9), rep_).hypothesis == "typo"
+    v = reproduction.judge(pv(20.0), rep_)
     assert v.status == "not reproducible" and v.hypothesis == ""
     assert "-10" in v.reason and "grid -> 12" in v.reason and "typo -> 14" in v.reason
     assert v.tried == (("grid", 12.0), ("typo", 14.0))
 
 
 def test_only_a_named_hypothesis_explains_and_rivals_are_named():
-    unnamed = au.Reproduction(0.0, 1.0, (E("a reading", 5.0),))
-    assert au.judge(pv(5.0), unnamed).status == "not reproducible"
-    both = au.Reproduction(0.0, 1.0, (E("a", 5.0, "a"), E("b", 5.5, "b")))
-    v = au.judge(pv(5.2), both)
+    unnamed = reproduction.Reproduction(0.0, 1.0, (E("a reading", 5.0),))
+    assert reproduction.judge(pv(5.0), unnamed).status == "not reproducible"
+    both = reproduction.Reproduction(0.0, 1.0, (E("a", 5.0, "a"), E("b", 5.5, "b")))
+    v = reproduction.judge(pv(5.2), both)
     assert v.hypothesis == "a" and v.rivals == ("b",) and "also explained by b" in v.reason
-    assert au.judge(pv(1.0), both).status == "reproduced"        # |1 - 0| == tolerance
-    assert au.judge(pv(5.2), both, allowed=("b",)).hypothesis == "b"
+    assert reproduction.judge(pv(1.0), both).status == "reproduced"        # |1 - 0| == tolerance
+    assert reproduction.judge(pv(5.2), both, allowed=("b",)).hypothesis == "b"
 
 
 def test_non_finite_values_never_count_as_agreement():
-    v = au.judge(pv(1.0), au.Reproduction(math.inf, 1e9, (E("nan", math.nan, "h"),)))
+    v = reproduction.judge(pv(1.0), reproduction.Reproduction(math.inf, 1e9, (E("nan", math.nan, "h"),)))
     assert v.status == "not reproducible" and "no finite value" in v.reason
 
 
 def test_a_value_resting_on_a_hypothesis_is_explained_never_reproduced():
-    rep_ = au.Reproduction(3.0, 0.01, hypothesis="h", note="rule")
-    assert au.judge(pv(3.0), rep_) == au.Verdict("explained", "rule", "h", 3.0, (), ("h",),
+    rep_ = reproduction.Reproduction(3.0, 0.01, hypothesis="h", note="rule")
+    assert reproduction.judge(pv(3.0), rep_) == reproduction.Verdict("explained", "rule", "h", 3.0, (), ("h",),
                                                  (("h", 3.0),))
-    assert "under h" in au.judge(pv(4.0), rep_).reason
+    assert "under h" in reproduction.judge(pv(4.0), rep_).reason
 
 
 def test_an_approximate_statement_is_consistent_when_every_value_falls_in_its_interval():
-    band = au.Reproduction(2.0, math.nan, (E("rad/s as Hz", 30.0, "h", values=(20.0, 30.0)),),
+    band = reproduction.Reproduction(2.0, math.nan, (E("rad/s as Hz", 30.0, "h", values=(20.0, 30.0)),),
                            admits=(1.0, 10.0), values=(1.5, 2.0))
-    assert au.judge(pv(1.0, form="approximate"), band).status == "consistent"
+    assert reproduction.judge(pv(1.0, form="approximate"), band).status == "consistent"
     outside = dataclasses.replace(band, values=(1.5, 12.0))
-    assert au.judge(pv(1.0, form="approximate"), outside).status == "not reproducible"
+    assert reproduction.judge(pv(1.0, form="approximate"), outside).status == "not reproducible"
     # a hypothesis may change the interval the words admit
-    reading = au.Reproduction(65.0, math.nan, (E("10e2 as 10^2", 65.0, "h", admits=(31.6, 316.0)),),
+    reading = reproduction.Reproduction(65.0, math.nan, (E("10e2 as 10^2", 65.0, "h", admits=(31.6, 316.0)),),
                               admits=(316.0, 3162.0))
-    assert au.judge(pv(1000.0, form="approximate"), reading).hypothesis == "h"
-    sign = au.Reproduction(math.inf, math.nan, admits=(0.0, math.inf))
-    assert au.judge(pv(0.0, form="approximate"), sign).status == "consistent"
+    assert reproduction.judge(pv(1000.0, form="approximate"), reading).hypothesis == "h"
+    sign = reproduction.Reproduction(math.inf, math.nan, admits=(0.0, math.inf))
+    assert reproduction.judge(pv(0.0, form="approximate"), sign).status == "consistent"
 
 
 def test_the_form_of_the_value_and_of_its_reproduction_must_agree():
     with pytest.raises(ValueError, match="interval"):
-        au.judge(pv(1.0, form="approximate"), au.Reproduction(1.0, 0.1))
+        reproduction.judge(pv(1.0, form="approximate"), reproduction.Reproduction(1.0, 0.1))
     with pytest.raises(ValueError, match="tolerance"):
-        au.judge(pv(1.0), au.Reproduction(1.0, 0.1, admits=(0.0, 2.0)))
+        reproduction.judge(pv(1.0), reproduction.Reproduction(1.0, 0.1, admits=(0.0, 2.0)))
     with pytest.raises(ValueError, match="form"):
         pv(1.0, form="roughly")
     with pytest.raises(ValueError, match="source"):
@@ -96,7 +91,7 @@ def test_the_form_of_the_value_and_of_its_reproduction_must_agree():
 
 def test_an_input_is_not_checked_whatever_the_model_gives():
     for model in (1.0, 99.0, math.nan):
-        v = au.judge(pv(1.0, form="input", source="a reference"), au.Reproduction(model, 0.1))
+        v = reproduction.judge(pv(1.0, form="input", source="a reference"), reproduction.Reproduction(model, 0.1))
         assert v.status == "input" and "a reference" in v.reason
 
 
@@ -104,19 +99,19 @@ def test_last_printed_digit():
     assert pv(6.08).last_digit == pytest.approx(0.01)
     assert dataclasses.replace(pv(6.08), text="6.080").last_digit == pytest.approx(0.001)
     assert pv(-1.0).last_digit == 1.0 and pv(0.5).last_digit == pytest.approx(0.1)
-    assert au.printed_value("section_5_2_2.[45].resonance_frequency").last_digit == 100.0
+    assert prv.printed_value("section_5_2_2.[45].resonance_frequency").last_digit == 100.0
 
 
 # --- the ledger -------------------------------------------------------------------------
 
 @pytest.fixture(scope="module")
 def full_ledger():
-    return au.ledger()
+    return ldg.ledger()
 
 
 @pytest.fixture(scope="module")
 def entries(full_ledger):
-    return ev.hypothesis_entries(full_ledger)
+    return ldg.hypothesis_entries(full_ledger)
 
 
 def test_every_printed_value_has_one_ledger_row(full_ledger):
@@ -140,14 +135,14 @@ def test_every_row_follows_the_vocabulary(full_ledger):
         else:
             assert r.hypothesis == "" and math.isnan(r.explained), r.key
         if r.status == "reproduced":           # independent: no hypothesis behind the value
-            assert au.REPRODUCERS[r.key](au.printed_value(r.key)).hypothesis is None
+            assert rp.REPRODUCERS[r.key](prv.printed_value(r.key)).hypothesis is None
 
 
 def test_no_unnamed_reading_is_left_hiding_an_explanation(full_ledger):
     for r in full_ledger:
         if r.status != "not reproducible" or r.form != "number":
             continue
-        rep_ = au.REPRODUCERS[r.key](au.printed_value(r.key))
+        rep_ = rp.REPRODUCERS[r.key](prv.printed_value(r.key))
         for e in rep_.explanations:
             if e.hypothesis is None:
                 assert not abs(e.value - r.printed) <= r.tolerance, (r.key, e.reason)
@@ -174,95 +169,93 @@ def test_a_group_is_read_one_way():
         def reproduce(p):
             side = min if p.key.endswith("low") else max
             per_edge = values_h[1:] if p.key.endswith("high") else values_h[:1]
-            return au.Reproduction(side((1.2, 3.4)), math.nan,
+            return reproduction.Reproduction(side((1.2, 3.4)), math.nan,
                                    (E("reading", side(per_edge), "h", values=per_edge),),
                                    admits=(10.0, 100.0), values=(1.2, 3.4))
         return {"b.x.low": reproduce, "b.x.high": reproduce}
 
-    rows = au.ledger([low, high], band((7.9, 21.6)), known=KNOWN)
+    rows = ldg.ledger([low, high], band((7.9, 21.6)), known=KNOWN)
     assert [r.status for r in rows] == ["not reproducible", "not reproducible"]
     assert "no single reading" in rows[1].reason
-    rows = au.ledger([low, high], band((12.0, 21.6)), known=KNOWN)
+    rows = ldg.ledger([low, high], band((12.0, 21.6)), known=KNOWN)
     assert [(r.status, r.hypothesis) for r in rows] == [("explained", "h")] * 2
 
 
 def test_modified_printed_value_changes_the_status():
-    reg = {"x.case.q": lambda p: au.Reproduction(3.0, 0.01, (E("h", 4.0, "h"),))}
-    statuses = [au.ledger([pv(v)], reg, known=KNOWN)[0].status for v in (3.0, 4.0, 5.0)]
+    reg = {"x.case.q": lambda p: reproduction.Reproduction(3.0, 0.01, (E("h", 4.0, "h"),))}
+    statuses = [ldg.ledger([pv(v)], reg, known=KNOWN)[0].status for v in (3.0, 4.0, 5.0)]
     assert statuses == ["reproduced", "explained", "not reproducible"]
     with pytest.raises(KeyError, match="no reproducer"):
-        au.ledger([pv(1.0, key="y.case.q")], reg, known=KNOWN)
+        ldg.ledger([pv(1.0, key="y.case.q")], reg, known=KNOWN)
     with pytest.raises(KeyError, match="unregistered hypotheses h"):
-        au.ledger([pv(1.0)], reg)
+        ldg.ledger([pv(1.0)], reg)
 
 
 def test_printed_values_can_be_replaced_to_probe_a_row():
     first = PRINTED_VALUES[0]
     changed = dataclasses.replace(first, value=first.value + 1000.0)
-    (row,) = au.ledger([changed])
+    (row,) = ldg.ledger([changed])
     assert row.printed == changed.value and row.status == "not reproducible"
 
 
 def fake_module(name, keys):
-    module = types.ModuleType(name)
-    module.REPRODUCERS = {k: (lambda p: au.Reproduction(0.0, 0.0)) for k in keys}
-    return module
+    return {k: (lambda p: reproduction.Reproduction(0.0, 0.0)) for k in keys}
 
 
 def test_the_registry_refuses_a_duplicate_a_missing_and_an_unknown_reproducer():
     values = [pv(1.0, key="k")]
     a, b = fake_module("a", ["k"]), fake_module("b", ["k"])
-    assert set(registry.merge((a,), values)) == {"k"}
-    with pytest.raises(registry.RegistryError, match="two reproducers"):
-        registry.merge((a, b), values)
-    with pytest.raises(registry.RegistryError, match="no reproducer is registered for k2"):
-        registry.merge((a,), values + [pv(1.0, key="k2")])
-    with pytest.raises(registry.RegistryError, match="does not print: extra"):
-        registry.merge((fake_module("c", ["k", "extra"]),), values)
+    assert set(rp.merge((a,), values)) == {"k"}
+    with pytest.raises(rp.RegistryError, match="two reproducers"):
+        rp.merge((a, b), values)
+    with pytest.raises(rp.RegistryError, match="no reproducer is registered for k2"):
+        rp.merge((a,), values + [pv(1.0, key="k2")])
+    with pytest.raises(rp.RegistryError, match="does not print: extra"):
+        rp.merge((fake_module("c", ["k", "extra"]),), values)
 
 
 def test_every_printed_value_has_exactly_one_registered_reproducer():
-    assert sorted(au.REPRODUCERS) == sorted(v.key for v in PRINTED_VALUES)
+    assert sorted(rp.REPRODUCERS) == sorted(v.key for v in PRINTED_VALUES)
     counts = {}
-    for module in registry.REPRODUCER_SOURCES:
-        for key in module.REPRODUCERS:
+    for table in rp.REPRODUCER_SOURCES:
+        for key in table:
             counts[key] = counts.get(key, 0) + 1
     assert set(counts.values()) == {1}
 
 
 def test_csv_is_parseable_deterministic_and_complete(tmp_path):
-    reg = {"x.case.q": lambda p: au.Reproduction(3.0, 0.01, (E("h, with comma", 4.0, "h"),))}
-    rows = au.ledger([pv(3.0), pv(4.0), pv(9.0)], reg, known=KNOWN)
-    text = au.ledger_csv(rows)
-    assert text == au.ledger_csv(rows)
+    reg = {"x.case.q": lambda p: reproduction.Reproduction(3.0, 0.01, (E("h, with comma", 4.0, "h"),))}
+    rows = ldg.ledger([pv(3.0), pv(4.0), pv(9.0)], reg, known=KNOWN)
+    text = ldg.ledger_csv(rows)
+    assert text == ldg.ledger_csv(rows)
     parsed = list(csv.DictReader(io.StringIO(text)))
     assert [p["status"] for p in parsed] == ["reproduced", "explained", "not reproducible"]
     assert parsed[1]["reason"] == "h, with comma" and parsed[1]["explained"] == "4"
     assert parsed[1]["hypothesis"] == "h" and parsed[0]["hypothesis"] == ""
     assert parsed[0]["explained"] == "nan" and parsed[0]["admits"] == ""
     path = tmp_path / "ledger.csv"
-    au.write_ledger_csv(path, rows)
+    ldg.write_ledger_csv(path, rows)
     assert path.read_text(encoding="utf-8") == text
 
 
 def test_status_counts_and_tables_add_up(full_ledger, entries):
     rows = full_ledger
-    counts = au.status_counts(rows)
+    counts = ldg.status_counts(rows)
     assert sum(sum(c.values()) for c in counts.values()) == len(rows)
-    table = lv.status_table(rows)
+    table = tb.status_table(rows)
     assert table.cells[-1][0] == "total" and table.cells[-1][-1] == str(len(rows))
-    assert len(lv.ledger_table(rows).cells) == len(rows)
-    short = lv.ledger_table(rows, reason_width=20)
+    assert len(tb.ledger_table(rows).cells) == len(rows)
+    short = tb.ledger_table(rows, reason_width=20)
     assert all(len(row[-1]) <= 20 for row in short.cells)
-    strength = lv.strength_table(rows, entries)
+    strength = tb.strength_table(rows, entries)
     assert strength.cells[-1][-1] == str(len(rows))
-    assert len(lv.hypotheses_table(entries).cells) == len(HYPOTHESIS_REGISTER)
+    assert len(tb.hypotheses_table(entries).cells) == len(HYPOTHESIS_REGISTER)
 
 
 # --- hypotheses and their strength ------------------------------------------------------
 
 def test_the_strength_rule():
-    c = ev.classify_strength
+    c = ldg.classify_strength
     assert c("selected by fitting", 0, 0, 1, 0) == "explains nothing"
     assert c("independent evidence", 1, 1, 0, 1) == "ambiguous"
     assert c("independent evidence", 1, 1, 5, 0) == "independent"
@@ -284,7 +277,7 @@ def test_every_explained_row_names_a_hypothesis_whose_entry_lists_it(full_ledger
         h = e.hypothesis
         assert set(e.explains) <= {r.key for r in full_ledger}
         assert set(e.predictions) == set(e.explains) - set(h.fitted_to)
-        assert e.strength in ev.STRENGTHS
+        assert e.strength in ldg.STRENGTHS
         assert all(d in entries for d in h.depends_on)
         assert e.alternatives, h.id
         if math.isfinite(e.largest_residual):
@@ -311,7 +304,7 @@ def test_only_the_thesis_variant_of_the_table_4_1_rule_fits():
 
 
 def test_hypotheses_csv_has_one_row_per_hypothesis(entries, tmp_path):
-    text = ev.hypotheses_csv(entries)
+    text = ldg.hypotheses_csv(entries)
     parsed = list(csv.DictReader(io.StringIO(text)))
     assert [p["id"] for p in parsed] == list(HYPOTHESIS_IDS)
     for p in parsed:
@@ -319,21 +312,21 @@ def test_hypotheses_csv_has_one_row_per_hypothesis(entries, tmp_path):
         assert p["how_found"] == h.how_found and p["statement"] == h.statement
         assert int(p["explains"]) == len(p["explained_rows"].split())
     path = tmp_path / "h.csv"
-    ev.write_hypotheses_csv(path, entries)
+    ldg.write_hypotheses_csv(path, entries)
     assert path.read_text(encoding="utf-8") == text
     with pytest.raises(KeyError, match="known"):
         hypothesis("no such")
 
 
 def test_the_summary_counts_independent_reproductions_only(full_ledger, entries):
-    s = ev.ledger_summary(full_ledger, entries)
+    s = ldg.ledger_summary(full_ledger, entries)
     assert s.rows == len(full_ledger) == sum(s.by_status.values())
     assert s.by_status["explained"] == sum(s.explained_by_strength.values())
     independent = [r for r in full_ledger if r.status == "reproduced"]
     assert s.by_status["reproduced"] == len(independent)
     assert all(not r.hypothesis for r in independent)
     assert s.text.startswith(f"{len(full_ledger)} printed values: {len(independent)} reproduced")
-    counts = ev.category_counts(full_ledger, entries=entries)
+    counts = ldg.category_counts(full_ledger, entries=entries)
     assert sum(sum(c.values()) for c in counts.values()) == len(full_ledger)
 
 

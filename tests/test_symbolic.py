@@ -5,8 +5,10 @@ import pytest
 import sympy as sp
 from helpers import random_avc_parameters
 
-import lg_avc as la
-from lg_avc.audit.symbolic import avc as sy
+from lg_avc.core import avc
+from lg_avc.core import modal
+from lg_avc.core import validation
+from lg_avc.audit import symbolic as sy
 from lg_avc.studies import methodology as lm
 
 RNG = np.random.default_rng(20090601)
@@ -42,26 +44,26 @@ def derived():
 def test_matrices_equal_the_numeric_model(derived):
     M, C, K, Bf = derived["matrices"]
     for p in random_parameters():
-        np.testing.assert_allclose(np.array(evaluate(M, p), dtype=float), la.mass_matrix(p))
-        np.testing.assert_allclose(np.array(evaluate(C, p), dtype=float), la.damping_matrix(p))
-        np.testing.assert_allclose(np.array(evaluate(K, p), dtype=float), la.stiffness_matrix(p))
-        np.testing.assert_allclose(np.array(Bf, dtype=float), la.force_matrix(p, "newton"))
+        np.testing.assert_allclose(np.array(evaluate(M, p), dtype=float), avc.mass_matrix(p))
+        np.testing.assert_allclose(np.array(evaluate(C, p), dtype=float), avc.damping_matrix(p))
+        np.testing.assert_allclose(np.array(evaluate(K, p), dtype=float), avc.stiffness_matrix(p))
+        np.testing.assert_allclose(np.array(Bf, dtype=float), avc.force_matrix(p, "newton"))
     assert M.is_symmetric() and C.is_symmetric() and K.is_symmetric()
 
 
 def test_characteristic_polynomial_matches_numeric_and_eigenvalues(derived):
     for p in random_parameters():
         coeffs = sy.polynomial_coefficients(derived["char"], values(p))
-        np.testing.assert_allclose(coeffs, la.characteristic_polynomial(p), rtol=1e-12)
+        np.testing.assert_allclose(coeffs, avc.characteristic_polynomial(p), rtol=1e-12)
         roots = np.sort_complex(np.roots(coeffs))
-        eig = np.sort_complex(np.linalg.eigvals(la.avc_state_space(p).A))
+        eig = np.sort_complex(np.linalg.eigvals(avc.avc_state_space(p).A))
         np.testing.assert_allclose(roots, eig, rtol=1e-8, atol=1e-10)
 
 
 def test_transfer_matrix_matches_numeric_at_random_s(derived):
     s = sy.avc_symbols()["s"]
     for p in random_parameters():
-        G = la.avc_transfer_matrix(p, "newton")
+        G = avc.avc_transfer_matrix(p, "newton")
         for s0 in RNG.normal(size=3) + 1j * RNG.uniform(0.1, 20.0, 3):
             Gs = np.asarray(G(s0))
             symbolic = np.array(evaluate(derived["G"], p).subs(s, s0).evalf(), dtype=complex)
@@ -83,7 +85,7 @@ def test_state_matrices_match_numeric(derived):
     for scaling in ("thesis", "newton"):
         A, B, C, D = derived[f"ss_{scaling}"]
         for p in random_parameters(n=2):
-            ss = la.avc_state_space(p, scaling)
+            ss = avc.avc_state_space(p, scaling)
             np.testing.assert_allclose(np.array(evaluate(A, p), dtype=float), ss.A, rtol=1e-12)
             np.testing.assert_allclose(np.array(evaluate(B, p), dtype=float), ss.B, rtol=1e-12)
             np.testing.assert_allclose(np.array(C, dtype=float), ss.C)
@@ -125,7 +127,7 @@ def test_modal_state_matrices_have_the_damped_modal_poles():
 def test_natural_frequency_invariants_match_undamped_modes():
     total, product = sy.natural_frequency_invariants()
     for p in random_parameters():
-        w = la.undamped_modes(p).frequencies
+        w = modal.undamped_modes(p).frequencies
         np.testing.assert_allclose(float(evaluate(total, p)), np.sum(w**2), rtol=1e-12)
         np.testing.assert_allclose(float(evaluate(product, p)), np.prod(w**2), rtol=1e-12)
     assert product.is_positive  # no rigid-body mode for positive stiffnesses
@@ -136,7 +138,7 @@ def test_before_avc_forms():
     tf = sy.symbolic_before_avc_transfer_function()
     A, B, C, D = sy.before_avc_modal_state_matrices()
     for p in random_parameters(n=2):
-        num = la.before_avc_transfer_function(p, "newton")
+        num = avc.before_avc_transfer_function(p, "newton")
         s0 = 0.3 + 1.7j
         np.testing.assert_allclose(complex(evaluate(tf, p).subs(s, s0)),
                                    complex(np.asarray(num(s0))), rtol=1e-12)
@@ -145,7 +147,7 @@ def test_before_avc_forms():
         # modal force times the mass-normalised shape is the physical input column F2/M2
         phi = 1 / np.sqrt(p.M2)
         np.testing.assert_allclose(phi * float(evaluate(B[1, 0], p)),
-                                   la.before_avc_state_space(p).B[1, 0])
+                                   avc.before_avc_state_space(p).B[1, 0])
 
 
 def test_hurwitz_and_routh_against_numeric_roots():
@@ -213,5 +215,5 @@ def test_air_spring_slope_matches_finite_differences_of_eq_3_2():
 
 
 def test_bad_input_scaling_raises():
-    with pytest.raises(la.ParameterError, match="input_scaling"):
+    with pytest.raises(validation.ParameterError, match="input_scaling"):
         sy.avc_state_matrices("volts")

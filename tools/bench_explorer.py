@@ -327,10 +327,11 @@ BROWSER_STEPS = (
 
 def kernel_benchmark(repeats: int = 3) -> dict[str, list[float]]:
     """Kernel-side seconds per update, per explorer (the steps of :data:`BROWSER_STEPS`)."""
+    from lg_avc.presentation import explorer_models as em
     from lg_avc.presentation import explorers as ex
 
     out = {}
-    for key, spec in ex.EXPLORERS.items():
+    for key, spec in em.EXPLORERS.items():
         explorer = ex.Explorer(spec)
         times = []
         for _ in range(repeats):

@@ -334,7 +334,7 @@ _RENDER = """
 import json, sys
 from pathlib import Path
 root = Path(sys.argv[1])
-from lg_avc.presentation.artifacts import render
+from lg_avc.presentation.catalog import render
 def read(relative):
     path = root / relative
     return path.read_text(encoding="utf-8") if path.exists() else ""
@@ -358,7 +358,7 @@ async def render_artifacts() -> dict[str, str]:
         raise
     if proc.returncode:
         lines = [line for line in stderr.decode("utf-8", "replace").splitlines() if line.strip()]
-        raise NotebookFailed(f"derived files (lg_avc.presentation.artifacts): "
+        raise NotebookFailed(f"derived files (lg_avc.presentation.catalog): "
                              f"{lines[-1] if lines else f'exit status {proc.returncode}'}")
     return json.loads(stdout.decode("utf-8"))
 

@@ -366,4 +366,3 @@ def printed_value(key: str, values=PRINTED_VALUES) -> PrintedValue:
     prefixes = sorted({v.key.split(".")[0] for v in values})
     reject("printed_value", "key", f"the key of a printed value (known locations: "
            f"{', '.join(prefixes)})", key, UnknownNameError)
-

@@ -25,19 +25,15 @@ approach plots (section 4.2.5: "3BM and 3BC are overlapping").
 
 from __future__ import annotations
 
-import dataclasses
-
 import control as ct
+import dataclasses
 import numpy as np
 
-from lg_avc.core.mechanics import mechanical_state_space
-from lg_avc.core.parameters import CASE_RULE, AVCParameters, get_case
+from lg_avc.core.lti import mechanical_state_space
+from lg_avc.core.parameters import AVCParameters, CASE_RULE, get_case
 from lg_avc.core.validation import ParameterError, array, checked, choice, optional, reject, text
 
-__all__ = ["INPUT_SCALINGS", "AVC_STATES", "AVC_INPUTS", "AVC_OUTPUTS", "mass_matrix", "damping_matrix", "stiffness_matrix",
-    "force_matrix", "avc_state_space", "characteristic_polynomial", "avc_transfer_matrix",
-    "damping_locus_system", "poles_over_damping", "DampingSweep", "damping_sweep",
-    "static_displacement", "before_avc_state_space", "before_avc_transfer_function"]
+__all__ = ["INPUT_SCALINGS", "AVC_STATES", "AVC_INPUTS", "AVC_OUTPUTS", "mass_matrix", "damping_matrix", "stiffness_matrix", "force_matrix", "avc_state_space", "characteristic_polynomial", "avc_transfer_matrix", "damping_locus_system", "poles_over_damping", "DampingSweep", "damping_sweep", "static_displacement", "before_avc_state_space", "before_avc_transfer_function"]
 
 
 #: Valid values of the ``input_scaling`` keyword.
@@ -295,4 +291,3 @@ def before_avc_transfer_function(p: AVCParameters | str, input_scaling: str = "t
     gain = p.F2 if input_scaling == "thesis" else 1.0
     return ct.tf([gain], [p.M2, p.c3, p.k3], inputs=["F2"], outputs=["z2"],
                  name="before_avc_tf")
-

@@ -3,36 +3,25 @@
 Frequencies are in rad/s throughout (the thesis's Bode plots and Tables 6.1,
 6.2 use rad/s). Responses are evaluated directly from the system at
 ``s = j omega`` in one vectorised call.
+
+Printed precision: significant digits and half a unit of the last printed digit.
 """
 
 from __future__ import annotations
 
 import control as ct
+import decimal
 import numpy as np
 
-from lg_avc.core.arguments import FREQUENCIES_RULE, SIGNAL_RULE, SYSTEM_RULE
-from lg_avc.core.validation import (
-    FINITE,
-    NONNEGATIVE,
-    POSITIVE,
-    UnknownNameError,
-    anything,
-    array,
-    checked,
-    choice,
-    flag,
-    integer,
-    mapping,
-    reject,
-    text,
-)
+from lg_avc.core.validation import FINITE, FREQUENCIES_RULE, NONNEGATIVE, POSITIVE, ParameterError, SIGNAL_RULE, SYSTEM_RULE, UnknownNameError, anything, array, checked, choice, flag, integer, mapping, reject, text
+
+__all__ = ["MAX_GRID_POINTS", "log_grid", "frequency_response", "magnitude_db", "phase_deg", "lag_phase_deg", "db_ratio", "signal_index", "round_significant", "significant_half_unit", "printed_resolution", "chop"]
+
 
 #: Most points a frequency grid of :func:`log_grid` may have (160 MB of complex responses
 #: per channel; more is a typing error, not a finer plot).
 MAX_GRID_POINTS = 10_000_000
 
-__all__ = ["MAX_GRID_POINTS", "log_grid", "frequency_response", "magnitude_db", "phase_deg", "lag_phase_deg", "db_ratio",
-    "signal_index"]
 
 
 @checked(w_min=POSITIVE, w_max=POSITIVE, points_per_decade=integer(ge=1))
@@ -191,4 +180,61 @@ def db_ratio(reference, value, floor: float = 1e-12):
     exact = value <= floor * reference
     with np.errstate(divide="ignore"):
         out = np.where(exact, np.inf, 20.0 * np.log10(reference / np.where(exact, 1.0, value)))
+    return float(out) if out.ndim == 0 else out
+
+
+def _digits(digits) -> int:
+    if isinstance(digits, bool) or int(digits) != digits or digits < 1:
+        raise ParameterError(f"digits must be an integer >= 1; got {digits!r}")
+    return int(digits)
+
+
+@checked(x=array(nonempty=False), digits=integer(ge=1, le=17))
+def round_significant(x, digits: int = 4):
+    """``x`` rounded to ``digits`` significant digits (elementwise; 0 stays 0)."""
+    digits = _digits(digits)
+    x = np.asarray(x, dtype=float)
+    with np.errstate(divide="ignore"):
+        exponent = np.where(x == 0, 0, np.floor(np.log10(np.abs(np.where(x == 0, 1, x)))))
+    scale = 10.0 ** (digits - 1 - exponent)
+    out = np.round(x * scale) / scale
+    return float(out) if out.ndim == 0 else out
+
+
+@checked(x=array(nonempty=False), digits=integer(ge=1, le=17))
+def significant_half_unit(x, digits: int = 4):
+    """Half a unit in the last of ``digits`` significant digits of ``x``.
+
+    The largest difference from ``x`` that still rounds to ``x`` when
+    printed with ``digits`` significant digits: 0.0005 for 2.583 or 6.080,
+    0.005 for 10.84 or -33.65, 0.0005 for -1.144 (``digits=4``).
+    """
+    digits = _digits(digits)
+    if np.any(x == 0):
+        reject("significant_half_unit", "x", "finite, non-zero values", x)
+    out = 0.5 * 10.0 ** (np.floor(np.log10(np.abs(x))) - (digits - 1))
+    return float(out) if out.ndim == 0 else out
+
+
+@checked(value=FINITE)
+def printed_resolution(value: float) -> float:
+    """Half a unit of the last printed digit of ``value`` (``5.113`` -> ``0.0005``).
+
+    The printed digits are those of ``format(value, "g")`` (six significant
+    digits at most, as every printed value of the thesis).
+    """
+    exponent = decimal.Decimal(format(float(value), "g")).as_tuple().exponent
+    return 0.5 * 10.0 ** exponent
+
+
+
+@checked(x=array(nonempty=False), tol=POSITIVE)
+def chop(x, tol: float = 1e-10):
+    """``x`` with every value of magnitude at most ``tol`` replaced by exactly 0.
+
+    As Mathematica's ``Chop``: for a quantity that is zero up to rounding (the
+    difference of two computations of one thing), whose digits would otherwise
+    change with the CPU's numeric kernels.
+    """
+    out = np.where(np.abs(np.asarray(x, dtype=float)) <= tol, 0.0, x)
     return float(out) if out.ndim == 0 else out

@@ -5,23 +5,11 @@ printed (rounded) frequencies all lie on one such grid.
 from __future__ import annotations
 
 import dataclasses
+import numpy as np
 from collections.abc import Iterable, Sequence
 
-import numpy as np
-
-from lg_avc.core.precision import significant_half_unit
-from lg_avc.core.validation import (
-    FINITE,
-    NONNEGATIVE,
-    ParameterSet,
-    Rule,
-    array,
-    checked,
-    integer,
-    param,
-    reject,
-    sequence,
-)
+from lg_avc.core.frequency import significant_half_unit
+from lg_avc.core.validation import FINITE, NONNEGATIVE, ParameterSet, Rule, array, checked, integer, param, reject, sequence
 
 __all__ = ["LogspaceGrid", "LogspaceFit", "fit_logspace"]
 
@@ -188,4 +176,3 @@ def fit_logspace(frequencies: Iterable[float], digits: int = 4,
     full = tuple(LogspaceGrid(float(a[j]), float(b[j]), int(n[j]))
                  for j in np.flatnonzero(explained == freqs.size))
     return LogspaceFit(freqs, candidates, explained, best, indices, full, chance)
-

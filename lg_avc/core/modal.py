@@ -17,37 +17,17 @@ body mode (``x_p1'' = -F_p1``); this model is grounded through ``k1`` and
 
 from __future__ import annotations
 
-import dataclasses
-
 import control as ct
+import dataclasses
 import numpy as np
 import scipy.linalg
 
 from lg_avc.assumptions import DAMPING_RATIO
-from lg_avc.core.arguments import STATE_SPACE_RULE
-from lg_avc.core.avc import (
-    AVC_INPUTS,
-    AVC_OUTPUTS,
-    INPUT_SCALINGS,
-    damping_matrix,
-    force_matrix,
-    mass_matrix,
-    stiffness_matrix,
-)
-from lg_avc.core.parameters import CASE_RULE, AVCParameters, get_case
-from lg_avc.core.validation import (
-    Rule,
-    array,
-    checked,
-    choice,
-    instance,
-    integer,
-    reject,
-)
+from lg_avc.core.avc import AVC_INPUTS, AVC_OUTPUTS, INPUT_SCALINGS, damping_matrix, force_matrix, mass_matrix, stiffness_matrix
+from lg_avc.core.parameters import AVCParameters, CASE_RULE, get_case
+from lg_avc.core.validation import Rule, STATE_SPACE_RULE, array, checked, choice, instance, integer, reject
 
-__all__ = ["UndampedModes", "undamped_modes", "modal_damping_ratios", "modal_state_space",
-    "ComplexModes", "complex_modes", "complex_mode_motion", "free_response",
-    "modal_free_response"]
+__all__ = ["UndampedModes", "undamped_modes", "modal_damping_ratios", "modal_state_space", "ComplexModes", "complex_modes", "complex_mode_motion", "free_response", "modal_free_response"]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -256,4 +236,3 @@ def modal_free_response(p: AVCParameters | str, z0, t: np.ndarray,
     xp_vel = T @ z0[[1, 3]]
     x0 = np.array([xp_pos[0], xp_vel[0], xp_pos[1], xp_vel[1]])
     return free_response(modal_state_space(p, zeta), x0, t)
-

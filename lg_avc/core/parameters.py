@@ -10,25 +10,11 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import numpy as np
 from collections.abc import Iterator, Mapping
 from typing import Any
 
-import numpy as np
-
-from lg_avc.core.validation import (
-    FINITE,
-    NONNEGATIVE,
-    POSITIVE,
-    ParameterError,
-    ParameterSet,
-    Rule,
-    checked,
-    entry,
-    mapping,
-    optional,
-    param,
-    text,
-)
+from lg_avc.core.validation import FINITE, NONNEGATIVE, POSITIVE, ParameterError, ParameterSet, Rule, checked, entry, mapping, optional, param, text
 
 __all__ = ["AVCParameters", "SPREAD_LIMIT", "ParameterTable", "CASES", "TABLE_4_1", "get_case", "CASE_RULE", "OPERATING_CASE_RULE"]
 

@@ -1,5 +1,3 @@
-"""The chapter studies, one subpackage per chapter: :mod:`.methodology`
-(Chapter III), :mod:`.quarter_car` (Chapter V), :mod:`.case_study`
-(Chapter VI) and :mod:`.cancellation` (Chapter VII and beyond). Each loads
-when it is imported; ``import lg_avc`` does not import them.
-"""
+"""The studies: the Table 4.1 rule and the air spring (Chapter III), the impact force, the
+quarter cars of [44], [45], [46] (Chapter V), the case study (Chapter VI), cancellation,
+FXLMS and feedback control (Chapter VII), the actuator and the design study."""

@@ -1,1 +1,0 @@
-"""Claims of the thesis tested against computed quantities."""

@@ -1,1 +1,0 @@
-"""Ledger reproducers, one module per chapter; :mod:`lg_avc.audit.registry` merges them."""

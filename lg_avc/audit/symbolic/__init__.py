@@ -1,3 +1,0 @@
-"""Symbolic derivations (sympy) from the equations of motion: the AVC model
-(:mod:`.avc`) and the quarter cars of Chapter V (:mod:`.quarter_car`).
-"""
