@@ -144,16 +144,21 @@ def test_z22_zeros_are_the_lm_branch_dynamic_stiffness():
 
 @pytest.mark.parametrize("case", ["3BM", "5BM"])
 def test_root_locus_in_c_is_exact(case):
+    """Den(s; c) = Den(s; 0) + c N(s), N(s) = (M1 + M2) s^3 + (k1 + k3) s: the poles for a
+    damping rate c are the closed-loop poles of N / Den(s; 0) under the gain c."""
     p = parameters.TABLE_4_1[case]
+    N = np.array([0.0, p.M1 + p.M2, 0.0, p.k1 + p.k3, 0.0])
+    den0 = avc.characteristic_polynomial(p.replace(c=0.0))
+    L = ct.tf(N[1:], den0)
     gains = np.array([0.0, 0.5, p.c, 30.0, 300.0])
-    L = avc.damping_locus_system(p)
-    closed = [by_frequency(ct.feedback(g * L, 1).poles()) if g else by_frequency(L.poles())
-              for g in gains]
     direct = avc.poles_over_damping(p, gains)
-    for g, cl, row in zip(gains, closed, direct):
+    for g, row in zip(gains, direct):
+        np.testing.assert_allclose(avc.characteristic_polynomial(p.replace(c=g)), den0 + g * N,
+                                   rtol=1e-12, atol=1e-9)
         eig = by_frequency(np.linalg.eigvals(avc.avc_state_space(p.replace(c=g)).A))
+        closed = by_frequency(ct.feedback(g * L, 1).poles()) if g else by_frequency(L.poles())
         np.testing.assert_allclose(by_frequency(row), eig, rtol=1e-8, atol=1e-10)
-        np.testing.assert_allclose(cl, eig, rtol=1e-6, atol=1e-8)
+        np.testing.assert_allclose(closed, eig, rtol=1e-6, atol=1e-8)
     # c -> infinity: the masses lock together at sqrt((k1 + k3) / (M1 + M2)).
     w_locked = np.sqrt((p.k1 + p.k3) / (p.M1 + p.M2))
     np.testing.assert_allclose(np.sort(np.abs(L.zeros())), [0.0, w_locked, w_locked], atol=1e-9)
@@ -161,15 +166,15 @@ def test_root_locus_in_c_is_exact(case):
     assert np.min(np.abs(np.abs(far) - w_locked)) < 1e-5
 
 
-def test_damping_sweep_finds_the_best_damper():
-    """The slowest decay over c has an interior optimum; the in-phase mode stays lightly damped."""
+def test_the_best_damper_leaves_the_in_phase_mode_lightly_damped():
+    """The slowest decay over c has an interior optimum; no c damps every mode to 2 %."""
     p = parameters.TABLE_4_1["3BM"]
     c = np.logspace(-1, 4, 600)
-    sweep = avc.damping_sweep(p, c)
-    k = sweep.best_index
+    poles = avc.poles_over_damping(p, c)
+    slowest = (-poles.real).min(axis=1)
+    k = int(np.argmax(slowest))
     assert 0 < k < c.size - 1
-    # the optimum is a local maximum of the slowest decay rate
-    assert sweep.slowest_decay[k] >= sweep.slowest_decay[k - 1]
-    assert sweep.slowest_decay[k] >= sweep.slowest_decay[k + 1]
-    np.testing.assert_allclose(sweep.slowest_decay, (-avc.poles_over_damping(p, c).real).min(axis=1))
-    assert np.nanmax(sweep.least_damping_ratio) < 0.02
+    assert slowest[k] >= slowest[k - 1] and slowest[k] >= slowest[k + 1]
+    oscillatory = np.abs(poles.imag) > 1e-9 * np.abs(poles)
+    least = np.where(oscillatory, -poles.real / np.abs(poles), np.inf).min(axis=1)
+    assert np.max(least[np.isfinite(least)]) < 0.02

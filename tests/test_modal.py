@@ -77,24 +77,31 @@ def test_complex_modes_are_the_poles_and_solve_the_ode(case):
 
 
 @pytest.mark.parametrize("case", CASES)
-def test_free_response_equals_simulation(case):
+def test_free_response_is_a_sum_of_complex_modes(case):
+    """x0 = V a in the eigenvectors of A: y(t) = sum_i a_i e^{lambda_i t} C v_i (eq. 4.18-4.24)."""
     ss = avc.avc_state_space(case)
     t = np.linspace(0.0, 10.0, 201)
     x0 = np.array([0.01, -0.02, 0.03, 0.0])
-    np.testing.assert_allclose(modal.free_response(ss, x0, t), ct.initial_response(ss, T=t, X0=x0).outputs,
-                               atol=1e-7)
+    modes = modal.complex_modes(ss)
+    V = np.hstack([modes.eigenvectors, modes.eigenvectors.conj()])
+    a = np.linalg.solve(V, x0)[:2]           # a real x0 has conjugate coefficients
+    y = sum(2.0 * (a[k] * modal.complex_mode_motion(modes, k, t)).real for k in range(2))
+    np.testing.assert_allclose(y, ct.initial_response(ss, T=t, X0=x0).outputs, atol=1e-7)
 
 
-def test_modal_free_response_is_exact_when_damping_is_zero():
+def test_principal_coordinates_give_the_exact_free_response_without_damping():
+    """x_p = Phi^T M z (eq. 4.30): with c = 0 and zeta = 0 the modal model is exact."""
     p = parameters.TABLE_4_1["5BM"].replace(c=0.0)
     t = np.linspace(0.0, 8.0, 161)
     z0 = np.array([0.002, 0.01, -0.004, 0.0])
-    np.testing.assert_allclose(modal.modal_free_response(p, z0, t, zeta=0.0),
-                               modal.free_response(avc.avc_state_space(p), z0, t), atol=1e-12)
+    T = modal.undamped_modes(p).shapes.T @ avc.mass_matrix(p)
+    xp, vp = T @ z0[[0, 2]], T @ z0[[1, 3]]
+    modal_ss = modal.modal_state_space(p, zeta=0.0)
+    np.testing.assert_allclose(
+        ct.initial_response(modal_ss, T=t, X0=[xp[0], vp[0], xp[1], vp[1]]).outputs,
+        ct.initial_response(avc.avc_state_space(p), T=t, X0=z0).outputs, atol=1e-9)
 
 
 def test_complex_modes_reject_overdamped_systems():
     with pytest.raises(validation.ParameterError, match="conjugate pair"):
         modal.complex_modes(avc.avc_state_space(parameters.TABLE_4_1["3BM"].replace(c=1e4)))
-    with pytest.raises(validation.ParameterError, match="mode"):
-        modal.complex_mode_motion(modal.complex_modes(avc.avc_state_space("3BM")), 2, [0.0])

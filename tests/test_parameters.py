@@ -10,6 +10,7 @@ from lg_avc.core import avc
 from lg_avc.core import frequency as fr
 from lg_avc.core import modal
 from lg_avc.core import parameters
+from lg_avc.core import resolved as rs
 from lg_avc.core.validation import ParameterError
 from lg_avc.presentation import style as lp
 
@@ -102,9 +103,12 @@ def test_c_zero_is_allowed():
         (lambda: fr.log_grid(10.0, 1.0), "w_min"),
         (lambda: fr.log_grid(0.0, 1.0), "w_min"),
         (lambda: fr.log_grid(1.0, 10.0, points_per_decade=0), "points_per_decade"),
-        (lambda: avc.poles_over_damping("3BM", np.array([-1.0])), "c_values"),
+        (lambda: avc.avc_transfer_matrix("3BM", "volts"), "input_scaling"),
+        (lambda: avc.before_avc_state_space("4BM"), "before_avc_state_space.p"),
+        (lambda: modal.complex_modes("3BM"), "complex_modes.sys"),
+        (lambda: rs.resolved_response(avc.avc_state_space("3BM"), 10.0, 1.0), "w_max"),
+        (lambda: rs.resolving_grid([1j], 0.0, 1.0), "w_min"),
         (lambda: parameters.get_case(3), "case"),
-        (lambda: modal.free_response(avc.avc_state_space("3BM"), [0.0, 1.0], [0.0]), "x0"),
         (lambda: lp.case_style("4BM"), "4BM"),
         (lambda: lp.save_figure(None, "Figure 1"), "figure name"),
     ],

@@ -1,9 +1,5 @@
 """The parameters of the 2-DOF AVC model: :class:`AVCParameters`, Table 4.1
-(:data:`TABLE_4_1`) and read-only case tables (:class:`ParameterTable`).
-
-The model has eight physical parameters (Table 4.1) and, for the operating
-point, the cycle time of the piston-rod assembly (PRA) read off
-Figures 3.3-3.5.
+(:data:`TABLE_4_1`, cycle times from Figures 3.3-3.5) and the case rules.
 """
 
 from __future__ import annotations
@@ -14,9 +10,13 @@ import numpy as np
 from collections.abc import Iterator, Mapping
 from typing import Any
 
-from lg_avc.core.validation import FINITE, NONNEGATIVE, POSITIVE, ParameterError, ParameterSet, Rule, checked, entry, mapping, optional, param, text
+from lg_avc.core.validation import FINITE, NONNEGATIVE, POSITIVE, ParameterError, ParameterSet, Rule, checked, entry, optional, param
 
-__all__ = ["AVCParameters", "SPREAD_LIMIT", "ParameterTable", "CASES", "TABLE_4_1", "get_case", "CASE_RULE", "OPERATING_CASE_RULE"]
+__all__ = ["AVCParameters", "ParameterTable", "CASES", "TABLE_4_1", "get_case", "CASE_RULE", "OPERATING_CASE_RULE"]
+
+# Largest ratio of the moduli of the model's poles: beyond it the eigenvalues lose about
+# eps * spread**2 of relative accuracy and the slow poles drown in the rounding of the fast.
+_SPREAD_LIMIT = 1e6
 
 
 @dataclasses.dataclass(frozen=True)
@@ -25,50 +25,25 @@ class AVCParameters(ParameterSet):
 
     Parameters
     ----------
-    M1 : float
-        Mass of the linear motor (LM), kg. Must be > 0.
-    M2 : float
-        Mass of the linear generator engine (LG) block, kg. Must be > 0.
-    k1 : float
-        Stiffness between the LM and the ground (the 'forcer' motion), N/m.
-    k2 : float
-        Coupling stiffness between LM and LG, N/m.
-    k3 : float
-        Stiffness between the LG and the ground (PRA oscillation), N/m.
+    M1, M2 : float
+        Masses of the linear motor (LM) and of the linear generator engine (LG) block, kg.
+    k1, k2, k3 : float
+        Stiffnesses LM-ground, LM-LG and LG-ground, N/m (> 0).
     c : float
-        Coupling damping rate between LM and LG, N s/m. Must be >= 0.
-    F1 : float
-        Amplitude of the LM counter-force, N (acts as ``-F1`` on M1, eq. 4.1).
-    F2 : float
-        Amplitude of the PRA impact force on the LG block, N (eq. 4.2).
+        Damping rate between LM and LG, N s/m (>= 0).
+    F1, F2 : float
+        Amplitudes of the LM counter-force (acting as ``-F1``, eq. 4.1) and of the PRA
+        impact force on the LG (eq. 4.2), N.
     cycle_time : float or None
-        Duration of one PRA cycle, s (Figures 3.3-3.5). Optional; > 0.
+        Duration of one PRA cycle, s (Figures 3.3-3.5).
     c3 : float
-        Damping rate of the engine mount, between the LG and the base, in
-        parallel with ``k3``, N s/m (>= 0). Not in the thesis: the default 0
-        is the thesis's model (eq. 4.5, A.1) exactly; a positive value adds
-        ``c3`` to ``C[1, 1]`` and ``c3 z2'`` to the force on the base.
+        Damping of the engine mount, parallel to ``k3``, N s/m; not in the thesis (0 there).
 
     Raises
     ------
     ParameterError
-        If a field is not a finite real number, a mass or stiffness is not
-        > 0, ``c`` or ``c3`` is negative, ``cycle_time`` is given and not > 0, a
-        non-zero value lies outside 1e-100..1e100 in magnitude (every
-        :class:`ParameterSet`), or the poles span more than the limit below.
-
-    Notes
-    -----
-    *Limits of the model in double precision.* The moduli of the four poles
-    (the time scales of the model) must span at most a factor
-    :data:`SPREAD_LIMIT` (``1e6``). The eigenvalues of the state matrix then
-    have a relative error below about ``1e-6`` (in a test against 60-digit
-    roots of the characteristic polynomial the error grows like
-    ``eps * spread**2``); beyond it the slow poles drown in the rounding of
-    the fast ones, down to spurious zero poles. A mass a million times the
-    other, or a damper so stiff that a mode is overdamped by the same factor,
-    is refused; a vanishing coupling (``k2 -> 0``, ``c = 0``) is not, since
-    it leaves the time scales alike.
+        For a value outside its range, or poles whose moduli span more than a factor 1e6
+        (what double precision resolves).
     """
 
     M1: float = param(POSITIVE)
@@ -83,28 +58,22 @@ class AVCParameters(ParameterSet):
     c3: float = param(NONNEGATIVE, 0.0)
 
     def _check(self) -> None:
-        # det(M s^2 + C s + K) (eq. 4.8, derived): its roots are the poles of the model.
+        # det(M s^2 + C s + K), eq. 4.8 derived: its roots are the poles of the model.
         M1, M2, k1, k2, k3, c, c3 = (self.M1, self.M2, self.k1, self.k2, self.k3, self.c,
                                      self.c3)
         moduli = np.abs(np.roots([M1 * M2, M1 * (c + c3) + M2 * c,
                                   M1 * (k2 + k3) + M2 * (k1 + k2) + c * c3,
                                   c * (k1 + k3) + c3 * (k1 + k2), k1 * k2 + k1 * k3 + k2 * k3]))
         spread = moduli.max() / moduli.min() if moduli.min() > 0 else math.inf
-        if not spread <= SPREAD_LIMIT:
+        if not spread <= _SPREAD_LIMIT:
             raise ParameterError(
                 f"AVCParameters.(M1, M2, k1, k2, k3, c, c3) must be a set whose poles' moduli span "
-                f"at most a factor {SPREAD_LIMIT:g} (double precision resolves them only so "
+                f"at most a factor {_SPREAD_LIMIT:g} (double precision resolves them only so "
                 f"far); got a span of {spread:.3g}")
 
     @property
     def operating_frequency(self) -> float:
-        """Engine cycle rate ``2*pi/cycle_time``, rad/s.
-
-        Raises
-        ------
-        ParameterError
-            If ``cycle_time`` is not set.
-        """
+        """Engine cycle rate ``2 pi / cycle_time``, rad/s (``ParameterError`` without a cycle time)."""
         if self.cycle_time is None:
             raise ParameterError(
                 "AVCParameters.cycle_time is None; the operating frequency "
@@ -113,17 +82,9 @@ class AVCParameters(ParameterSet):
         return 2.0 * math.pi / self.cycle_time
 
 
-#: Largest ratio of the moduli of the poles of :class:`AVCParameters` (see its Notes).
-SPREAD_LIMIT = 1e6
-
-
-@checked(name=text(), rows=mapping(keys=text()))
 class ParameterTable(Mapping):
-    """A read-only mapping of case name to parameters.
-
-    An unknown key raises :class:`KeyError` whose message lists the valid
-    names. Iteration follows the order of the printed table.
-    """
+    """A read-only mapping of case name to parameters, in the order of the printed table;
+    an unknown key raises :class:`KeyError` listing the valid names."""
 
     def __init__(self, name: str, rows: Mapping[str, Any]):
         self._name = name
@@ -151,7 +112,6 @@ class ParameterTable(Mapping):
 #: Driven-force cases of section 1.2 / 3.3, in the order of Table 4.1.
 CASES: tuple[str, ...] = ("3BM", "5BM", "3BC")
 
-
 #: Table 4.1 exactly as printed, with the cycle times of Figures 3.3-3.5.
 TABLE_4_1 = ParameterTable(
     "Table 4.1",
@@ -171,9 +131,7 @@ TABLE_4_1 = ParameterTable(
     },
 )
 
-
-#: The argument rule of every function taking a case: a Table 4.1 case name or an
-#: :class:`AVCParameters` (``@checked(p=CASE_RULE)``); the argument arrives as the parameters.
+#: A Table 4.1 case name or an :class:`AVCParameters` (the argument arrives as the parameters).
 CASE_RULE = entry(TABLE_4_1, AVCParameters,
                   "a Table 4.1 case name ('3BM', '5BM', '3BC') or an AVCParameters")
 
@@ -185,20 +143,18 @@ def _operating(value: Any) -> AVCParameters:
     return p
 
 
-#: A case at the engine's operating point: a Table 4.1 case name, or an :class:`AVCParameters`
-#: whose ``cycle_time`` is set (the cycle rate ``2 pi / T`` is needed).
+#: A case whose ``cycle_time`` is set (the cycle rate ``2 pi / T`` is needed).
 OPERATING_CASE_RULE = Rule("a Table 4.1 case name ('3BM', '5BM', '3BC') or an AVCParameters "
                            "with a cycle_time", _operating)
 
 
 @checked(case=CASE_RULE)
 def get_case(case: str | AVCParameters) -> AVCParameters:
-    """Return the Table 4.1 row for ``case``, or ``case`` itself if given parameters.
+    """The Table 4.1 row named ``case``, or ``case`` itself if it is an :class:`AVCParameters`.
 
     Raises
     ------
     ParameterError
-        For an unknown case name or an argument that is neither a case name
-        nor ``AVCParameters`` (the message lists the valid names).
+        Naming the valid cases.
     """
     return case
