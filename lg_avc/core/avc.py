@@ -27,7 +27,6 @@ __all__ = ["INPUT_SCALINGS", "AVC_STATES", "AVC_INPUTS", "AVC_OUTPUTS", "mass_ma
 #: Valid values of ``input_scaling``.
 INPUT_SCALINGS = ("thesis", "newton")
 _SCALING = choice(INPUT_SCALINGS)
-
 #: Signal names (eq. 4.11, 4.14): states, inputs, outputs.
 AVC_STATES = ("z1", "z1_dot", "z2", "z2_dot")
 AVC_INPUTS = ("F1", "F2")
@@ -56,15 +55,10 @@ def stiffness_matrix(p: AVCParameters | str) -> np.ndarray:
 
 
 def force_matrix(p: AVCParameters | str, input_scaling: str = "thesis") -> np.ndarray:
-    """Generalised force per unit input ``Bf``, ``f = Bf u`` (eq. 4.5).
-
-    ``diag(-F1, F2)`` (N) for ``"thesis"``, ``diag(-1, 1)`` for ``"newton"``; the minus sign
-    is the direction of the counter-force (eq. 4.1).
-    """
+    """Generalised force per unit input ``Bf``, ``f = Bf u`` (eq. 4.5): ``diag(-F1, F2)`` (N) for
+    ``"thesis"``, ``diag(-1, 1)`` for ``"newton"``; ``-F1``, the counter-force (eq. 4.1)."""
     p = get_case(p)
-    if input_scaling == "thesis":
-        return np.diag([-p.F1, p.F2])
-    return np.diag([-1.0, 1.0])
+    return np.diag([-p.F1, p.F2] if input_scaling == "thesis" else [-1.0, 1.0])
 
 
 @checked(p=CASE_RULE, input_scaling=_SCALING, damping=optional(array(shape=(2, 2))), name=text())
@@ -79,7 +73,6 @@ def avc_state_space(p: AVCParameters | str, input_scaling: str = "thesis", *,
     input_scaling : {"thesis", "newton"}
     damping : array_like, shape (2, 2), optional
         A damping matrix in place of eq. 4.5's, N s/m.
-    name : str
 
     Returns
     -------
@@ -100,10 +93,8 @@ def _dynamic_stiffness(p: AVCParameters) -> list[list[np.ndarray]]:
 
 
 def characteristic_polynomial(p: AVCParameters | str) -> np.ndarray:
-    """``det(M s^2 + C s + K)`` (eq. 4.7, derived; not the printed eq. 4.8), highest power first.
-
-    Its roots are the poles of every entry of the transfer matrix.
-    """
+    """``det(M s^2 + C s + K)`` (eq. 4.7; not the printed eq. 4.8), highest power first: its
+    roots are the poles of every entry of the transfer matrix."""
     Z = _dynamic_stiffness(get_case(p))
     return np.polysub(np.polymul(Z[0][0], Z[1][1]), np.polymul(Z[0][1], Z[1][0]))
 
@@ -127,15 +118,8 @@ def avc_transfer_matrix(p: AVCParameters | str, input_scaling: str = "thesis") -
 
 
 def poles_over_damping(p: AVCParameters | str, c_values) -> np.ndarray:
-    """Poles of the AVC model for each damping rate of ``c_values`` (N s/m).
-
-    ``A(c) = A(0) + c dA`` is affine in ``c``: one vectorised eigenvalue call.
-
-    Returns
-    -------
-    ndarray, shape (len(c_values), 4), complex
-        Each row sorted by imaginary part, rad/s.
-    """
+    """Poles of the AVC model for each damping rate of ``c_values`` (N s/m), shape
+    ``(len(c_values), 4)``, each row sorted by imaginary part: ``A(c) = A(0) + c dA``."""
     p = get_case(p)
     c_values = np.asarray(c_values, dtype=float)
     A0 = avc_state_space(p.replace(c=0.0)).A

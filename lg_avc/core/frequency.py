@@ -19,13 +19,8 @@ _MAX_GRID_POINTS = 10_000_000
 
 @checked(w_min=POSITIVE, w_max=POSITIVE, points_per_decade=integer(ge=1))
 def log_grid(w_min: float, w_max: float, points_per_decade: int = 400) -> np.ndarray:
-    """Logarithmically spaced frequencies from ``w_min`` to ``w_max``, rad/s.
-
-    Raises
-    ------
-    ParameterError
-        Unless ``0 < w_min < w_max`` and the grid has at most 1e7 points.
-    """
+    """Logarithmically spaced frequencies from ``w_min`` to ``w_max``, rad/s (``0 < w_min <
+    w_max``, at most 1e7 points)."""
     if not w_max > w_min:
         reject("log_grid", "w_max", f"a finite real number > w_min = {w_min:g} (rad/s)", w_max)
     n = int(np.ceil(np.log10(w_max / w_min) * points_per_decade)) + 1
@@ -51,11 +46,10 @@ def _signal_index(labels_index: dict, key, kind: str, sys, owner: str) -> int:
 
 @checked(sys=SYSTEM_RULE, omega=FREQUENCIES_RULE, output=SIGNAL_RULE, input=SIGNAL_RULE)
 def frequency_response(sys: ct.LTI, omega, output=None, input=None) -> np.ndarray:
-    """Complex frequency response ``G(j omega)``, vectorised over ``omega``.
+    """Complex frequency response ``G(j omega)``, vectorised over ``omega`` (rad/s).
 
-    A state space is ``C (j omega I - A)^-1 B + D`` in one batched solve, a transfer
-    function its polynomials evaluated on the whole grid (python-control's ``sys(s)``
-    loops over frequencies; the values agree to rounding).
+    ``C (j omega I - A)^-1 B + D`` in one batched solve, or the polynomials of a transfer
+    function on the whole grid (python-control's ``sys(s)`` loops over frequencies).
 
     Parameters
     ----------
@@ -105,12 +99,9 @@ def phase_deg(H, unwrap: bool = True) -> np.ndarray:
 
 
 def lag_phase_deg(H, upper: float = 90.0) -> np.ndarray:
-    """The phase of every Bode figure, deg: continuous, a half-turn step taken as a lag.
-
-    At an undamped root the response is real and changes sign (``+-180`` deg are one
-    angle; a damped pole lags). The curve is then shifted by whole turns to start in
-    ``(upper - 360, upper]``.
-    """
+    """The phase of every Bode figure, deg: continuous, a half-turn step (an undamped root, where
+    the response changes sign) taken as a lag, shifted by whole turns to start in
+    ``(upper - 360, upper]``."""
     angle = np.angle(np.asarray(H))
     step = np.diff(angle, axis=-1)
     step = (step + np.pi) % (2.0 * np.pi) - np.pi           # in [-pi, pi)
@@ -121,10 +112,8 @@ def lag_phase_deg(H, upper: float = 90.0) -> np.ndarray:
 
 
 def db_ratio(reference, value, floor: float = 1e-12):
-    """Attenuation ``20 log10(|reference| / |value|)``, dB (positive: a reduction).
-
-    ``inf`` where ``|value| <= floor |reference|`` (cancellation exact to rounding).
-    """
+    """Attenuation ``20 log10(|reference| / |value|)``, dB (positive: a reduction); ``inf``
+    where ``|value| <= floor |reference|`` (cancellation exact to rounding)."""
     reference, value = np.abs(np.asarray(reference)), np.abs(np.asarray(value))
     exact = value <= floor * reference
     with np.errstate(divide="ignore"):
@@ -143,10 +132,8 @@ def round_significant(x, digits: int = 4):
 
 
 def significant_half_unit(x, digits: int = 4):
-    """Half a unit in the last of ``digits`` significant digits of ``x`` (non-zero).
-
-    The largest difference that still rounds to ``x``: 0.0005 for 2.583, 0.005 for 10.84.
-    """
+    """Half a unit in the last of ``digits`` significant digits of ``x`` (non-zero): the largest
+    difference that still rounds to ``x``, 0.0005 for 2.583, 0.005 for 10.84."""
     x = np.asarray(x, dtype=float)
     if np.any(x == 0):
         reject("significant_half_unit", "x", "finite, non-zero values", x)
@@ -161,9 +148,7 @@ def printed_resolution(value: float) -> float:
 
 
 def chop(x, tol: float = 1e-10):
-    """``x`` with every value of magnitude ``<= tol`` set to exactly 0 (Mathematica's ``Chop``).
-
-    For a quantity that is zero up to rounding, whose digits would change with the CPU.
-    """
+    """``x`` with every value of magnitude ``<= tol`` set to exactly 0 (Mathematica's ``Chop``):
+    a quantity zero up to rounding, whose digits would change with the CPU."""
     out = np.where(np.abs(np.asarray(x, dtype=float)) <= tol, 0.0, x)
     return float(out) if out.ndim == 0 else out

@@ -16,13 +16,8 @@ __all__ = ["LogspaceGrid", "LogspaceFit", "fit_logspace"]
 
 @dataclasses.dataclass(frozen=True)
 class LogspaceGrid(ParameterSet):
-    """The grid ``logspace(a, b, n)``: point ``i`` is ``10**(a + i (b - a) / (n - 1))`` rad/s.
-
-    Raises
-    ------
-    ParameterError
-        Unless ``a < b`` are finite and ``n >= 2`` is an integer.
-    """
+    """The grid ``logspace(a, b, n)``: point ``i`` is ``10**(a + i (b - a) / (n - 1))`` rad/s
+    (``a < b`` finite, ``n >= 2``)."""
 
     a: float = param(FINITE)
     b: float = param(FINITE)
@@ -68,19 +63,17 @@ class LogspaceFit:
     ----------
     frequencies : ndarray
         The printed frequencies tested, rad/s.
-    candidates : ndarray, shape (K, 3)
-        Every ``(a, b, n)`` searched.
-    explained : ndarray of int, shape (K,)
-        How many frequencies each candidate explains (a grid point rounds to the value).
+    candidates, explained : ndarray
+        Every ``(a, b, n)`` searched, and how many frequencies each explains.
     best : LogspaceGrid or None
-        The fewest points among the candidates explaining the most (``None``: none explains any).
+        The fewest points among the candidates explaining the most.
     indices : ndarray of int
         Index of each frequency on ``best`` (-1 where not explained).
     full : tuple of LogspaceGrid
         Every candidate explaining all the frequencies.
     chance : float
-        Expected number of candidates explaining all of them by chance, for log-uniformly
-        random frequencies: the sum over candidates of the product of (rounding window / step).
+        Expected number of candidates explaining all of them by chance (log-uniform random
+        frequencies): the sum over candidates of the product of (rounding window / step).
     """
 
     frequencies: np.ndarray
@@ -96,24 +89,11 @@ def fit_logspace(frequencies: Iterable[float], digits: int = 4,
                  a_values: Sequence[float] = range(-3, 2),
                  b_values: Sequence[float] = range(0, 5),
                  n_values: Sequence[int] = range(2, 2001)) -> LogspaceFit:
-    """Test whether printed frequencies all lie on one ``logspace(a, b, n)`` grid.
+    """Test whether printed frequencies (rad/s) all lie on one ``logspace(a, b, n)`` grid.
 
     A frequency printed with ``digits`` significant digits is explained by a grid if a grid
-    point rounds to it (within :func:`lg_avc.core.frequency.significant_half_unit`). Every
-    ``a`` of ``a_values``, ``b > a`` of ``b_values`` and ``n`` of ``n_values`` is tested in
-    one vectorised evaluation.
-
-    Parameters
-    ----------
-    frequencies : iterable of float
-        Printed frequencies, rad/s (> 0).
-    digits : int
-        Their significant digits.
-    a_values, b_values : sequence of float
-        Exponents of the first and last points (default the whole decades 1e-3..1e1 and
-        1e0..1e4, what one types into ``logspace``).
-    n_values : sequence of int
-        Numbers of points.
+    point rounds to it. Every ``a`` of ``a_values``, ``b > a`` of ``b_values`` (default the
+    whole decades one types into ``logspace``) and ``n`` of ``n_values`` is tested at once.
     """
     freqs = np.unique(np.asarray(frequencies, dtype=float))
     if np.any(freqs <= 0):

@@ -14,8 +14,7 @@ def mechanical_state_space(M, C, K, Bf, *, inputs: list[str], outputs: list[str]
                            states: list[str], name: str) -> ct.StateSpace:
     """State space of ``M q'' + C q' + K q = Bf u`` with the displacements as outputs.
 
-    States interleaved ``(q1, q1', q2, q2', ...)`` as in eq. 4.11, ``y = q`` (eq. 4.14),
-    ``D = 0`` (eq. 4.17b).
+    States interleaved ``(q1, q1', q2, q2', ...)`` (eq. 4.11), ``y = q`` (eq. 4.14), ``D = 0``.
 
     Parameters
     ----------
@@ -23,10 +22,8 @@ def mechanical_state_space(M, C, K, Bf, *, inputs: list[str], outputs: list[str]
         Mass (kg), damping (N s/m) and stiffness (N/m) matrices.
     Bf : array_like, shape (n, m)
         Generalised force per unit input.
-    inputs, outputs, states : list of str
-        Signal names (``m``, ``n`` and ``2 n``).
-    name : str
-        System name.
+    inputs, outputs, states, name : list of str, str
+        Signal names (``m``, ``n``, ``2 n`` of them) and the system name.
     """
     M, C, K, Bf = (np.atleast_2d(np.asarray(x, dtype=float)) for x in (M, C, K, Bf))
     n = M.shape[0]
@@ -40,19 +37,10 @@ def mechanical_state_space(M, C, K, Bf, *, inputs: list[str], outputs: list[str]
 
 
 def riccati_residual(A, B, Q, R, S, N=None) -> float:
-    """Relative residual of ``A'S + SA - (SB + N) R^-1 (B'S + N') + Q = 0``.
+    """Relative residual of ``A'S + SA - (SB + N) R^-1 (B'S + N') + Q = 0`` for a candidate ``S``.
 
-    The Frobenius norm of the left side over ``||Q|| + 2 ||A'S||``: near machine precision
-    for a solution correct to rounding, whatever the scaling of the weights.
-
-    Parameters
-    ----------
-    A, B : array_like
-        Plant, n x n and n x m.
-    Q, R, N : array_like
-        State, input and cross weights (``N`` defaults to zero).
-    S : array_like
-        Candidate solution, n x n.
+    The Frobenius norm of the left side over ``||Q|| + 2 ||A'S||``: near machine precision for
+    a solution correct to rounding, whatever the scaling of the weights (``N`` defaults to 0).
     """
     A, B, Q, R, S = (np.atleast_2d(np.asarray(x, dtype=float)) for x in (A, B, Q, R, S))
     N = np.zeros_like(B) if N is None else np.atleast_2d(N)

@@ -25,22 +25,16 @@ __all__ = ["undamped_modes", "modal_damping_ratios", "modal_state_space", "compl
 
 @dataclasses.dataclass(frozen=True)
 class _UndampedModes:
-    """``frequencies`` (rad/s, ascending, shape (2,)) and ``shapes`` (column ``i`` is mode
-    ``i`` in ``(z1, z2)``, ``shapes.T M shapes = I``, z2 entry positive)."""
+    """``frequencies`` (rad/s, ascending) and ``shapes`` (kg^-1/2; column ``i`` is mode ``i`` in
+    ``(z1, z2)``, its z2 entry positive)."""
 
     frequencies: np.ndarray
     shapes: np.ndarray
 
 
 def undamped_modes(p: AVCParameters | str) -> _UndampedModes:
-    """Natural frequencies and mass-normalised shapes, ``K phi = omega^2 M phi`` (eq. 4.28-4.31).
-
-    Returns
-    -------
-    record with ``frequencies`` (rad/s, ascending) and ``shapes`` (2x2, kg^-1/2)
-        ``shapes.T @ M @ shapes = I`` (eq. 4.30), ``shapes.T @ K @ shapes = diag(omega**2)``
-        (eq. 4.31); the z2 (LG) entry of each mode is positive.
-    """
+    """Natural frequencies (rad/s) and mass-normalised shapes of ``K phi = omega^2 M phi``
+    (eq. 4.28-4.31): ``shapes.T @ M @ shapes = I``, ``shapes.T @ K @ shapes = diag(omega**2)``."""
     p = get_case(p)
     eigenvalues, shapes = scipy.linalg.eigh(stiffness_matrix(p), mass_matrix(p))
     shapes = shapes * np.where(shapes[1] < 0, -1.0, 1.0)[None, :]
@@ -48,16 +42,8 @@ def undamped_modes(p: AVCParameters | str) -> _UndampedModes:
 
 
 def modal_damping_ratios(p: AVCParameters | str) -> tuple[np.ndarray, float]:
-    """The damping the damper ``c`` gives each undamped mode.
-
-    Returns
-    -------
-    zeta : ndarray, shape (2,)
-        ``diag(Phi^T C Phi) / (2 omega)``.
-    coupling : float
-        The off-diagonal of ``Phi^T C Phi``, 1/s: non-zero, so the damping is not
-        proportional and eq. 4.41-4.45 approximate.
-    """
+    """The damping ratios ``diag(Phi^T C Phi) / (2 omega)`` the damper ``c`` gives the undamped
+    modes, and the off-diagonal of ``Phi^T C Phi`` (1/s), which a proportional model drops."""
     p = get_case(p)
     modes = undamped_modes(p)
     Cp = modes.shapes.T @ damping_matrix(p) @ modes.shapes
@@ -100,8 +86,7 @@ def modal_state_space(p: AVCParameters | str, zeta=DAMPING_RATIO.value,
 
 @dataclasses.dataclass(frozen=True)
 class _ComplexModes:
-    """``eigenvalues`` (one per conjugate pair, by frequency), ``eigenvectors`` and
-    ``output_shapes`` (``C @ eigenvectors``), scaled so the largest output entry is 1."""
+    """See :func:`complex_modes`."""
 
     eigenvalues: np.ndarray
     eigenvectors: np.ndarray
@@ -112,17 +97,10 @@ class _ComplexModes:
 def complex_modes(sys: ct.StateSpace) -> _ComplexModes:
     """Complex eigenvalues and eigenvectors of ``sys.A`` (eq. 4.21-4.23).
 
-    Returns
-    -------
-    record with ``eigenvalues``, ``eigenvectors``, ``output_shapes``
-        One eigenvalue ``sigma + j omega`` (``omega > 0``; 1/s, rad/s) per conjugate pair,
-        by frequency; its eigenvector of ``A`` and its output entries ``C v``, both scaled
-        so that the output entry of largest modulus is 1 (section 4.3.4).
-
-    Raises
-    ------
-    ParameterError
-        If ``A`` has a real eigenvalue (an overdamped mode, no conjugate pair).
+    One eigenvalue ``sigma + j omega`` (1/s, rad/s, ``omega > 0``) per conjugate pair, by
+    frequency, with its eigenvector and output entries ``C v`` scaled so that the largest
+    output entry is 1 (section 4.3.4). ``ParameterError`` for a real eigenvalue (an
+    overdamped mode).
     """
     values, vectors = np.linalg.eig(sys.A)
     upper = values.imag > 0
@@ -138,15 +116,8 @@ def complex_modes(sys: ct.StateSpace) -> _ComplexModes:
 
 
 def complex_mode_motion(modes: _ComplexModes, mode: int, t) -> np.ndarray:
-    """The rotating motion ``e^{lambda t} x_m`` of one mode (eq. 4.19), per unit amplitude.
-
-    Its real and imaginary parts are the complex components of Figures 4.9, 4.10; the real
-    motion of the pair is twice its real part (eq. 4.24 without the printed loss of
-    ``e^{j omega t}``).
-
-    Returns
-    -------
-    ndarray, shape (n_outputs, len(t)), complex
-    """
+    """The rotating motion ``e^{lambda t} C x_m`` of one mode (eq. 4.19) at the times ``t`` (s),
+    per unit amplitude, shape (n_outputs, len(t)): its parts are the complex components of
+    Figures 4.9, 4.10, twice its real part the real motion of the pair (eq. 4.24)."""
     t = np.asarray(t, dtype=float)
     return modes.output_shapes[:, mode, None] * np.exp(modes.eigenvalues[mode] * t)[None, :]

@@ -28,22 +28,21 @@ class AVCParameters(ParameterSet):
     M1, M2 : float
         Masses of the linear motor (LM) and of the linear generator engine (LG) block, kg.
     k1, k2, k3 : float
-        Stiffnesses LM-ground, LM-LG and LG-ground, N/m (> 0).
+        Stiffnesses LM-ground, LM-LG and LG-ground, N/m.
     c : float
-        Damping rate between LM and LG, N s/m (>= 0).
+        Damping rate between LM and LG, N s/m.
     F1, F2 : float
         Amplitudes of the LM counter-force (acting as ``-F1``, eq. 4.1) and of the PRA
         impact force on the LG (eq. 4.2), N.
     cycle_time : float or None
         Duration of one PRA cycle, s (Figures 3.3-3.5).
     c3 : float
-        Damping of the engine mount, parallel to ``k3``, N s/m; not in the thesis (0 there).
+        Damping of the engine mount, parallel to ``k3``, N s/m (not in the thesis: 0).
 
     Raises
     ------
     ParameterError
-        For a value outside its range, or poles whose moduli span more than a factor 1e6
-        (what double precision resolves).
+        For a value outside its range, or poles whose moduli span more than 1e6.
     """
 
     M1: float = param(POSITIVE)
@@ -75,10 +74,8 @@ class AVCParameters(ParameterSet):
     def operating_frequency(self) -> float:
         """Engine cycle rate ``2 pi / cycle_time``, rad/s (``ParameterError`` without a cycle time)."""
         if self.cycle_time is None:
-            raise ParameterError(
-                "AVCParameters.cycle_time is None; the operating frequency "
-                "needs a cycle time > 0 s"
-            )
+            raise ParameterError("AVCParameters.cycle_time is None; the operating frequency "
+                                 "needs a cycle time > 0 s")
         return 2.0 * math.pi / self.cycle_time
 
 
@@ -87,17 +84,14 @@ class ParameterTable(Mapping):
     an unknown key raises :class:`KeyError` listing the valid names."""
 
     def __init__(self, name: str, rows: Mapping[str, Any]):
-        self._name = name
-        self._rows = dict(rows)
+        self._name, self._rows = name, dict(rows)
 
     def __getitem__(self, key: str) -> Any:
         try:
             return self._rows[key]
         except (KeyError, TypeError):
             valid = ", ".join(repr(k) for k in self._rows)
-            raise KeyError(
-                f"unknown case {key!r} in {self._name}; valid names: {valid}"
-            ) from None
+            raise KeyError(f"unknown case {key!r} in {self._name}; valid names: {valid}") from None
 
     def __iter__(self) -> Iterator[str]:
         return iter(self._rows)
@@ -150,11 +144,6 @@ OPERATING_CASE_RULE = Rule("a Table 4.1 case name ('3BM', '5BM', '3BC') or an AV
 
 @checked(case=CASE_RULE)
 def get_case(case: str | AVCParameters) -> AVCParameters:
-    """The Table 4.1 row named ``case``, or ``case`` itself if it is an :class:`AVCParameters`.
-
-    Raises
-    ------
-    ParameterError
-        Naming the valid cases.
-    """
+    """The Table 4.1 row named ``case``, or ``case`` itself if it is an :class:`AVCParameters`
+    (``ParameterError`` naming the valid cases otherwise)."""
     return case

@@ -1,13 +1,10 @@
 """Resonances and anti-resonances: from the roots, as true extrema of ``|H(j omega)|``, and
-on a resonance-resolving frequency grid.
+on a resonance-resolving frequency grid, rad/s.
 
-The in-phase mode of the AVC model has a damping ratio of about 1.4e-4: its half-power
-bandwidth (``2 |Re lambda|``, about 8e-4 rad/s for 3BM) is far below the step of any
-logarithmic grid a figure can afford, so a peak drawn on one is an accident of the grid.
-:func:`resolving_grid` adds points around every oscillatory pole and zero;
-:func:`resolved_response` evaluates one channel on it and refines every local extremum
-(:func:`refine_extrema`), so the drawn curve passes through the exact peaks and dips.
-Frequencies in rad/s unless a :class:`ResolvedResponse` has been rescaled.
+The in-phase mode of the AVC model is damped about 1.4e-4 of critical: its half-power
+bandwidth is far below the step of any plain grid, on which a drawn peak is an accident.
+:func:`resolved_response` evaluates a channel on :func:`resolving_grid` (refined around every
+oscillatory pole and zero) through its refined extrema, the exact peaks and dips.
 """
 
 from __future__ import annotations
@@ -66,17 +63,8 @@ def antiresonance_frequencies(sys: ct.LTI, output=None, input=None) -> np.ndarra
 
 @dataclasses.dataclass(frozen=True)
 class Extremum:
-    """A peak or dip of ``|H(j omega)|``.
-
-    Attributes
-    ----------
-    frequency : float
-        rad/s.
-    magnitude : float
-        ``|H|`` there (``inf`` for an undamped pole, 0 for an undamped zero).
-    index : int or None
-        Grid index of a sampled extremum; ``None`` if refined.
-    """
+    """A peak or dip of ``|H(j omega)|``: its ``frequency`` (rad/s), ``magnitude`` (``inf`` for an
+    undamped pole, 0 for an undamped zero) and grid ``index`` (``None`` if refined)."""
 
     frequency: float
     magnitude: float
@@ -89,20 +77,9 @@ class Extremum:
 
 
 def sampled_extremum(omega, H, band=None, kind: str = "max") -> Extremum:
-    """The extremum of ``|H|`` among the points of the grid ``omega`` inside ``band``.
-
-    What a plot drawn on the grid shows (and a data cursor snapped to it reads).
-
-    Parameters
-    ----------
-    omega : array_like
-        The grid, rad/s, ascending.
-    H : array_like
-        The response on it (complex or magnitude).
-    band : (float, float), optional
-        Closed band, rad/s; default the whole grid.
-    kind : {"max", "min"}
-    """
+    """The extremum (``kind`` "max" or "min") of ``|H|`` among the points of the ascending grid
+    ``omega`` (rad/s) inside the closed ``band`` (default the whole grid): what a plot drawn on
+    the grid shows."""
     kind = _KIND("sampled_extremum", "kind", kind)
     omega, mag = np.asarray(omega, dtype=float), np.abs(np.asarray(H))
     lo, hi = (omega[0], omega[-1]) if band is None else BAND_RULE("sampled_extremum", "band", band)
@@ -118,10 +95,8 @@ def peak_search(sys: ct.LTI, band, kind: str = "max", output=None, input=None,
                 rtol: float = 1e-10, max_iter: int = 60) -> Extremum:
     """The true extremum of ``|H(j omega)|`` in ``band`` (rad/s), refined to ``rtol``.
 
-    A dense logarithmic grid over the band plus points clustered around every lightly damped
-    pole (peak) or zero (dip) in it, then a zoom on the best point until the bracket is below
-    ``rtol`` times its frequency. An undamped pole in the band gives ``magnitude = inf`` at
-    its frequency, an undamped zero a dip of 0.
+    A dense grid plus points around every lightly damped pole (peak) or zero (dip) in the band,
+    then a zoom on the best point; an undamped pole gives ``inf``, an undamped zero 0.
     """
     kind = _KIND("peak_search", "kind", kind)
     lo, hi = BAND_RULE("peak_search", "band", band)
@@ -146,8 +121,7 @@ def peak_search(sys: ct.LTI, band, kind: str = "max", output=None, input=None,
     return Extremum(float(w[k]), float(mag[k]))
 
 
-# The upper end of a range: > 0 by the rule, > w_min checked after.
-_W_MAX = Rule("a finite frequency > w_min (rad/s)", POSITIVE.test)
+_W_MAX = Rule("a finite frequency > w_min (rad/s)", POSITIVE.test)   # > w_min: _check_range
 
 
 def _check_range(owner: str, w_min: float, w_max: float) -> tuple[float, float]:
@@ -157,24 +131,14 @@ def _check_range(owner: str, w_min: float, w_max: float) -> tuple[float, float]:
 
 
 def _anchors(r: complex, finest: float) -> tuple[float, float, float]:
-    """``(Im r, |r|, |Re r|)`` rounded, so that roots equal to rounding give the same grid.
-
-    ``|Re r|`` to two digits; ``Im r`` and ``|r|`` to a power of ten below a tenth of the
-    finest offset ``finest |Re r|``. An undamped root takes ``undamped_offset |r| / finest``
-    for ``|Re r|`` (:data:`lg_avc.assumptions.RESOLVED_GRID`).
-    """
+    """``(Im r, |r|, |Re r|)`` rounded (``|Re r|`` to two digits, the others to a tenth of the
+    finest offset), so that roots equal to rounding give the same grid."""
     wn = abs(r)
     undamped = abs(r.real) <= _UNDAMPED * wn
     sigma = RESOLVED_GRID["undamped_offset"] * wn / finest if undamped else abs(r.real)
     sigma = float(f"{sigma:.2g}")
     quantum = 10.0 ** math.floor(math.log10(0.1 * finest * sigma))
     return round(r.imag / quantum) * quantum, round(wn / quantum) * quantum, sigma
-
-
-def _finite(roots) -> np.ndarray:
-    """The finite roots (a transfer function may report zeros at infinity)."""
-    roots = np.atleast_1d(np.asarray(roots, dtype=complex))
-    return roots[np.isfinite(roots)]
 
 
 def _upper_roots(roots) -> np.ndarray:
@@ -189,32 +153,13 @@ def resolving_grid(roots, w_min: float, w_max: float,
                    finest: float = RESOLVED_GRID["finest"],
                    points_per_octave: int = RESOLVED_GRID["points_per_octave"],
                    reach: float = RESOLVED_GRID["reach"]) -> np.ndarray:
-    """A logarithmic grid refined around every oscillatory root in ``[w_min, w_max]`` (rad/s).
+    """A logarithmic grid over ``[w_min, w_max]`` (rad/s) refined around every oscillatory root.
 
-    Around each root ``r`` with ``Im r > 0``: ``Im r +- sigma geomspace(finest, D / sigma)``,
-    ``sigma = |Re r|`` (the half-power half-width of a light resonance, 1/s), ``D`` being
-    ``reach`` base-grid steps, ``points_per_octave`` per factor two, plus ``Im r`` and ``|r|``
-    exactly. The singular point of an undamped root is left out, approached to
-    ``undamped_offset |r|``.
-
-    Parameters
-    ----------
-    roots : array_like of complex
-        Poles and zeros (the lower half plane and real roots are ignored).
-    w_min, w_max : float
-        Range, rad/s.
-    points_per_decade : int
-        Density of the base grid.
-    finest : float
-        Smallest offset from ``Im r``, in units of ``|Re r|``.
-    points_per_octave : int
-    reach : float
-        Outermost offset, in base-grid steps.
-
-    Returns
-    -------
-    ndarray
-        Sorted, unique frequencies in ``[w_min, w_max]``, rad/s.
+    Around each root ``r`` (``Im r > 0``; poles and zeros alike): ``Im r +- sigma
+    geomspace(finest, D / sigma)``, ``sigma = |Re r|`` the half-power half-width (1/s), ``D``
+    being ``reach`` base-grid steps, ``points_per_octave`` per factor two; plus ``Im r`` and
+    ``|r|`` exactly. An undamped root is approached to ``undamped_offset |r|``
+    (:data:`lg_avc.assumptions.RESOLVED_GRID`, the defaults), its singular point left out.
     """
     lo, hi = _check_range("resolving_grid", w_min, w_max)
     step = 10.0 ** (1.0 / points_per_decade) - 1.0
@@ -241,16 +186,11 @@ def resolving_grid(roots, w_min: float, w_max: float,
 
 def refine_extrema(magnitude, left, right, kind: str = "max", rtol: float = 1e-10,
                    max_iter: int = 60, points: int = 41) -> tuple[np.ndarray, np.ndarray]:
-    """Refine many brackets ``[left_i, right_i]`` (rad/s) to the extremum of ``magnitude`` in each.
+    """Refine unimodal brackets ``[left_i, right_i]`` (rad/s) to the extremum of ``magnitude``.
 
-    Each step evaluates ``points`` equally spaced frequencies per bracket in one call of
-    ``magnitude(w)`` (any shape in, the same shape out) and keeps the two intervals around
-    the best, until every bracket is narrower than ``rtol`` times its frequency. Each bracket
-    is assumed unimodal.
-
-    Returns
-    -------
-    frequency, value : ndarray, shape (m,)
+    Each step evaluates ``points`` frequencies per bracket in one call of ``magnitude(w)`` (an
+    array in, the same shape out) and keeps the two intervals around the best, until every
+    bracket is narrower than ``rtol`` times its frequency. Returns the frequencies and values.
     """
     kind = _KIND("refine_extrema", "kind", kind)
     left = np.atleast_1d(np.asarray(left, dtype=float)).copy()
@@ -271,29 +211,11 @@ def refine_extrema(magnitude, left, right, kind: str = "max", rtol: float = 1e-1
     return best, value
 
 
-def _local_extrema(mag: np.ndarray, kind: str) -> np.ndarray:
-    """Interior indices ``k`` with ``mag[k]`` an extremum (a plateau counts once)."""
-    a, b, c = mag[:-2], mag[1:-1], mag[2:]
-    hit = ((b >= a) & (b > c)) if kind == "max" else ((b <= a) & (b < c))
-    return np.flatnonzero(hit) + 1
-
-
 @dataclasses.dataclass(frozen=True)
 class ResolvedResponse:
-    """One channel's frequency response with its exact peaks and dips.
-
-    Attributes
-    ----------
-    frequency : ndarray
-        The grid (rad/s unless rescaled).
-    response : ndarray, complex
-        ``H(j omega)`` on the grid (times ``gain`` if rescaled).
-    peaks, dips : tuple of Extremum
-        Every local maximum and minimum of ``|H|`` inside the range, refined, ascending.
-    grid : str
-        ``"resolved"``, or the name of the grid sampled (``"logspace(0, 2, 200)"``).
-    frequency_unit : str
-    """
+    """One channel's response ``H(j omega)`` on the grid ``frequency`` (rad/s unless rescaled),
+    with every local maximum and minimum of ``|H|`` inside the range refined (``peaks``,
+    ``dips``, ascending); ``grid`` is ``"resolved"`` or the name of the grid sampled."""
 
     frequency: np.ndarray
     response: np.ndarray
@@ -348,8 +270,9 @@ def _evaluator(siso: ct.LTI):
 
 
 def _extrema(siso: ct.LTI, grid: np.ndarray, mag: np.ndarray, roots, kind: str):
-    """Exact extrema of ``|H|`` at the local extrema of ``mag`` on ``grid``."""
-    k = _local_extrema(mag, kind)
+    """Exact extrema of ``|H|`` at the interior local extrema of ``mag`` on ``grid``."""
+    a, b, c = mag[:-2], mag[1:-1], mag[2:]                    # a plateau counts once
+    k = np.flatnonzero(((b >= a) & (b > c)) if kind == "max" else ((b <= a) & (b < c))) + 1
     singular = np.array([r.imag for r in _upper_roots(roots) if abs(r.real) <= _UNDAMPED * abs(r)])
     lo, hi = grid[k - 1], grid[k + 1]
     at = [singular[(singular >= a) & (singular <= b)] for a, b in zip(lo, hi)]
@@ -365,7 +288,7 @@ def _extrema(siso: ct.LTI, grid: np.ndarray, mag: np.ndarray, roots, kind: str):
 
 
 def _exact(siso: ct.LTI, lo: float, hi: float) -> tuple[np.ndarray, tuple, tuple]:
-    poles, zeros = _finite(siso.poles()), _finite(siso.zeros())
+    poles, zeros = (r[np.isfinite(r)] for r in (siso.poles(), siso.zeros()))  # no zeros at infinity
     grid = resolving_grid(np.concatenate([poles, zeros]), lo, hi)
     mag = _evaluator(siso)(grid)
     peaks = _extrema(siso, grid, mag, poles, "max")
@@ -377,17 +300,8 @@ def _exact(siso: ct.LTI, lo: float, hi: float) -> tuple[np.ndarray, tuple, tuple
 @checked(sys=SYSTEM_RULE, w_min=POSITIVE, w_max=_W_MAX, output=SIGNAL_RULE, input=SIGNAL_RULE)
 def resolved_response(sys: ct.LTI, w_min: float, w_max: float, output=None,
                       input=None) -> ResolvedResponse:
-    """One channel of ``sys`` on a resolving grid over ``[w_min, w_max]`` (rad/s), with its
-    exact peaks and dips (their frequencies added to the grid).
-
-    Parameters
-    ----------
-    sys : control.StateSpace or control.TransferFunction
-    w_min, w_max : float
-        Range, rad/s.
-    output, input : str or int, optional
-        The channel (name or index; default the first).
-    """
+    """The channel ``output <- input`` (names or indices, default the first) of ``sys`` on a
+    resolving grid over ``[w_min, w_max]`` (rad/s), through its exact peaks and dips."""
     lo, hi = _check_range("resolved_response", w_min, w_max)
     siso = _siso(sys, output, input, "resolved_response")
     grid, peaks, dips = _exact(siso, lo, hi)
@@ -422,20 +336,11 @@ _GAINS = Rule("an ascending 1-D array of at least 2 finite gains >= 0",
 
 
 def refine_gains(gains, roots_of, max_step: float, max_rounds: int = 24) -> np.ndarray:
-    """Root-locus gains refined until no root moves more than ``max_step`` between neighbours.
+    """Ascending root-locus ``gains`` (>= 0) refined until no root of ``roots_of(gains)`` (shape
+    ``(len(gains), n)``) moves more than ``max_step`` (1/s) between neighbours.
 
-    Between neighbouring gains whose root sets are further apart than ``max_step`` (1/s) the
-    midpoint is inserted (geometric for positive gains), up to ``max_rounds`` times; near a
+    Midpoints (geometric for positive gains) are inserted, up to ``max_rounds`` times; near a
     breakaway the roots move like the square root of the gain, so the points crowd there.
-
-    Parameters
-    ----------
-    gains : array_like
-        Ascending gains (>= 0).
-    roots_of : callable
-        ``roots_of(gains)`` gives the roots for each gain, shape ``(len(gains), n)``.
-    max_step : float
-        Largest move of a root between neighbouring gains, 1/s.
     """
     g = _GAINS("refine_gains", "gains", gains)
     for _ in range(max_rounds):

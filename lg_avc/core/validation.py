@@ -1,19 +1,15 @@
 """Validation of parameter tables and boundary arguments: one :class:`Rule` per value.
 
-A rule returns the value normalised (``float``, ``int``, ``tuple``, read-only array) or
-raises :class:`ParameterError` naming the owner, the field or argument, the valid range
-and the value::
-
-    AVCParameters.M1 must be a finite real number > 0; got 0.0
-
-Parameter tables are frozen :class:`ParameterSet` dataclasses whose fields are declared
-with :func:`param`; the few boundary functions declare their argument rules with
-:func:`checked`; a rule tying several values together raises through :func:`reject`.
-The shared argument rules (``SYSTEM_RULE``, ``FREQUENCIES_RULE``, ...) are at the end.
+A rule returns the value normalised or raises :class:`ParameterError` naming the owner, the
+field or argument, the valid range and the value (``AVCParameters.M1 must be a finite real
+number > 0; got 0.0``). Parameter tables are frozen :class:`ParameterSet` dataclasses with
+:func:`param` fields; boundary functions declare their rules with :func:`checked`; a rule tying
+several values together raises through :func:`reject`. The shared argument rules are at the end.
 """
 
 from __future__ import annotations
 
+import cmath
 import control as ct
 import dataclasses
 import functools
@@ -50,15 +46,8 @@ class _Unknown(ValueError):
 
 @dataclasses.dataclass(frozen=True)
 class Rule:
-    """A check of one value: ``rule(owner, name, value)`` returns it normalised.
-
-    Attributes
-    ----------
-    wanted : str
-        The valid range in words ("a finite real number > 0").
-    test : callable
-        ``test(value)`` returns the normalised value or raises ``TypeError``/``ValueError``.
-    """
+    """A check of one value: ``rule(owner, name, value)`` returns ``test(value)``, the value
+    normalised, or raises the standard error with ``wanted``, the valid range in words."""
 
     wanted: str
     test: Callable[[Any], Any]
@@ -380,7 +369,7 @@ class ParameterSet:
         self._check()
 
     def _check(self) -> None:
-        """Rules across fields (none by default); raise :class:`ParameterError`."""
+        """Rules across fields (none by default)."""
 
     def _fail(self, name: str, wanted: str) -> None:
         """Raise the standard error for field ``name``."""
@@ -465,32 +454,20 @@ ROOTS_RULE = Rule("a 1-D array of finite complex numbers (poles or zeros)",
 TIMES_RULE = array(ndim=1, ge=0, increasing=True)
 
 
-def _phasor(value) -> complex:
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Number):
-        raise TypeError
-    z = complex(value)
-    if not (math.isfinite(z.real) and math.isfinite(z.imag)):
-        raise ValueError
-    return z
-
-
 #: One phasor: a finite real or complex number (returned as ``complex``).
-PHASOR_RULE = Rule("a finite real or complex number (a phasor)", _phasor)
+PHASOR_RULE = _rule("a finite real or complex number (a phasor)", lambda v: isinstance(
+    v, numbers.Number) and not isinstance(v, (bool, np.bool_)) and cmath.isfinite(complex(v)), complex)
 
 
-def _extended_real(value) -> float:
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
-        raise TypeError
-    v = float(value)
-    if math.isnan(v):
-        raise ValueError
-    return v
+def _extended_real(words: str) -> Rule:
+    return _rule(words, lambda v: isinstance(v, numbers.Real) and not isinstance(v, (bool, np.bool_))
+                 and not math.isnan(v), float)
 
 
 #: A computed real number, ``+-inf`` allowed, NaN refused.
-EXTENDED_REAL_RULE = Rule("a real number (+-inf allowed, not NaN)", _extended_real)
+EXTENDED_REAL_RULE = _extended_real("a real number (+-inf allowed, not NaN)")
 #: A level or a reduction in dB, ``+-inf`` allowed, NaN refused.
-DECIBELS_RULE = Rule("a real number of dB (+-inf allowed, not NaN)", _extended_real)
+DECIBELS_RULE = _extended_real("a real number of dB (+-inf allowed, not NaN)")
 
 
 def _truth_values(value) -> np.ndarray:
