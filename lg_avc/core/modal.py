@@ -50,8 +50,9 @@ def modal_damping_ratios(p: AVCParameters | str) -> tuple[np.ndarray, float]:
     return np.diag(Cp) / (2.0 * modes.frequencies), Cp[0, 1]
 
 
+_ZETA_ARRAY = array(ge=0)
 _ZETA = Rule("a finite damping ratio >= 0, or a pair of them (one per mode)",
-             lambda zeta: np.broadcast_to(array(ge=0).test(zeta), (2,)))
+             lambda zeta: np.broadcast_to(_ZETA_ARRAY.test(zeta), (2,)))
 
 
 @checked(p=CASE_RULE, zeta=_ZETA, input_scaling=choice(INPUT_SCALINGS))
