@@ -328,14 +328,14 @@ def test_appendix_a_modal_form_built_properly_is_eq_a3():
         np.testing.assert_array_equal(printed.poles(), [0.0, 0.0])  # k3 has disappeared
         stiffer = acs.thesis_before_avc_modal_state_space(p.replace(k3=10 * p.k3))
         np.testing.assert_array_equal(stiffer.A, printed.A)
-    with pytest.raises(validation.ParameterError, match="zeta"):
-        cs.before_avc_modal_state_space("3BM", zeta=-0.1)
 
 
 def test_resolved_normalised_response_is_the_normalised_response_on_a_resolving_grid():
-    r = cs.resolved_time_scaled_response("5BM", 0.2, 20.0)
+    p = parameters.TABLE_4_1["5BM"]
+    T = p.cycle_time
+    r = rs.resolved_response(avc.avc_state_space(p), 0.2 / T, 20.0 / T, "z2", "F2").scaled(
+        T, 1.0 / (p.F2 * T**2), "1")
     np.testing.assert_allclose(np.abs(r.response), cs.time_scaled_response("5BM", r.frequency), rtol=1e-12)
-    T = parameters.TABLE_4_1["5BM"].cycle_time
     (w1, _) = rs.resonance_frequencies(avc.avc_state_space("5BM")[1, 1])
     assert r.peaks[0].frequency == pytest.approx(w1 * T, rel=1e-3)
     # the first peak is the exact one, not what a 3000-point grid shows

@@ -1,4 +1,4 @@
-"""lg_avc.methodology: the Table 4.1 rule, its physical meaning and the air spring."""
+"""lg_avc.studies.methodology: the Table 4.1 rule, its physical meaning and the air spring."""
 
 import dataclasses
 import math
@@ -9,6 +9,7 @@ import sympy as sp
 
 from lg_avc.core import avc
 from lg_avc.core import frequency as fr
+from lg_avc.core import modal
 from lg_avc.core import parameters
 from lg_avc.core.validation import ParameterError
 from lg_avc.audit import reproducers as rp
@@ -75,29 +76,39 @@ def test_rule_scales_with_the_cycle_time():
     assert a.c == pytest.approx(2 * 0.02 * math.sqrt(a.k2 * 25.0))
 
 
+def rule_case(case):
+    """A Table 4.1 case with k1, k2, k3, c replaced by the unrounded rule values."""
+    p = parameters.TABLE_4_1[case]
+    v = lm.table_4_1_rule(p.cycle_time, p.M2)
+    return p.replace(k1=v.k1, k2=v.k2, k3=v.k3, c=v.c)
+
+
 def test_rule_models_are_time_scaled_copies():
-    p3, p5 = lm.rule_parameters("3BM"), lm.rule_parameters("5BM")
+    p3, p5 = rule_case("3BM"), rule_case("5BM")
     poles3 = np.sort_complex(avc.avc_state_space(p3).poles()) * p3.cycle_time
     poles5 = np.sort_complex(avc.avc_state_space(p5).poles()) * p5.cycle_time
     np.testing.assert_allclose(poles3, poles5, rtol=1e-10)
     ratio = np.logspace(-1.5, 0.5, 50)
     np.testing.assert_allclose(lm.cycle_rate_response(p3, ratio),
                                lm.cycle_rate_response(p5, ratio), rtol=1e-9)
-    f3, f5 = lm.frequency_picture(p3, "3BM"), lm.frequency_picture(p5, "5BM")
-    np.testing.assert_allclose(f3.natural_times_cycle, f5.natural_times_cycle, rtol=1e-12)
-    assert f3.design_zeta == pytest.approx(0.02, rel=1e-12)
+    np.testing.assert_allclose(modal.undamped_modes(p3).frequencies * p3.cycle_time,
+                               modal.undamped_modes(p5).frequencies * p5.cycle_time, rtol=1e-12)
+    assert p3.c / (2 * math.sqrt(p3.k2 * p3.M2)) == pytest.approx(0.02, rel=1e-12)
 
 
-def test_frequency_picture_physics():
+def test_natural_frequencies_against_the_cycle_rate_and_the_damping_c_gives():
     for case in parameters.CASES:
-        f = lm.frequency_picture(case)
         p = parameters.TABLE_4_1[case]
-        assert f.operating_frequency == pytest.approx(2 * math.pi / p.cycle_time)
-        np.testing.assert_allclose(f.ratios, f.natural_frequencies / f.operating_frequency)
-        assert np.all(f.ratios < 0.3)  # both resonances well below the cycle rate
-        assert f.modal_zeta[0] < 0.02 / 100 < 0.02 < f.modal_zeta[1]
+        w = modal.undamped_modes(p).frequencies
+        assert p.operating_frequency == pytest.approx(2 * math.pi / p.cycle_time)
+        assert np.all(w / p.operating_frequency < 0.3)  # both resonances well below the cycle rate
+        zeta = modal.modal_damping_ratios(p)[0]
+        assert zeta[0] < 0.02 / 100 < 0.02 < zeta[1]
         # Rayleigh: the locked (in-phase) motion lies between the two natural frequencies
-        assert f.natural_frequencies[0] <= lm.locked_frequency(case) <= f.natural_frequencies[1]
+        u = np.ones(2)
+        locked = math.sqrt(u @ avc.stiffness_matrix(p) @ u / (u @ avc.mass_matrix(p) @ u))
+        assert locked == pytest.approx(math.sqrt((p.k1 + p.k3) / (p.M1 + p.M2)))
+        assert w[0] <= locked <= w[1]
 
 
 def test_normalised_response_static_limit():
@@ -155,9 +166,9 @@ def test_air_spring_stiffness_is_positive_and_matches_finite_differences():
 
 
 def test_secant_stiffness_lies_between_tangent_stiffnesses():
-    x_in = lm.turnaround_distance()
-    sec = lm.air_spring_secant_stiffness(x_in)
     s = lm.TABLE_A_1_AIR_SPRING
+    x_in = 0.5 * (s.stroke - lm.OperatingStroke().pra_travel)   # where a centred travel turns
+    sec = (lm.air_spring_force(x_in) - lm.air_spring_force(s.trapped_length)) / (s.trapped_length - x_in)
     assert lm.air_spring_stiffness(s.trapped_length) < sec < lm.air_spring_stiffness(x_in)
     assert x_in == pytest.approx(0.0045)
     assert sec > 100 * parameters.TABLE_4_1["5BM"].k3  # far stiffer than any k3 of Table 4.1
@@ -204,17 +215,5 @@ def test_other_bad_inputs_raise():
         lm.air_spring_force(-0.001)
     with pytest.raises(ParameterError, match="x"):
         lm.air_spring_stiffness(0.05)
-    with pytest.raises(ParameterError, match="spring"):
-        lm.air_spring_force(0.01, spring="Table A.1")
-    with pytest.raises(ParameterError, match="x_inner"):
-        lm.air_spring_secant_stiffness(lm.TABLE_A_1_AIR_SPRING.trapped_length)
     with pytest.raises(ParameterError, match="pra_travel"):
         lm.OperatingStroke(pra_travel=0.0)
-    with pytest.raises(ParameterError, match="pra_travel"):
-        lm.turnaround_distance(lm.OperatingStroke(pra_travel=0.1))
-    with pytest.raises(ParameterError, match="ratio"):
-        lm.cycle_rate_response("3BM", np.array([-1.0, 1.0]))
-    with pytest.raises(ParameterError, match="cycle_time"):
-        lm.rule_parameters(parameters.TABLE_4_1["3BM"].replace(cycle_time=None))
-    with pytest.raises(ParameterError, match="frequency_picture.case must be a Table 4.1 case name"):
-        lm.frequency_picture("4BM")

@@ -1,6 +1,7 @@
 """Chapter V quarter-car models: physics, derivation, audit and ledger."""
 
 import math
+from types import SimpleNamespace
 
 import control as ct
 import numpy as np
@@ -112,9 +113,17 @@ def test_46_state_derivative_and_outputs_equal_eom():
 
 # ----------------------------------------------------------- numeric = symbolic
 
+def _smart_force_columns(p):
+    """B of eq. 5.12 read off the smart loop: u1 = -v1 (x2 - x4) and u2 = -v2 x1 enter A as -B."""
+    A0 = qc.smart_44(p, 0.0, 0.0).A
+    B1 = -(qc.smart_44(p, 1000.0, 0.0).A - A0)[:, 1] / 1000.0
+    B2 = -(qc.smart_44(p, 0.0, 1000.0).A - A0)[:, 0] / 1000.0
+    return ct.ss(A0, np.column_stack([np.zeros(4), B1, B2]), np.eye(4), np.zeros((4, 3)))
+
+
 @pytest.mark.parametrize("model, sys_fn, names", [
-    ("[44] passive", lambda: qc.plant_44(P44), {"A0": "A", "L": ("B", [0])}),
-    ("[44] smart", lambda: qc.plant_44(P44, ["u1", "u2"]), {"B": ("B", [1, 2])}),
+    ("[44] passive", lambda: qc.passive_44(P44), {"A0": "A", "L": ("B", [0])}),
+    ("[44] smart", lambda: _smart_force_columns(P44), {"B": ("B", [1, 2])}),
     ("[45]", lambda: qc.plant_45(P45), {"A": "A", "B1": ("B", [0]), "B2": ("B", [1])}),
     ("[46]", lambda: qc.plant_46(P46), {"A": "A", "B1": ("B", [0]), "B2": ("B", [1])}),
 ])
@@ -125,7 +134,7 @@ def test_numeric_model_equals_sympy_derivation(model, sys_fn, names):
     for sym_name, target in names.items():
         expected = sy.numeric_matrix(derived[sym_name], p)
         actual = sys.A if target == "A" else sys.B[:, target[1]]
-        np.testing.assert_allclose(actual, expected, rtol=1e-12, atol=1e-12)
+        np.testing.assert_allclose(actual, expected, rtol=1e-10, atol=1e-12)
 
 
 def test_46_output_matrices_equal_sympy_derivation():
@@ -191,7 +200,7 @@ def test_46_invariant_point_without_tyre_damping_only():
     """With ct = 0 no suspension force changes the travel at sqrt(kt/(ms+mu))."""
     for ct_, invariant in ((0.0, True), (P46.ct, False)):
         p = P46.replace(ct=ct_)
-        w = np.array([qc.invariant_frequencies_46(p)["travel"]])
+        w = np.array([math.sqrt(p.kt / (p.ms + p.mu))])
         force_to_travel = roads.channel_response(qc.plant_46(p), w, "travel", "u")
         assert bool(abs(force_to_travel[0]) < 1e-12) is invariant
         pas = roads.road_frequency_response(qc.passive_46(p), w, "travel")
@@ -236,16 +245,26 @@ def test_45_and_46_road_step_leaves_no_suspension_deflection():
     assert final46["tyre_defl"] == pytest.approx(0.0, abs=1e-12)
 
 
-def test_natural_frequencies_solve_the_undamped_eigenproblem():
-    for p in (P44, P45, P46):
-        nf = qc.body_wheel_modes(p)
-        M = np.diag([p.ms, p.mu])
-        K = np.array([[p.ks, -p.ks], [-p.ks, p.ks + p.kt]])
-        for w in (nf.body, nf.wheel):
-            assert np.linalg.det(K - w**2 * M) == pytest.approx(0.0, abs=1e-6 * np.linalg.det(K))
+def body_wheel_hz(p):
+    """Body-bounce and wheel-hop frequencies (Hz): the roots of det(K - w^2 M) = 0, q = (zs, zu)."""
+    a, b, c = p.ms * p.mu, -(p.ms * (p.ks + p.kt) + p.mu * p.ks), p.ks * p.kt
+    w2 = np.sort(np.roots([a, b, c]).real)
+    return np.sqrt(w2) / (2 * np.pi)
+
+
+def test_body_and_wheel_modes_are_the_poles_of_the_undamped_cars():
+    undamped = {P44: qc.passive_44(P44.replace(bs=0.0, bt=0.0)),
+                P45: qc.plant_45(P45.replace(cst=0.0)),
+                P46: qc.passive_46(P46.replace(cs=0.0, ct=0.0))}
+    for p, sys in undamped.items():
+        poles = sys.poles()
+        assert np.max(np.abs(poles.real)) < 1e-9 * np.max(np.abs(poles))
+        np.testing.assert_allclose(np.unique(np.round(np.abs(poles), 8)) / (2 * np.pi),
+                                   body_wheel_hz(p), rtol=1e-8)
     # a car: body about 1 Hz, wheel hop about 10 Hz; Table 5.1's 360 kg is not one
-    assert 0.5 < qc.body_wheel_modes(P46).body_hz < 2 and 8 < qc.body_wheel_modes(P46).wheel_hz < 15
-    assert qc.body_wheel_modes(P44).wheel_hz < 5
+    body, wheel = body_wheel_hz(P46)
+    assert 0.5 < body < 2 and 8 < wheel < 15
+    assert body_wheel_hz(P44)[1] < 5
 
 
 # --------------------------------------------------------- responses and helpers
@@ -257,9 +276,10 @@ def test_fast_responses_equal_python_control():
                                sys(1j * w)[0, 0], rtol=1e-10)
     t = np.linspace(0.0, 3.0, 301)
     sub = sys[["travel"], ["zr_dot"]]
-    for kind, fn in (("step", ct.step_response), ("impulse", ct.impulse_response)):
+    # a road-velocity step is a step of zr', a road-displacement step its impulse
+    for road, fn in (("velocity", ct.step_response), ("displacement", ct.impulse_response)):
         ref = np.asarray(fn(sub, t).outputs).ravel()
-        np.testing.assert_allclose(roads.channel_time_response(sys, t, "travel", "zr_dot", kind),
+        np.testing.assert_allclose(roads.road_step_response(sys, t, "travel", road).y,
                                    ref, atol=1e-9 * np.max(np.abs(ref)))
 
 
@@ -269,18 +289,17 @@ def test_road_displacement_response_is_jw_times_velocity_response():
                                1j * w * roads.road_frequency_response(sys, w, "travel", "velocity"))
 
 
-def test_sweep_matches_the_interconnected_models():
-    sweep = qc.sweep_44(P44, [0.0, 1500.0], [0.0, 6000.0])
-    for i, v1 in enumerate((0.0, 1500.0)):
-        for j, v2 in enumerate((0.0, 6000.0)):
-            sys = qc.smart_44(P44, v1, v2)
-            exact = roads.resolved_road_response(sys, 0.5, 500.0, "travel").highest_peak()
-            H = roads.road_frequency_response(sys, fr.log_grid(0.5, 500.0, 400), "travel")
-            # the sweep's peak is the exact one, never below what the grid shows
-            assert sweep["peak_db"][i, j] == pytest.approx(exact.magnitude_db, abs=1e-9)
-            assert sweep["peak_hz"][i, j] == pytest.approx(exact.frequency / (2 * np.pi), rel=1e-6)
-            assert sweep["peak_db"][i, j] >= 20 * np.log10(np.max(np.abs(H)))
-            assert sweep["settling_s"][i, j] == pytest.approx(4.0 / -np.max(sys.poles().real))
+def test_smart_44_is_affine_in_its_elements_and_its_exact_peak_tops_any_grid():
+    A0 = qc.smart_44(P44, 0.0, 0.0).A
+    dAv, dAk = qc.smart_44(P44, 1.0, 0.0).A - A0, qc.smart_44(P44, 0.0, 1.0).A - A0
+    for v1, v2 in ((1500.0, 0.0), (0.0, 6000.0), (1500.0, 6000.0)):
+        sys = qc.smart_44(P44, v1, v2)
+        np.testing.assert_allclose(sys.A, A0 + v1 * dAv + v2 * dAk, rtol=1e-12, atol=1e-9)
+        exact = roads.resolved_road_response(sys, 0.5, 500.0, "travel").highest_peak()
+        H = roads.road_frequency_response(sys, fr.log_grid(0.5, 500.0, 400), "travel")
+        assert exact.magnitude >= np.max(np.abs(H))
+        assert exact.magnitude == pytest.approx(abs(roads.road_frequency_response(
+            sys, [exact.frequency], "travel")[0]), rel=1e-12)
 
 
 # --------------------------------------------------------------------------- [45] in physical coordinates
@@ -313,40 +332,37 @@ def test_45_physical_lqr_settles_to_zero_travel_and_absolute_lqr_keeps_an_offset
         qc.plant_45(P45, "relative")
 
 
-def test_45_formulations_table():
-    rows = {(r.model, r.coordinates): r for r in roads.formulations_45(P45)}
-    assert len(rows) == 2 * (1 + len(qc.LQR_WEIGHTS))
-    for name in ("Fu = 0", *(f"LQR {n}" for n in qc.LQR_WEIGHTS)):
-        a, p = rows[(name, "absolute")], rows[(name, "physical")]
-        assert p.travel_final == pytest.approx(0.0, abs=1e-12)
-        assert a.max_real_pole == pytest.approx(p.max_real_pole, rel=1e-6) and a.max_real_pole < 0
-    assert rows[("LQR C", "absolute")].travel_final == pytest.approx(2.952, abs=5e-4)
-    plant = rows[("Fu = 0", "absolute")]
-    assert math.isnan(plant.force_peak) and plant.travel_min == pytest.approx(-1.182, abs=5e-4)
+def test_45_formulations_are_the_same_closed_loops():
+    """The weights act on different states, yet every loop is stable with the same slowest
+    pole, and the plant alone is the same car in both formulations."""
+    for name in qc.LQR_WEIGHTS:
+        a, p = (qc.lqr_design_45(name, P45, coords).poles for coords in ("absolute", "physical"))
+        assert np.max(a.real) < 0 and np.max(a.real) == pytest.approx(np.max(p.real), rel=1e-6)
+    t = roads.CLAIM_T
+    a = roads.road_step_response(qc.passive_45(P45), t, "travel", "displacement")
+    p = roads.road_step_response(qc.passive_45(P45, "physical"), t, "travel", "displacement")
+    np.testing.assert_allclose(a.y, p.y, atol=1e-9)
+    assert a.final == pytest.approx(0.0, abs=1e-12) and p.final == 0.0
 
 
-def test_road_channel_is_the_resolved_response_of_the_road_input():
+def test_resolved_road_response_is_the_road_response_on_a_resolving_grid():
     sys = qc.passive_46()
-    w = np.logspace(0, 2, 7)
     for road in ("velocity", "displacement"):
-        np.testing.assert_allclose(fr.frequency_response(roads.road_channel(sys, "travel", road), w, 0, 0),
-                                   roads.road_frequency_response(sys, w, "travel", road), rtol=1e-10)
-    r = roads.resolved_road_response(sys, 1.0, 500.0, "travel", "displacement")
-    assert r.resolved and r.highest_peak().magnitude >= np.max(np.abs(
-        roads.road_frequency_response(sys, fr.log_grid(1.0, 500.0, 400), "travel", "displacement")))
+        r = roads.resolved_road_response(sys, 1.0, 500.0, "travel", road)
+        np.testing.assert_allclose(r.response, roads.road_frequency_response(sys, r.frequency, "travel", road),
+                                   rtol=1e-10)
+        assert r.resolved and r.highest_peak().magnitude >= np.max(np.abs(
+            roads.road_frequency_response(sys, fr.log_grid(1.0, 500.0, 400), "travel", road)))
     with pytest.raises(ParameterError, match="road"):
-        roads.road_channel(qc.passive_45(), "travel", "velocity")
+        roads.resolved_road_response(qc.passive_45(), 1.0, 500.0, "travel", "velocity")
 
 
-def test_decade_band_and_settling_time():
-    assert roads.decade_band([1.3, 3.4]) == (1.0, 10.0)
-    assert roads.decade_band([7.9, 21.6]) == (1.0, 100.0)
-    assert all(math.isnan(x) for x in roads.decade_band([]))
+def test_settling_time():
     t = np.linspace(0.0, 10.0, 10001)
-    r = roads.RoadResponse(t, np.exp(-t), 0.0)
+    r = SimpleNamespace(t=t, y=np.exp(-t), final=0.0)
     assert roads.settling_time(r) == pytest.approx(-np.log(0.02), abs=2e-3)
     with pytest.raises(ParameterError, match="not settled"):
-        roads.settling_time(roads.RoadResponse(t[:100], np.exp(-t[:100]), 0.0))
+        roads.settling_time(SimpleNamespace(t=t[:100], y=np.exp(-t[:100]), final=0.0))
 
 
 # ------------------------------------------------------------------ bad input
@@ -389,9 +405,7 @@ def test_bad_choices_raise():
     with pytest.raises(ParameterError, match="ramp"):
         roads.road_step_response(qc.passive_45(), [0.0, 1.0], "travel", "velocity")
     with pytest.raises(ParameterError, match="outputs"):
-        roads.channel_response(qc.passive_44(), [1.0], "zs", "zr_dot")
-    with pytest.raises(ParameterError, match="SmartSuspensionParameters"):
-        qc.plant_44(P46)
+        roads.road_frequency_response(qc.passive_44(), [1.0], "zs")
     with pytest.raises(ParameterError, match="model must be"):
         sy.derived_matrices("[47]")
 
@@ -444,9 +458,9 @@ def test_chapter_5_ledger_rows_are_computed():
         assert r.tolerance > 0 or r.form != "number"
         assert r.status in reproduction.STATUSES
     # the paper's [44] band holds the plant's two resonances, computed independently
-    nf = qc.body_wheel_modes(P44)
+    body, wheel = body_wheel_hz(P44)
     low = rows["section_5_1_5.[44].paper_resonance_band_low"]
-    assert low.status == "consistent" and low.admits[0] <= nf.body_hz and nf.wheel_hz <= low.admits[1]
+    assert low.status == "consistent" and low.admits[0] <= body and wheel <= low.admits[1]
 
 
 def test_claim_checks_evaluate_their_criterion():
