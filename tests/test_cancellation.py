@@ -1,4 +1,5 @@
-"""Tests of lg_avc.cancellation and lg_avc.fxlms (Chapter VII and beyond)."""
+"""Tests of the cancellation studies (Chapter VII and beyond): impact force, plants,
+feedforward, FXLMS, feedback designs, actuator sizing."""
 
 import math
 
@@ -8,6 +9,7 @@ import pytest
 
 from lg_avc.core import avc
 from lg_avc.core import frequency as fr
+from lg_avc.core import lti
 from lg_avc.core import parameters
 from lg_avc.core.validation import ParameterError
 from lg_avc.studies import actuator
@@ -127,32 +129,29 @@ def test_transmitted_force_sums_the_springs_to_the_base(pulses):
 
 # --- sensitivity --------------------------------------------------------------
 
-def test_tracking_tolerance_inverts_the_residual_map():
-    tol = cn.tracking_tolerance(20.0, omega=P.operating_frequency)
-    assert tol["amplitude"] == pytest.approx(0.1)
-    assert cn.tracking_residual_db(tol["amplitude"], 0.0) == pytest.approx(-20.0)
-    assert cn.tracking_residual_db(0.0, tol["phase_deg"]) == pytest.approx(-20.0)
-    assert tol["timing_s"] == pytest.approx(math.radians(tol["phase_deg"]) / P.operating_frequency)
+def test_tracking_residual_has_the_closed_form_tolerances():
+    r = 10 ** (-20.0 / 20.0)                    # 20 dB: amplitude within +/-r, phase 2 asin(r/2)
+    assert cn.tracking_residual_db(r, 0.0) == pytest.approx(-20.0)
+    assert cn.tracking_residual_db(-r, 0.0) == pytest.approx(-20.0)
+    assert cn.tracking_residual_db(0.0, np.degrees(2 * np.arcsin(r / 2))) == pytest.approx(-20.0)
     assert cn.tracking_residual_db(0.0, 0.0) == -np.inf
+    assert cn.tracking_residual_db(np.zeros((2, 3)), 10.0).shape == (2, 3)
 
 
-def test_perturbed_response_matches_rebuilt_models():
-    factors = np.array([0.8, 1.0, 1.2])
-    w = np.array([1.0, 28.56])
-    for field in cn.PERTURBED_FIELDS:
-        H = cn.perturbed_frequency_response(cn.avc_plant, P, field, factors, w)
-        for f, Hf in zip(factors, H):
-            q = P.replace(**{field: getattr(P, field) * f})
-            np.testing.assert_allclose(Hf, fr.frequency_response(cn.avc_plant(q), w), rtol=1e-9)
-
-
-def test_feedforward_model_error_is_zero_error_at_nominal_and_k3_free(pulses):
-    att = cn.feedforward_model_error(P, pulses, "k2", [0.8, 1.0, 1.2])
-    assert att[1] == np.inf and np.all(np.isfinite(att[[0, 2]]))
-    assert np.all(cn.feedforward_model_error(P, pulses, "k3", [0.8, 1.2]) == np.inf)
+def test_nominal_counter_force_is_exact_for_any_k3_and_not_for_k2(pulses):
+    F1 = cn.cancelling_counter_force(P, pulses)
+    for q, exact in ((P.replace(k3=1.2 * P.k3), True), (P.replace(k2=1.2 * P.k2), False)):
+        z2 = cn.harmonic_response(q, pulses, F1=F1).signals["z2"][0]
+        z2_open = cn.harmonic_response(q, pulses).signals["z2"][0]
+        assert bool(abs(z2) < 1e-12 * abs(z2_open)) is exact
 
 
 # --- FXLMS ----------------------------------------------------------------
+
+def radius(p, settings, model=None):
+    """Largest pole modulus of the LMS recursion's equivalent loop (< 1: converges)."""
+    return np.max(np.abs(fx.equivalent_loop(p, settings, model).poles()))
+
 
 @pytest.fixture(scope="module")
 def fxlms_runs(pulses):
@@ -180,27 +179,41 @@ def test_fxlms_diverges_beyond_ninety_degrees_of_phase_error(fxlms_runs):
 
 
 def test_equivalent_loop_predicts_the_ninety_degree_limit():
-    radius = fx.loop_radius_over_phase(P, [0.0, 60.0, 80.0, 95.0, 120.0, -95.0])
-    assert np.all(radius[:3] < 1.0) and np.all(radius[3:] > 1.0)
-    assert fx.loop_radius(P) == pytest.approx(radius[0], rel=1e-12)
+    s = fx.FXLMSSettings()
+    r = [radius(P, s.replace(model_phase_deg=phi)) for phi in (0.0, 60.0, 80.0, 95.0, 120.0, -95.0)]
+    assert np.all(np.array(r[:3]) < 1.0) and np.all(np.array(r[3:]) > 1.0)
     # without the velocity loop and the error high-pass, the same step diverges
-    assert fx.loop_radius(P, fx.FXLMSSettings(damping_gain=0.0, highpass_order=0)) > 1.0
+    assert radius(P, s.replace(damping_gain=0.0, highpass_order=0)) > 1.0
+    # a wrong plant as the model is a wrong phase: +/-20 % in k2 stays far from 90 degrees
+    assert radius(P, s, P.replace(k2=0.8 * P.k2)) < 1.0
+
+
+def test_step_bound_is_where_the_equivalent_loop_reaches_the_unit_circle():
+    s = fx.FXLMSSettings()
+    bound = fx.fxlms_step_bound(P, s)
+    assert 0.0 < bound < 2.0                    # below the averaged recursion's 2
+    assert radius(P, s.replace(step=0.99 * bound)) < 1.0 < radius(P, s.replace(step=1.01 * bound))
+    with pytest.raises(ParameterError, match="step"):
+        fx.simulate_fxlms(P, impact.impact_profile(P), s.replace(step=1.01 * bound, cycles=1))
 
 
 def test_lms_recursion_equals_its_lti_equivalent(fxlms_runs):
     s, (exact, _, _, _) = fxlms_runs
-    S = fx.secondary_path(P, s)
-    C = fx.equivalent_controller(exact.model_path, s, P.operating_frequency, S.dt)
-    t = np.arange(exact.t.size) * S.dt
+    dt = fx.discrete_paths(P, s)[1].dt
+    C = fx.equivalent_controller(exact.model_path, s, P.operating_frequency, dt)
+    t = np.arange(exact.t.size) * dt
     u = ct.forced_response(C, t, exact.signals["error_filtered"]).outputs
     np.testing.assert_allclose(u, exact.signals["u"], atol=1e-9 * np.max(np.abs(exact.signals["u"])))
 
 
-def test_velocity_loop_damping_is_largest_near_the_default_gain():
-    g = np.linspace(0.0, 200.0, 401)
-    zeta = fx.velocity_loop_damping(P, g)
-    assert zeta[0] < 1e-3                     # the bare model's in-phase mode
-    assert abs(g[np.argmax(zeta)] - fx.FXLMSSettings().damping_gain) <= 1.0
+def test_velocity_loop_damps_both_modes_most_near_the_default_gain():
+    def least_damping(g):
+        return np.min(ct.damp(fx.damped_plant(P, g), doprint=False)[1])
+
+    g0 = fx.FXLMSSettings().damping_gain
+    assert least_damping(0.0) < 1e-3             # the bare model's in-phase mode
+    best = least_damping(g0)
+    assert all(least_damping(g) < best for g in (g0 / 2, g0 - 1.0, g0 + 1.0, 2 * g0))
 
 
 # --- feedback designs --------------------------------------------------------
@@ -213,20 +226,19 @@ def designs():
 
 def test_lqr_gains_satisfy_the_riccati_equation(designs):
     for d in designs[:2]:
-        are, gain = fb.lqr_residuals(d)
-        assert are < 1e-9 and gain < 1e-12
+        assert lti.riccati_residual(d.A, d.B, d.Q, d.R, d.S) < 1e-9
+        assert np.linalg.norm(d.K - np.linalg.solve(d.R, d.B.T @ d.S)) < 1e-12 * np.linalg.norm(d.K)
         np.testing.assert_allclose(np.sort_complex(np.linalg.eigvals(d.A - d.B @ d.K)),
                                    np.sort_complex(d.poles), rtol=1e-8)
         assert np.all(d.poles.real < 0)
         # Kalman's return-difference inequality |1 + L(jw)| >= 1
-        L = fr.frequency_response(d.loop(), fb.frequency_log_grid(1e-2, 1e4, 100))[0, 0]
+        L = fr.frequency_response(d.loop(), fr.log_grid(1e-2, 1e4, 100))[0, 0]
         assert np.min(np.abs(1 + L)) > 1 - 1e-8
 
 
 def test_lqr_closed_loop_is_the_interconnection_of_plant_and_gain(designs):
     d = designs[0]
-    cl = d.closed_loop()
-    assert np.allclose(np.sort_complex(cl.poles()), np.sort_complex(d.poles))
+    assert np.allclose(np.sort_complex(d.closed_loop().poles()), np.sort_complex(d.poles))
 
 
 def test_internal_model_puts_a_transmission_zero_at_the_cycle_rate(designs):
@@ -245,32 +257,43 @@ def test_hinf_closed_loop_is_stable_and_meets_its_norm_bound(designs):
     cl = h.generalized_closed_loop()
     assert np.max(np.linalg.eigvals(cl.A).real) < 0
     assert h.gamma >= h.gamma_opt
-    w = fb.frequency_log_grid(1e-2, 1e4, 200)
-    H = fr.frequency_response(cl, w)
+    H = fr.frequency_response(cl, fr.log_grid(1e-2, 1e4, 200))
     sigma = np.linalg.svd(np.moveaxis(H, -1, 0), compute_uv=False)[:, 0]
     assert np.max(sigma) <= h.gamma * (1 + 1e-6)
-    # the physical loop has the same poles as the normalised one (minus the weights')
+    # the physical loop is stable on the nominal and on every +/-20 % plant
     assert np.max(np.linalg.eigvals(h.closed_loop().A).real) < 0
-    assert all(row.stable for row in fb.closed_loop_robustness(h))
+    for field in cn.PERTURBED_FIELDS:
+        assert np.all(fb.closed_loop_sensitivity(h, field, [0.8, 1.2])[1] < 0)
 
 
-def test_comparison_table_numbers_are_consistent(pulses, sinusoid, designs):
-    rows = fb.compare_strategies(P, pulses, lqr=designs[0], lqr_im=designs[1], hinf=designs[2])
-    by = {r.key: r for r in rows}
-    assert by["none"].z2_fundamental_db == 0.0
-    assert by["cancel_z2"].z2_fundamental_db == np.inf
-    ideal = cn.operating_point(P, pulses)["cancel_z2"].amplitude("F1")
-    assert by["cancel_z2"].peak_force == pytest.approx(ideal, rel=1e-3)
-    assert by["collocated_all"].peak_force == pytest.approx(P.F2, rel=1e-2)
-    assert rows[-1].strategy.startswith("H-infinity") and len(rows) == 10
-    # every counter-force is sized by its inertial actuator: the forcer travels F/(m_f w^2)
-    # relative to inertial space, less the body's motion
-    assert by["collocated"].actuator == actuator.strategy_sizing(cn.operating_point(P, pulses)["collocated"])
-    sized = actuator.strategy_sizing(cn.operating_point(P, sinusoid)["collocated"])   # the block is still
+def test_closed_loop_sensitivity_equals_rebuilt_perturbed_loops(designs):
+    w = [P.operating_frequency]
+    factors = np.array([0.8, 1.0, 1.2])
+    for d in (designs[0], designs[2]):
+        for field in cn.PERTURBED_FIELDS:
+            att, pole = fb.closed_loop_sensitivity(d, field, factors)
+            for f, a, re in zip(factors, att, pole):
+                q = P.replace(**{field: getattr(P, field) * f})
+                cl = d.closed_loop(q)
+                ref = fr.db_ratio(fr.frequency_response(cn.avc_plant(q), w, "z2", "F2")[0],
+                                  fr.frequency_response(cl, w, "z2", "F2")[0])
+                assert a == pytest.approx(ref, abs=1e-8)
+                assert re == pytest.approx(np.max(cl.poles().real), rel=1e-8, abs=1e-12)
+
+
+def test_counter_forces_are_sized_by_their_inertial_actuators(pulses, sinusoid):
+    op = cn.operating_point(P, pulses)
+    assert op["cancel_z2"].peak("F1") == pytest.approx(op["cancel_z2"].amplitude("F1"), rel=1e-3)
+    # the collocated counter-force over every harmonic is the pulse train itself
+    assert op["collocated_all"].peak("Fc") == pytest.approx(P.F2, rel=1e-2)
+    none = actuator.strategy_sizing(op["none"])
+    assert none.stroke == 0.0 and none.feasible
+    lm = actuator.strategy_sizing(op["cancel_z2"])
+    assert not lm.feasible and "stroke" in lm.exceeded
+    # the block is still under the collocated force: the forcer travels F/(m_f w^2)
+    sized = actuator.strategy_sizing(cn.operating_point(P, sinusoid)["collocated"])
     m_f = actuator.InertialActuator().forcer_mass
     assert sized.stroke == pytest.approx(P.F2 / (m_f * sinusoid.omega ** 2), rel=1e-6)
-    assert by["none"].actuator.stroke == 0.0 and by["none"].actuator.feasible
-    assert not by["cancel_z2"].actuator.feasible and "stroke" in by["cancel_z2"].actuator.exceeded
 
 
 def test_the_mount_damper_enters_both_plants_and_the_base_force():
@@ -286,7 +309,7 @@ def test_the_mount_damper_enters_both_plants_and_the_base_force():
         np.testing.assert_allclose(H0[2], H0[0] * P.k1 + H0[1] * P.k3, rtol=1e-12)
 
 
-# --- bad input ---------------------------------------------------------------
+# --- bad input at the boundary -------------------------------------------------
 
 @pytest.mark.parametrize("make, field", [
     (lambda: impact.ImpactProfile(-1.0, 0.22), "amplitude"),
@@ -300,14 +323,13 @@ def test_the_mount_damper_enters_both_plants_and_the_base_force():
     (lambda: fx.FXLMSSettings(damping_gain=-1.0), "damping_gain"),
     (lambda: fb.CancellationLQRWeights(z2_scale=0.0), "z2_scale"),
     (lambda: fb.HinfWeights(gamma_factor=0.5), "gamma_factor"),
+    (lambda: fb.lqr_design(P, omega=0.0), "omega"),
     (lambda: cn.cancelling_counter_force(P, impact.impact_profile(P), target="z1"), "target"),
     (lambda: cn.cancelling_counter_force(P, impact.impact_profile(P), orders=(99,)), "orders"),
-    (lambda: cn.perturbed_parameters(P, fraction=1.5), "fraction"),
-    (lambda: cn.perturbed_frequency_response(cn.avc_plant, P, "M1", [1.0], [1.0]), "field"),
-    (lambda: cn.tracking_tolerance(-3.0), "attenuation_db"),
+    (lambda: cn.harmonic_response(P, impact.impact_profile(P), F1=[1.0]), "F1"),
     (lambda: actuator.InertialActuator(forcer_mass=0.0), "forcer_mass"),
     (lambda: actuator.InertialActuator(stroke_limit=-0.1), "stroke_limit"),
-    (lambda: actuator.forcer_mass(M1=-1.0), "M1"),
+    (lambda: actuator.size_actuator([1.0, 2.0], [0.0], [1], 1.0), "body_displacement"),
 ])
 def test_bad_input_raises_parameter_error_naming_the_field(make, field):
     with pytest.raises(ParameterError, match=field):

@@ -1,16 +1,12 @@
 """Sizing the actuator that makes a counter-force: an inertial actuator whose
 moving forcer reacts against the body it pushes.
 
-An inertial (reaction-mass) actuator pushes a body with ``F`` and its own
-forcer, of mass ``m_f``, with ``-F``. The forcer therefore moves by
-``x_f = F / (m_f w^2)`` at each harmonic (``m_f x_f'' = -F``), whatever the
-body does, and its travel relative to its stator on the body is
-``x_f - x_body``: what the stroke of the linear motor must allow. The power the
-actuator delivers is ``F v_body - F v_f``; the forcer term is reactive (``F``
-and ``v_f`` in quadrature) and does no mean work, so the mean power is the
-mean power into the structure, while the peak power is dominated by
-accelerating the forcer. Section 4.1.4 splits the LM of ``M1 = 10 kg`` into a
-forcer and an LM block, "'forcer'/LM block = 2.9/7.1": a 2.9 kg forcer.
+The actuator pushes a body with ``F`` and its forcer, of mass ``m_f``, with
+``-F``, so the forcer moves by ``x_f = F / (m_f w^2)`` at each harmonic
+(``m_f x_f'' = -F``) and travels ``x_f - x_body`` relative to its stator on the
+body: the stroke the linear motor must allow. Its power is ``F v_body - F v_f``;
+the forcer term is reactive (no mean work), so the mean power is that into the
+structure while the peak power is dominated by accelerating the forcer.
 """
 
 from __future__ import annotations
@@ -26,7 +22,6 @@ from lg_avc.studies.cancellation import HarmonicResponse
 __all__ = ["forcer_mass", "InertialActuator", "ActuatorSizing", "size_actuator", "strategy_sizing", "HarmonicSizing", "harmonic_sizing"]
 
 
-@checked(M1=POSITIVE, lm_block_over_forcer=POSITIVE)
 def forcer_mass(M1: float = 10.0,
                 lm_block_over_forcer: float = MASS_SPLIT["lm_block_over_forcer"]) -> float:
     """Mass of the LM's moving forcer, kg: ``M1 / (1 + LM block/forcer)``.
@@ -43,14 +38,12 @@ class InertialActuator(ParameterSet):
     Parameters
     ----------
     forcer_mass : float
-        Moving (reaction) mass, kg (> 0). Default :func:`forcer_mass` of
-        Table 4.1's LM.
+        Moving (reaction) mass, kg (> 0); default :func:`forcer_mass`.
     stroke_limit : float
         Largest forcer travel from its centre, m (> 0).
     power_limit : float
-        Largest mechanical power, W (> 0); the default is the 5 kW rating of
-        the linear generator (Table A.1), the only rating of a linear machine
-        of this engine the thesis gives.
+        Largest mechanical power, W (> 0); default the 5 kW of the linear
+        generator (Table A.1).
     """
 
     forcer_mass: float = param(POSITIVE, forcer_mass())
@@ -67,12 +60,11 @@ class ActuatorSizing:
     peak_force : float
         ``max |F(t)|``, N.
     stroke : float
-        ``max |x_f(t) - x_body(t)|``, the forcer's travel from its centre, m.
+        ``max |x_f(t) - x_body(t)|``, m.
     peak_velocity : float
         ``max |v_f(t) - v_body(t)|``, m/s.
     mean_power : float
-        Mean mechanical power into the structure over a cycle, W (negative:
-        the actuator absorbs power).
+        Mean power into the structure over a cycle, W (negative: absorbed).
     peak_power : float
         ``max |F(t) (v_body(t) - v_f(t))|``, W.
     actuator : InertialActuator
@@ -88,12 +80,9 @@ class ActuatorSizing:
     @property
     def exceeded(self) -> tuple[str, ...]:
         """The limits exceeded: ``"stroke"`` and/or ``"power"`` (empty if feasible)."""
-        out = []
-        if self.stroke > self.actuator.stroke_limit:
-            out.append("stroke")
-        if self.peak_power > self.actuator.power_limit:
-            out.append("power")
-        return tuple(out)
+        return tuple(name for name, over in (
+            ("stroke", self.stroke > self.actuator.stroke_limit),
+            ("power", self.peak_power > self.actuator.power_limit)) if over)
 
     @property
     def feasible(self) -> bool:
@@ -101,12 +90,8 @@ class ActuatorSizing:
         return not self.exceeded
 
 
-#: Force (N) or displacement (m) phasors: complex arrays (real ones become complex).
-_PHASORS = array(dtype=complex)
-
-
-@checked(force=_PHASORS, body_displacement=_PHASORS, orders=array(gt=0), omega=POSITIVE,
-         actuator=instance(InertialActuator), points_per_cycle=integer(ge=8))
+@checked(force=array(dtype=complex), body_displacement=array(dtype=complex), orders=array(gt=0),
+         omega=POSITIVE, actuator=instance(InertialActuator), points_per_cycle=integer(ge=8))
 def size_actuator(force, body_displacement, orders, omega: float,
                   actuator: InertialActuator = InertialActuator(),
                   points_per_cycle: int = 2048) -> ActuatorSizing:
@@ -115,25 +100,19 @@ def size_actuator(force, body_displacement, orders, omega: float,
     Parameters
     ----------
     force : array_like, complex, shape (H,)
-        Phasors of the force on the body, N (``-F1`` for the thesis's LM input,
-        eq. 4.1; ``Fc`` for a force on the engine block).
+        Phasors of the force on the body, N (``-F1`` on the LM, eq. 4.1; ``Fc``
+        on the engine block).
     body_displacement : array_like, complex, shape (H,)
         Phasors of the body's displacement, m (``z1`` or ``z2``).
     orders : array_like of int, shape (H,)
         Harmonic orders ``h`` (frequency ``h omega``).
     omega : float
-        Fundamental, rad/s (> 0).
+        Fundamental, rad/s.
     actuator : InertialActuator
     points_per_cycle : int
-        Time grid of the peaks (>= 8).
-
-    Returns
-    -------
-    ActuatorSizing
-        Zero everywhere for a zero force.
+        Time grid of the peaks.
     """
-    F, Xb = np.atleast_1d(force), np.atleast_1d(body_displacement)
-    h = np.atleast_1d(orders)
+    F, Xb, h = np.atleast_1d(force), np.atleast_1d(body_displacement), np.atleast_1d(orders)
     for name, value in (("body_displacement", Xb), ("orders", h)):
         if value.shape != F.shape:
             reject("size_actuator", name, f"an array of the shape of force {F.shape} (one per "
@@ -142,23 +121,19 @@ def size_actuator(force, body_displacement, orders, omega: float,
         return ActuatorSizing(0.0, 0.0, 0.0, 0.0, 0.0, actuator)
     w = h * omega
     rel = F / (actuator.forcer_mass * w ** 2) - Xb          # x_f - x_body
-    v_rel = 1j * w * rel
     t = np.arange(points_per_cycle) * (2.0 * math.pi / omega) / points_per_cycle
     E = np.exp(1j * np.outer(w, t))
-    f_t, x_t, v_t = (np.real(X @ E) for X in (F, rel, v_rel))
-    p_t = -f_t * v_t
+    f_t, x_t, v_t = (np.real(X @ E) for X in (F, rel, 1j * w * rel))
     mean = float(np.sum(0.5 * np.real(F * np.conj(1j * w * Xb))))
     return ActuatorSizing(float(np.max(np.abs(f_t))), float(np.max(np.abs(x_t))),
-                          float(np.max(np.abs(v_t))), mean, float(np.max(np.abs(p_t))), actuator)
+                          float(np.max(np.abs(v_t))), mean, float(np.max(np.abs(-f_t * v_t))),
+                          actuator)
 
 
-@checked(response=instance(HarmonicResponse), actuator=instance(InertialActuator))
-def strategy_sizing(response, actuator: InertialActuator = InertialActuator()) -> ActuatorSizing:
-    """:func:`size_actuator` for a :class:`lg_avc.studies.cancellation.HarmonicResponse`.
-
-    A collocated force ``Fc`` pushes the engine block (body ``z2``); otherwise
-    the LM input ``F1`` pushes the LM with ``-F1`` (eq. 4.1, body ``z1``).
-    """
+def strategy_sizing(response: HarmonicResponse,
+                    actuator: InertialActuator = InertialActuator()) -> ActuatorSizing:
+    """:func:`size_actuator` for a steady state: a collocated ``Fc`` pushes the engine
+    block (body ``z2``), otherwise the LM input pushes the LM with ``-F1`` (body ``z1``)."""
     s = response.signals
     if np.any(s["Fc"] != 0):
         return size_actuator(s["Fc"], s["z2"], response.orders, response.omega, actuator)
@@ -167,13 +142,7 @@ def strategy_sizing(response, actuator: InertialActuator = InertialActuator()) -
 
 @dataclasses.dataclass(frozen=True)
 class HarmonicSizing:
-    """:class:`ActuatorSizing` for one harmonic, as arrays (vectorised designs).
-
-    Attributes
-    ----------
-    peak_force, stroke, peak_velocity, mean_power, peak_power : ndarray
-        As in :class:`ActuatorSizing` (N, m, m/s, W, W).
-    """
+    """:class:`ActuatorSizing` for one harmonic, as arrays (N, m, m/s, W, W)."""
 
     peak_force: np.ndarray
     stroke: np.ndarray
@@ -181,22 +150,19 @@ class HarmonicSizing:
     mean_power: np.ndarray
     peak_power: np.ndarray
 
-    @checked(actuator=instance(InertialActuator))
     def feasible(self, actuator: InertialActuator = InertialActuator()) -> np.ndarray:
         """Stroke and peak power within the limits of ``actuator``."""
         return (self.stroke <= actuator.stroke_limit) & (self.peak_power <= actuator.power_limit)
 
 
-@checked(force=_PHASORS, body_displacement=_PHASORS, omega=array(gt=0), forcer_mass=POSITIVE)
 def harmonic_sizing(force, body_displacement, omega, forcer_mass: float) -> HarmonicSizing:
-    """Closed-form sizing for a single harmonic, broadcast over arrays.
+    """Closed-form sizing for one harmonic, broadcast over arrays.
 
-    With ``x_rel = F/(m_f w^2) - X_body`` and ``V = j w x_rel``, the power
-    ``p(t) = -F(t) v(t)`` of two sinusoids has mean ``-Re(F conj V)/2`` and peak
-    ``|F| |V| (1 + |cos phi|) / 2``, ``phi`` the angle between them.
+    With ``x_rel = F/(m_f w^2) - X_body`` and ``V = j w x_rel``, ``p(t) = -F(t) v(t)``
+    has mean ``-Re(F conj V)/2`` and peak ``|F| |V| (1 + |cos phi|) / 2``.
     """
-    F, w = force, omega
-    rel = F / (forcer_mass * w ** 2) - body_displacement
+    F, w = np.asarray(force, dtype=complex), np.asarray(omega, dtype=float)
+    rel = F / (forcer_mass * w ** 2) - np.asarray(body_displacement)
     V = 1j * w * rel
     FV = np.abs(F) * np.abs(V)
     with np.errstate(invalid="ignore", divide="ignore"):
