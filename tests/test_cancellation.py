@@ -1,8 +1,6 @@
 """Tests of the cancellation studies (Chapter VII and beyond): impact force, plants,
 feedforward, FXLMS, feedback designs, actuator sizing."""
 
-import math
-
 import control as ct
 import numpy as np
 import pytest
@@ -188,13 +186,18 @@ def test_equivalent_loop_predicts_the_ninety_degree_limit():
     assert radius(P, s, P.replace(k2=0.8 * P.k2)) < 1.0
 
 
-def test_step_bound_is_where_the_equivalent_loop_reaches_the_unit_circle():
+def test_step_bound_is_where_the_equivalent_loop_reaches_the_unit_circle(pulses):
     s = fx.FXLMSSettings()
+    for case in ("3BM", "5BM"):
+        q = parameters.TABLE_4_1[case]
+        bound = fx.fxlms_step_bound(q, s)
+        assert s.step < bound < 2.0             # below the averaged recursion's 2
+        assert radius(q, s.replace(step=0.99 * bound)) < 1.0 < radius(q, s.replace(step=1.01 * bound))
     bound = fx.fxlms_step_bound(P, s)
-    assert 0.0 < bound < 2.0                    # below the averaged recursion's 2
-    assert radius(P, s.replace(step=0.99 * bound)) < 1.0 < radius(P, s.replace(step=1.01 * bound))
-    with pytest.raises(ParameterError, match="step"):
-        fx.simulate_fxlms(P, impact.impact_profile(P), s.replace(step=1.01 * bound, cycles=1))
+    with pytest.raises(ParameterError, match="step"):     # it would diverge: refused
+        fx.simulate_fxlms(P, pulses, s.replace(step=1.01 * bound, cycles=1))
+    below = fx.simulate_fxlms(P, pulses, s.replace(step=0.9 * bound))
+    assert below.attenuation_db("z2")[-1] > 20.0
 
 
 def test_lms_recursion_equals_its_lti_equivalent(fxlms_runs):

@@ -337,9 +337,6 @@ def _simulate(runs, profile: ImpactProfile, settings: FXLMSSettings, owner: str)
         Shat = model_response(Sq, Feq, settings.replace(model_phase_deg=phase, model_gain=gain), w0)
         exact = model_response(S, Fe, settings.replace(model_phase_deg=0.0, model_gain=1.0), w0)
         prepared.append((p, S, path, primary_phasors, ie, s0, Shat, exact))
-    dims = {item[2].nstates for item in prepared}
-    if len(dims) != 1:  # pragma: no cover - every plant is built the same way
-        reject(owner, "runs", "runs whose plants have the same number of states", sorted(dims))
     dt = prepared[0][1].dt
     R, n = len(prepared), prepared[0][2].nstates
     # All runs in one block-diagonal state vector: one matrix product per sample.
