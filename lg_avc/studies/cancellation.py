@@ -19,7 +19,7 @@ import scipy.linalg
 from collections.abc import Mapping
 
 from lg_avc.core.avc import AVC_INPUTS, AVC_STATES, avc_state_space, damping_matrix, mass_matrix, stiffness_matrix
-from lg_avc.core.frequency import frequency_response
+from lg_avc.core.frequency import db_ratio, frequency_response
 from lg_avc.core.lti import mechanical_state_space
 from lg_avc.core.parameters import AVCParameters, CASE_RULE, get_case
 from lg_avc.core.validation import POSITIVE, STATE_SPACE_RULE, UnknownNameError, any_of, array, checked, choice, instance, integer, integers, mapping, optional, reject, text
@@ -347,6 +347,5 @@ def tracking_residual_db(amplitude_error, phase_error_deg) -> np.ndarray:
     """Residual ``20 log10 |1 - (1 + e) e^{j phi}|`` (dB) of a counter-force delivered as
     ``(1 + e) e^{j phi}`` times the exact one, whatever the plant; broadcast over
     ``e`` (relative) and ``phi`` (degrees)."""
-    phi = np.radians(phase_error_deg)
-    with np.errstate(divide="ignore"):
-        return 20.0 * np.log10(np.abs(1.0 - (1.0 + np.asarray(amplitude_error)) * np.exp(1j * phi)))
+    delivered = (1.0 + np.asarray(amplitude_error)) * np.exp(1j * np.radians(phase_error_deg))
+    return -db_ratio(1.0, 1.0 - delivered)
