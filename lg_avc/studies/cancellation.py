@@ -44,7 +44,8 @@ def _mount_block(p: AVCParameters) -> ct.StateSpace:
 
 
 def avc_plant(p: AVCParameters | str) -> ct.StateSpace:
-    """The AVC model (eq. 4.1-4.5) with forces in N and the transmitted force.
+    """The AVC model (eq. 4.1-4.5) with forces in N and the transmitted force
+    ``FT = k1 z1 + k3 z2 + c3 z2'`` (``c3 = 0`` in the thesis).
 
     States ``(z1, z1', z2, z2')``; inputs ``F1``, ``F2`` (N); outputs ``z1``,
     ``z2`` (m), ``FT`` (N), ``z1_dot``, ``z2_dot`` (m/s).
