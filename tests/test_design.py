@@ -1,4 +1,5 @@
-"""Physics tests of lg_avc.studies.design (the design study) and of the optional mount damper."""
+"""Physics tests of the design study (lg_avc.studies.absorber, transients, design) and of the
+optional mount damper."""
 
 import math
 
@@ -104,8 +105,10 @@ def test_power_put_in_equals_power_dissipated_over_a_cycle():
     for p in (P, DAMPED):
         kw = ab.model_arrays(p)
         r = ab.two_mass_response(**kw, omega=w, f1=f1, f2=f2)
-        put_in = ab.mean_power(f1, 1j * w * r.z1) + ab.mean_power(f2, 1j * w * r.z2)
-        np.testing.assert_allclose(put_in, ab.dissipated_power(r, p.c, p.c3), rtol=1e-9)
+        # mean power Re(F conj(V))/2 of each force on its mass, and the dampers' c w^2 |dz|^2 / 2
+        put_in = 0.5 * np.real(f1 * np.conj(1j * w * r.z1) + f2 * np.conj(1j * w * r.z2))
+        lost = 0.5 * w ** 2 * (p.c * np.abs(r.z2 - r.z1) ** 2 + p.c3 * np.abs(r.z2) ** 2)
+        np.testing.assert_allclose(put_in, lost, rtol=1e-9)
         assert np.all(put_in > 0)
 
 
@@ -123,13 +126,6 @@ def test_power_balance_of_a_simulated_periodic_steady_state():
     put_in = np.mean(f[last] * v2[last])
     lost = np.mean(DAMPED.c * (v2 - v1)[last] ** 2 + DAMPED.c3 * v2[last] ** 2)
     assert put_in == pytest.approx(lost, rel=1e-4)
-
-
-def test_improves_names_the_targets():
-    assert ds.improves(30.0, 30.0) == "z2 and FT"
-    assert ds.improves(math.inf, -32.9) == "z2 only (FT worse)"
-    assert ds.improves(-0.2, math.inf) == "FT only"
-    assert ds.improves(0.1, -0.1) == "neither"
 
 
 def test_resolved_grid_holds_every_resonance_and_antiresonance():
@@ -159,26 +155,24 @@ def test_an_undamped_absorber_tuned_to_the_cycle_rate_holds_the_lg_still():
 
 
 def test_den_hartog_optimum_against_a_brute_force_search():
+    # an undamped primary of 1 kg on 1 N/m, the force on it, an absorber of mass mu
     mu = 0.4
-    dh = ab.den_hartog(mu)
-    assert dh.tuning == pytest.approx(1 / 1.4) and dh.peak == pytest.approx(math.sqrt(6.0))
-    search = ab.den_hartog_search(mu, tunings=np.linspace(0.95, 1.05, 21) * dh.tuning,
-                                  damping_ratios=np.linspace(0.8, 1.2, 21) * dh.damping_ratio,
-                                  frequencies=np.linspace(0.5, 1.6, 1101))
-    assert search.tuning == pytest.approx(dh.tuning, rel=0.006)
-    assert search.absorber.damping_ratio == pytest.approx(dh.damping_ratio, rel=0.05)
-    assert search.worst == pytest.approx(dh.peak, rel=0.01)
-    assert search.worst >= dh.peak * (1 - 1e-3)          # nothing beats the fixed points
-
-
-def test_band_optimal_absorber_is_exact_for_a_single_rate_and_no_better_than_it_claims():
-    best = ab.band_optimal_absorber(P, [W0])
-    assert best.tuning == pytest.approx(1.0, abs=1e-12) and best.absorber.damping == 0.0
-    band = ds.DesignTarget().band(W0)
-    wide = ab.band_optimal_absorber(P, band)
-    r = ab.absorber_response(P, wide.absorber, band)
-    assert np.max(np.abs(r.FT)) == pytest.approx(wide.worst, rel=1e-12)
-    assert wide.worst <= np.min(wide.objective) * (1 + 1e-12)
+    tuning = 1 / (1 + mu)
+    zeta = (1 + mu) * math.sqrt(3 * mu / (8 * (1 + mu) ** 3))      # referred to the absorber
+    peak = math.sqrt(1 + 2 / mu)
+    assert tuning == pytest.approx(1 / 1.4) and peak == pytest.approx(math.sqrt(6.0))
+    x = np.linspace(0.95, 1.05, 21)[:, None, None] * tuning
+    k = mu * x ** 2
+    c = 2 * np.linspace(0.8, 1.2, 21)[None, :, None] * zeta * np.sqrt(k * mu)
+    r = ab.two_mass_response(M1=mu, M2=1.0, k1=0.0, k2=k, k3=1.0, c=c,
+                             omega=np.linspace(0.5, 1.6, 1101)[None, None, :])
+    worst = np.max(np.abs(r.z2), axis=-1)
+    i, j = np.unravel_index(np.argmin(worst), worst.shape)
+    best = ab.Absorber(mu, float(k[i, 0, 0]), float(c[i, j, 0]))
+    assert best.natural_frequency == pytest.approx(tuning, rel=0.006)
+    assert best.damping_ratio == pytest.approx(zeta, rel=0.05)
+    assert worst[i, j] == pytest.approx(peak, rel=0.01)
+    assert worst[i, j] >= peak * (1 - 1e-3)          # nothing beats the fixed points
 
 
 def test_adaptive_absorber_tracks_and_its_emulation_force_vanishes_at_the_tuning():
@@ -189,16 +183,8 @@ def test_adaptive_absorber_tracks_and_its_emulation_force_vanishes_at_the_tuning
     assert ad.response.FT[1] == pytest.approx(fixed.FT, rel=1e-12)
     assert abs(ad.emulation_force[1]) == 0.0
     _, alone = ab.mount_alone_response(P, w)
-    assert np.all(ab.reduction_db(alone, ad.response.FT) > 25.0)
-
-
-def test_band_edges():
-    w = np.linspace(0.9, 1.1, 21)
-    lo, hi = ab.band_edges(w, 30 - 900 * (w - 1.0) ** 2, 20.0, 1.0)
-    assert (lo, hi) == pytest.approx((0.9, 1.1))
-    lo, hi = ab.band_edges(w, 30 - 5000 * (w - 1.0) ** 2, 20.0, 1.0)
-    assert (lo, hi) == pytest.approx((0.96, 1.04))
-    assert all(math.isnan(x) for x in ab.band_edges(w, 0 * w, 20.0, 1.0))
+    assert np.all(fr.db_ratio(alone, ad.response.FT) > 25.0)
+    assert ad.stiffness == pytest.approx(a.mass * w ** 2)
 
 
 # --- the actuator -----------------------------------------------------------------
@@ -213,8 +199,7 @@ def test_a_collocated_canceller_mirrors_the_pras_momentum():
     op = cn.operating_point(P, prof)
     size = actuator.strategy_sizing(op["collocated_all"])
     # the block stays still, so m_f x_f = -m_PRA x_PRA: the forcer travels m_PRA/m_f times as far
-    motion = trn.piston_motion(prof.replace(max_order=prof.max_order), 5.0, orders=prof.max_order)
-    assert size.stroke == pytest.approx(5.0 / 2.9 * 0.5 * motion.travel, rel=1e-6)
+    assert size.stroke == pytest.approx(5.0 / 2.9 * 0.5 * _travel(prof, 5.0, prof.max_order), rel=1e-6)
     assert abs(size.mean_power) < 1e-9 * size.peak_power
 
 
@@ -224,7 +209,7 @@ def test_harmonic_sizing_agrees_with_the_time_grid():
     h = actuator.harmonic_sizing(F, X, W0, s.actuator.forcer_mass)
     for name in ("peak_force", "stroke", "peak_velocity", "mean_power", "peak_power"):
         assert float(getattr(h, name)) == pytest.approx(getattr(s, name), rel=1e-5)
-    assert s.mean_power == pytest.approx(ab.mean_power(F, 1j * W0 * X))
+    assert s.mean_power == pytest.approx(0.5 * np.real(F * np.conj(1j * W0 * X)))
     assert not actuator.size_actuator([1e4], [0.0], [1], W0).feasible
     assert actuator.size_actuator([0.0], [0.0], [1], W0).feasible
 
@@ -253,9 +238,7 @@ def test_a_run_at_constant_speed_stays_in_the_steady_state():
     plant = cn.avc_plant(P)
     N = 512     # the input is linear between samples: the error is that of the chords, ~ N^-2
     t = np.arange(20 * N) * prof.cycle_time / N
-    w, theta = trn.speed_ramp(t, W0, W0, 0.0, 1.0)
-    f = trn.engine_force(prof, w, theta)
-    np.testing.assert_allclose(f, prof.force(t), atol=1e-9 * prof.amplitude)
+    f = prof.force(t)
     x0 = trn.periodic_state(plant, W0, [1], np.vstack([[0.0], prof.phasors()]))
     y = trn.simulate_linear(plant, t, np.vstack([0 * f, f]), x0)
     steady = cn.harmonic_response(P, prof).waveform("z2", t)
@@ -269,32 +252,29 @@ def test_a_run_up_settles_to_the_steady_state_at_constant_speed():
     plant = cn.avc_plant(DAMPED)
     N = 64
     t = np.arange(int(120 / prof.cycle_time) * N) * prof.cycle_time / N
-    w, theta = trn.speed_ramp(t, 0.0, W0, 0.0, 5.0)
-    f = trn.engine_force(prof, w, theta)
+    tau = np.clip(t, 0.0, 5.0)                       # the rate ramped from rest to W0 in 5 s
+    w, theta = W0 * tau / 5.0, W0 * tau ** 2 / 10.0 + W0 * np.maximum(t - 5.0, 0.0)
+    f = (w / W0) ** 2 * prof.force(theta / W0)       # fixed PRA travel: the force grows as w^2
     y = trn.simulate_linear(plant, t, np.vstack([0 * f, f]))
     steady = cn.harmonic_response(DAMPED, prof)
     # the phase at the end of the ramp is that of a run that started 2.5 s late at full speed
     shift = 2.5
-    late = t > 100.0
     ref = steady.waveform("FT", t - shift)
-    r = trn.ringing(y[plant.output_index["FT"]], ref, late)
-    assert r.transient_peak < 1e-2 * r.steady_peak
-    early = trn.ringing(y[plant.output_index["FT"]], ref, (t > 5) & (t < 10))
-    assert early.transient_peak > r.transient_peak
-
-
-def test_speed_ramp_phase_is_the_integral_of_the_rate():
-    t = np.linspace(0.0, 10.0, 100001)
-    w, theta = trn.speed_ramp(t, 1.0, 5.0, 2.0, 4.0)
-    assert w[0] == 1.0 and w[-1] == 5.0
+    ringing = np.abs(y[plant.output_index["FT"]] - ref)
+    late, early = t > 100.0, (t > 5) & (t < 10)
+    assert np.max(ringing[late]) < 1e-2 * np.max(np.abs(ref[late]))
+    assert np.max(ringing[early]) > np.max(ringing[late])
     integral = np.concatenate([[0.0], np.cumsum(0.5 * (w[1:] + w[:-1]) * np.diff(t))])
-    np.testing.assert_allclose(theta, integral, atol=1e-8)
+    dt = t[1] - t[0]            # the phase is the integral of the rate (trapezoids exact but at the kink)
+    np.testing.assert_allclose(theta, integral, atol=W0 / 5.0 * dt ** 2)
 
 
 def test_a_misfire_removes_exactly_one_impact():
     prof = impact.impact_profile(P)
     t = np.linspace(0.0, 10 * P.cycle_time, 20001)
-    missing = prof.force(t) - trn.misfire_force(prof, t, 3)
+    start = 3 * P.cycle_time
+    misfire = np.where((t >= start) & (t < start + prof.impact_width * P.cycle_time), 0.0, prof.force(t))
+    missing = prof.force(t) - misfire
     impulse = np.trapezoid(missing, t)
     assert impulse == pytest.approx(prof.amplitude * 2 * prof.impact_width * P.cycle_time / math.pi,
                                     rel=1e-4)
@@ -311,15 +291,9 @@ def test_simulate_linear_rejects_bad_input():
 
 # --- drift ------------------------------------------------------------------------
 
-def test_drifting_speed_is_deterministic_and_bounded():
-    sc = trn.DriftScenario(jitter=0.0)
-    t = np.linspace(0.0, 40.0, 4001)
-    w, theta = trn.drifting_speed(sc, W0, t)
-    assert np.max(w) == pytest.approx(W0 * 1.05, rel=1e-4) and np.min(w) == pytest.approx(W0 * 0.95, rel=1e-4)
-    w2, _ = trn.drifting_speed(trn.DriftScenario(), W0, t)
-    np.testing.assert_array_equal(w2, trn.drifting_speed(trn.DriftScenario(), W0, t)[0])
-    with pytest.raises(ParameterError, match="amplitude"):
-        trn.DriftScenario(amplitude=1.5)
+def _cycle_reduction_db(reference, y, n):
+    rms = lambda x: np.sqrt(np.mean(x[: x.size // n * n].reshape(-1, n) ** 2, axis=1))   # noqa: E731
+    return 20 * np.log10(rms(reference) / rms(y))
 
 
 def test_the_tracking_canceller_converges_on_a_steady_engine_and_tracks_a_slow_drift():
@@ -331,75 +305,80 @@ def test_the_tracking_canceller_converges_on_a_steady_engine_and_tracks_a_slow_d
     theta = np.concatenate([[0.0], np.cumsum(0.5 * (slow[1:] + slow[:-1]) * dt)])
     steady, drifting = trn.simulate_tracking_fxlms(P, settings, np.stack([W0 + 0 * t, slow]),
                                                   np.stack([W0 * t, theta]), A1)
-    red = trn.cycle_reduction_db(steady.signals["open_z2"], steady.signals["z2"], settings.samples_per_cycle)
+    red = _cycle_reduction_db(steady.signals["open_z2"], steady.signals["z2"], settings.samples_per_cycle)
     assert red[-1] > 60.0 and red[-1] > red[10]
-    red_d = trn.cycle_reduction_db(drifting.signals["open_z2"], drifting.signals["z2"],
-                                  settings.samples_per_cycle)
+    red_d = _cycle_reduction_db(drifting.signals["open_z2"], drifting.signals["z2"],
+                                settings.samples_per_cycle)
     assert 20.0 < np.median(red_d[20:]) < red[-1]
     assert np.max(np.abs(steady.model_phase_error_deg)) < 1e-6
-
-
-def test_band_fraction_of_two_tones():
-    dt = 0.01
-    t = np.arange(10000) * dt
-    y = np.sin(2 * np.pi * 1.0 * t) + 2 * np.sin(2 * np.pi * 10.0 * t)
-    assert trn.band_fraction(y, dt, 2 * np.pi * 5.0) == pytest.approx(1 / math.sqrt(5), rel=1e-6)
 
 
 # --- mounts -----------------------------------------------------------------------
 
 def test_mount_frequency_damping_and_sag():
     assert ab.mount_frequency(P) == pytest.approx(math.sqrt(P.k3 / P.M2))
-    assert ab.mount_damping_ratio(DAMPED) == pytest.approx(0.05)
+    assert ab.mount_frequency("3BM") == ab.mount_frequency(P)
+    assert DAMPED.c3 / (2 * math.sqrt(DAMPED.k3 * DAMPED.M2)) == pytest.approx(0.05)
+    stiff = ab.with_mount(P, 2 * np.pi * 3.0)
+    assert ab.mount_frequency(stiff) == pytest.approx(2 * np.pi * 3.0) and stiff.k1 == P.k1
     alone, with_lm = ab.static_deflection(P)
-    assert alone == pytest.approx(P.M2 * ab.STANDARD_GRAVITY / P.k3)
+    assert alone == pytest.approx(9.80665 / ab.mount_frequency(P) ** 2)
     z = np.linalg.solve(avc.stiffness_matrix(P), [P.M1 * 9.80665, P.M2 * 9.80665])
     assert with_lm == pytest.approx(z[1])
 
 
-def test_mount_sweep_against_direct_evaluation():
+def test_the_model_over_a_grid_of_mounts_is_the_state_space_of_each():
     wm = np.array([ab.mount_frequency(P), 2 * np.pi * 5.0])
-    s = ab.mount_sweep(P, wm, [0.0, 0.1])
-    q = ab.with_mount(P, wm[1], 0.1)
-    H = fr.frequency_response(cn.avc_plant(q), [W0])[..., 0]
-    assert s.after_avc[1, 1] == pytest.approx(20 * math.log10(abs(H[2, 1])), abs=1e-9)
-    F1 = -H[1, 1] / H[1, 0]
-    ft = H[2, 1] + F1 * H[2, 0]
-    assert s.cancel_z2_ft_db[1, 1] == pytest.approx(20 * math.log10(abs(H[2, 1]) / abs(ft)), abs=1e-9)
-    assert s.counter_force[0, 0] == pytest.approx(abs(cn.cancelling_counter_force(
+    k3 = P.M2 * wm[None, :] ** 2                                   # (damping ratios, mounts)
+    c3 = 2 * np.array([0.0, 0.1])[:, None] * np.sqrt(k3 * P.M2)
+    kw = {**ab.model_arrays(P), "k3": k3, "c3": c3}
+    none = ab.two_mass_response(**kw, omega=W0)
+    per_f1 = ab.two_mass_response(**kw, omega=W0, f1=-1.0, f2=0.0)
+    F1 = -none.z2 / per_f1.z2                                        # the LM force that nulls z2
+    H = fr.frequency_response(cn.avc_plant(ab.with_mount(P, wm[1], 0.1)), [W0])[..., 0]
+    assert none.FT[1, 1] == pytest.approx(H[2, 1], rel=1e-9)
+    assert F1[1, 1] == pytest.approx(-H[1, 1] / H[1, 0], rel=1e-9)
+    assert (none.FT + F1 * per_f1.FT)[1, 1] == pytest.approx(H[2, 1] - H[1, 1] / H[1, 0] * H[2, 0], rel=1e-9)
+    assert abs(F1[0, 0]) == pytest.approx(abs(cn.cancelling_counter_force(
         P, impact.impact_profile(P, impact_width=0.5, max_order=1))[0]) / P.F2, rel=1e-9)
-    assert s.decay_time[0, 0] == pytest.approx(1 / np.min(-np.linalg.eigvals(cn.avc_plant(P).A).real),
-                                               rel=1e-6)
-    assert [v.holds[0, 0] for v in ab.verdicts(s)][:2] == [True, True]
-
-
-def test_holding_ranges():
-    f = np.arange(6.0)
-    assert ab.holding_ranges(f, [1, 1, 0, 1, 0, 1]) == [(0.0, 1.0), (3.0, 3.0), (5.0, 5.0)]
-    assert ab.holding_ranges(f, [0] * 6) == []
+    poles = ab.two_mass_poles(M1=P.M1, M2=P.M2, k1=P.k1, k2=P.k2, k3=k3, c=P.c, c3=c3)
+    assert 1 / np.min(-poles[0, 0].real) == pytest.approx(
+        1 / np.min(-np.linalg.eigvals(cn.avc_plant(P).A).real), rel=1e-6)
+    # on the thesis's mount the mount alone keeps FT 20 dB down and the engine runs above both modes
+    _, alone = ab.mount_alone_response(P, W0)
+    assert 20 * np.log10(abs(alone)) <= -20.0 and W0 / np.max(np.abs(poles[0, 0])) > 1.0
 
 
 # --- the excitation ---------------------------------------------------------------
+
+def _travel(profile, pra_mass, orders=201, samples=1024):
+    """Span of the PRA's motion whose inertia force is the profile (eq. 3.6), by the harmonic sum."""
+    full = profile.replace(max_order=orders)
+    t = np.arange(samples) * profile.cycle_time / samples
+    x = impact.harmonic_signal(full.phasors() / (pra_mass * full.frequencies ** 2), full.orders, full.omega, t)
+    return x.max() - x.min()
+
 
 def test_pulse_travel_closed_form_against_the_harmonic_sum():
     for case, expected in (("3BM", 13.1), ("5BM", 6.2), ("3BC", 37.2)):
         prof = impact.impact_profile(case)
         travel, speed = trn.pulse_travel(prof, 5.0)
         assert 1e3 * travel == pytest.approx(expected, abs=0.05)
-        assert trn.piston_motion(prof, 5.0).travel == pytest.approx(travel, rel=1e-6)
+        assert _travel(prof, 5.0) == pytest.approx(travel, rel=1e-6)
         assert speed == pytest.approx(prof.amplitude * prof.impact_width * prof.cycle_time / (math.pi * 5.0))
     sine = impact.impact_profile(P, impact_width=0.5)
     assert trn.pulse_travel(sine, 5.0)[0] == pytest.approx(2 * P.F2 / (5.0 * W0 ** 2))
 
 
 def test_the_fundamental_at_fixed_travel_lies_between_the_triangle_wave_and_the_sinusoid():
-    sweep = trn.width_sweep(impact.impact_profile(P), 5.0, 0.06, [1e-3, 0.125, 0.5])
-    ratio = sweep.fundamental / sweep.reference
+    widths = [1e-3, 0.125, 0.5]
+    profiles = [trn.consistent_profile(impact.impact_profile(P).replace(impact_width=w), 5.0, 0.06)
+                for w in widths]
+    ratio = np.array([abs(r.phasors()[0]) for r in profiles]) / (5.0 * 0.5 * 0.06 * W0 ** 2)
     assert ratio[0] == pytest.approx(8 / math.pi ** 2, rel=1e-3)
     assert ratio[-1] == pytest.approx(1.0, rel=1e-9)
-    assert np.all(np.diff(ratio) > 0) and np.all(np.diff(sweep.peak_force) < 0)
-    for w, F in zip(sweep.widths, sweep.peak_force):
-        prof = impact.impact_profile(P).replace(impact_width=float(w), amplitude=float(F))
+    assert np.all(np.diff(ratio) > 0) and np.all(np.diff([r.amplitude for r in profiles]) < 0)
+    for prof in profiles:
         assert trn.pulse_travel(prof, 5.0)[0] == pytest.approx(0.06)
 
 
@@ -410,28 +389,21 @@ def test_the_cases_at_one_travel():
     assert fair["5BM"].collocated.stroke == pytest.approx(fair["3BM"].collocated.stroke, rel=1e-3)
 
 
-# --- the chart --------------------------------------------------------------------
+# --- the strategy summary ---------------------------------------------------------
 
-def test_design_chart_picks_the_cheapest_qualifying_candidate():
+def test_the_strategy_summary_against_the_closed_forms():
     a1 = abs(trn.consistent_profile(impact.impact_profile(P), 5.0, 0.06).phasors()[0]) / W0 ** 2
-    chart = ds.design_chart(P, a1, [0.22], 2 * np.pi * np.array([0.41, 3.0, 30.0]),
-                            mount_damping=0.05)
-    keys = list(ds.CHART_STRATEGIES)
-    assert chart.winner_key(0, 0) == "mount"
-    for j in range(3):
-        k = chart.winner[0, j]
-        if k >= 0:
-            c = chart.candidates[keys[k]]
-            assert c.qualifies[0, j]
-            others = [chart.candidates[x].peak_power[0, j] for x in keys
-                      if chart.candidates[x].qualifies[0, j]]
-            assert c.peak_power[0, j] == min(others)
-    coll = chart.candidates["collocated"]
-    assert np.all(coll.worst_db <= -20.0 + 1e-9)     # least force meets the target exactly or better
-    summary = {r.key: r for r in ds.strategy_summary(ab.with_mount(P, 2 * np.pi * 0.41, 0.05), a1)}
-    assert summary["mount"].worst_ft_db == pytest.approx(chart.candidates["mount"].worst_db[0, 0],
-                                                         abs=0.5)
-    assert summary["collocated"].worst_ft_db == -math.inf
+    q = ab.with_mount(P, 2 * np.pi * 0.41, 0.05)
+    target = ds.DesignTarget()
+    w = target.band(W0)
+    assert w.shape == (target.drift_points,) and w[0] == pytest.approx(0.95 * W0)
+    summary = {r.key: r for r in ds.strategy_summary(q, a1, target=target)}
+    mount = q.k3 + 1j * w * q.c3
+    alone = 20 * np.log10(np.max(np.abs(mount / (mount - q.M2 * w ** 2))))     # eq. A.1
+    assert summary["mount"].worst_ft_db == pytest.approx(alone, abs=1e-9)
+    assert summary["mount"].meets == (alone <= -target.reduction_db)
+    assert summary["collocated"].worst_ft_db == -math.inf       # -F2 on the block cancels everything
+    assert summary["cancel_FT_tracking"].worst_ft_db == -math.inf
 
 
 def test_design_target_validates():
