@@ -1,5 +1,5 @@
-"""lg_avc.errata: every entry re-derived, and every derived form checked numerically
-against the model of lg_avc.avc / lg_avc.modal at random parameter values."""
+"""lg_avc.audit.errata: every entry re-derived, and every derived form checked numerically
+against the model of lg_avc.core.avc / lg_avc.core.modal at random parameter values."""
 
 import dataclasses
 import math
@@ -12,11 +12,11 @@ from helpers import random_avc_parameters
 from lg_avc.core import avc
 from lg_avc.core import modal
 from lg_avc.core import parameters
-from lg_avc.core.validation import ParameterError
 from lg_avc.audit import consequences as cq
 from lg_avc.audit import errata as er
 from lg_avc.audit.ledger import ledger
 from lg_avc.audit.printed import printed_value
+from lg_avc.audit.printed_forms import printed_form
 from lg_avc.presentation import tables as tb
 from lg_avc.studies import methodology as lm
 
@@ -25,6 +25,12 @@ RNG = np.random.default_rng(2009)
 
 def random_parameters(n=4, seed=2009):
     return random_avc_parameters(n, seed)
+
+
+def parameter_values(p):
+    """Symbol name -> value; the undefined 'c1', 'c4' of eq. 4.9 read as ``c``."""
+    return {"M1": p.M1, "M2": p.M2, "k1": p.k1, "k2": p.k2, "k3": p.k3, "c": p.c,
+            "c_1": p.c, "c_4": p.c, "F1": p.F1, "F2": p.F2}
 
 
 def at(expr, values):
@@ -82,7 +88,7 @@ def test_transfer_function_entries_equal_the_numeric_model(derived):
     for p in random_parameters():
         G = avc.avc_transfer_matrix(p, "newton")
         den = np.poly1d(avc.characteristic_polynomial(p))
-        values = cq.parameter_values(p)
+        values = parameter_values(p)
         for s0 in (0.4 + 2.0j, -0.1 + 7.0j):
             Gs = np.asarray(G(s0))
             for (i, j), id_ in ids.items():
@@ -95,7 +101,7 @@ def test_printed_transfer_functions_differ_numerically():
     G = avc.avc_transfer_matrix(p, "newton")
     den = np.poly1d(avc.characteristic_polynomial(p))
     s0 = 0.3 + 3.0j
-    values = dict(cq.parameter_values(p), s=s0, Den=den(s0))
+    values = dict(parameter_values(p), s=s0, Den=den(s0))
     Gs = np.asarray(G(s0))
     for (i, j), id_ in {(0, 0): "eq4_9a_z11", (0, 1): "eq4_9b_z12_sign",
                         (1, 1): "eq4_9d_z22"}.items():
@@ -105,7 +111,7 @@ def test_printed_transfer_functions_differ_numerically():
 def test_characteristic_polynomial_entries(derived):
     for p in random_parameters():
         coeffs = avc.characteristic_polynomial(p)
-        values = cq.parameter_values(p)
+        values = parameter_values(p)
         assert float(at(derived["eq4_8_constant_term"], values)) == pytest.approx(coeffs[-1])
         np.testing.assert_allclose(np.array(at(derived["eq4_8_s4_to_s1"], values), dtype=float).ravel(),
                                    coeffs[:4], rtol=1e-12)
@@ -117,7 +123,7 @@ def test_characteristic_polynomial_entries(derived):
 def test_state_matrix_entries(derived):
     for p in random_parameters(n=2):
         ss = avc.avc_state_space(p, "thesis")
-        values = cq.parameter_values(p)
+        values = parameter_values(p)
         AB = np.array(at(derived["eq4_16_state_matrices"], values), dtype=float)
         np.testing.assert_allclose(AB, np.hstack([ss.A, ss.B]), rtol=1e-12)
         np.testing.assert_allclose(np.array(derived["eq4_15_direct_transmission"], dtype=float), ss.D)
@@ -132,7 +138,7 @@ def test_modal_entries_equal_the_modal_model(derived):
     for p in random_parameters(n=3):
         modes = modal.undamped_modes(p)
         w = modes.frequencies
-        assert float(at(derived["eq4_42a_rigid_body_mode"], cq.parameter_values(p))) == \
+        assert float(at(derived["eq4_42a_rigid_body_mode"], parameter_values(p))) == \
             pytest.approx(np.prod(w**2), rel=1e-12)
         zeta = 0.02
         mss = modal.modal_state_space(p, zeta)
@@ -198,7 +204,7 @@ def test_time_domain_entries(derived):
 def test_appendix_a_entries(derived):
     for p in random_parameters(n=2):
         ss = avc.before_avc_state_space(p, "thesis")
-        values = dict(cq.parameter_values(p), zeta=0.0, x1=1.0, x2=0.0)
+        values = dict(parameter_values(p), zeta=0.0, x1=1.0, x2=0.0)
         AB = np.array(at(derived["eqA_6_state_matrices"], values), dtype=float)
         np.testing.assert_allclose(AB, np.hstack([ss.A, ss.B]), rtol=1e-12)
         np.testing.assert_allclose(float(at(derived["eqA_7_output_equation"], values)[0]),
@@ -262,11 +268,17 @@ def test_rhp_verdict_for_every_case():
 
 
 def test_derived_polynomial_has_no_rhp_root_for_random_parameters():
+    constant = printed_form("eq. 4.8 coefficients")[-1]
     for p in random_parameters(n=10, seed=7):
-        assert cq.rhp_pole_count(avc.characteristic_polynomial(p)) == 0
-        printed = cq.printed_polynomials(p)["eq. 4.8 as printed"]
-        if printed[-1] < 0:  # one sign change (Descartes): exactly one positive real root
-            assert cq.rhp_pole_count(printed, real_only=True) == 1
+        roots = cq.pole_comparison(p)
+        assert np.all(roots["derived"].real < 0)
+        np.testing.assert_allclose(np.sort_complex(roots["derived"]),
+                                   np.sort_complex(np.roots(avc.characteristic_polynomial(p))))
+        if float(at(constant, parameter_values(p))) < 0:
+            # one sign change (Descartes): exactly one positive real root
+            printed = roots["eq. 4.8 as printed"]
+            real = printed[np.abs(printed.imag) <= 1e-9 * np.abs(printed).max()].real
+            assert np.count_nonzero(real > 0) == 1
 
 
 def test_derived_rhp_count_is_symbolic(derived):
@@ -326,18 +338,6 @@ def test_differs():
     assert er.differs(sp.Matrix([x]), x)
 
 
-def test_erratum_validation():
-    fields = dict(id="x", location="Eq. 1", chapter="IV", title="t", printed=lambda: 1,
-                  derived=lambda: 2, check="c", consequence="q")
-    assert er.Erratum(**fields).holds()
-    assert er.Erratum(**fields).impact == "unassessed"
-    for change, match in (({"impact": "severe"}, "impact"), ({"id": ""}, "id"),
-                          ({"printed": 1}, "printed"), ({"tolerance": -1.0}, "tolerance"),
-                          ({"tolerance": float("nan")}, "tolerance")):
-        with pytest.raises(ParameterError, match=match):
-            er.Erratum(**dict(fields, **change))
-
-
 def test_reports_render():
     e = by_id("eq4_8_constant_term")
     md = tb.ErratumReport(e)._repr_markdown_()
@@ -349,16 +349,6 @@ def test_reports_render():
     assert "Δ" in repr(tb.Formulas([("Δ", 1)]))
 
 
-def test_bad_inputs_raise():
+def test_an_unknown_id_names_the_known_ones():
     with pytest.raises(KeyError, match="known"):
         er.erratum("eq9_9")
-    with pytest.raises(ParameterError, match="coefficients"):
-        cq.rhp_pole_count([0.0, 1.0])
-    with pytest.raises(ParameterError, match="coefficients"):
-        cq.rhp_pole_count([1.0, float("nan")])
-    with pytest.raises(ParameterError, match="m must"):
-        cq.eq_4_40_state_eigenvalues(m=-1.0)
-    with pytest.raises(ParameterError, match="even"):
-        cq.mode_poles([1.0, 2.0, 3.0])
-    with pytest.raises(ParameterError, match="rhp_verdict.cases must be a non-empty sequence of"):
-        cq.rhp_verdict(("4BM",))

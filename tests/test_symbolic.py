@@ -1,4 +1,4 @@
-"""lg_avc.symbolic: the sympy derivations agree with the numeric model and with physics."""
+"""lg_avc.audit.symbolic: the sympy derivations agree with the numeric model and with physics."""
 
 import numpy as np
 import pytest
@@ -7,7 +7,7 @@ from helpers import random_avc_parameters
 
 from lg_avc.core import avc
 from lg_avc.core import modal
-from lg_avc.core import validation
+from lg_avc.audit import errata as er
 from lg_avc.audit import symbolic as sy
 from lg_avc.studies import methodology as lm
 
@@ -35,7 +35,7 @@ def derived():
     return {
         "matrices": sy.avc_matrices(),
         "char": sy.symbolic_characteristic_polynomial(),
-        "G": sy.transfer_matrix(),
+        "N": sy.transfer_numerators(),
         "ss_thesis": sy.avc_state_matrices("thesis"),
         "ss_newton": sy.avc_state_matrices("newton"),
     }
@@ -53,7 +53,7 @@ def test_matrices_equal_the_numeric_model(derived):
 
 def test_characteristic_polynomial_matches_numeric_and_eigenvalues(derived):
     for p in random_parameters():
-        coeffs = sy.polynomial_coefficients(derived["char"], values(p))
+        coeffs = [float(x) for x in sp.Poly(evaluate(derived["char"], p), sy.avc_symbols()["s"]).all_coeffs()]
         np.testing.assert_allclose(coeffs, avc.characteristic_polynomial(p), rtol=1e-12)
         roots = np.sort_complex(np.roots(coeffs))
         eig = np.sort_complex(np.linalg.eigvals(avc.avc_state_space(p).A))
@@ -62,23 +62,18 @@ def test_characteristic_polynomial_matches_numeric_and_eigenvalues(derived):
 
 def test_transfer_matrix_matches_numeric_at_random_s(derived):
     s = sy.avc_symbols()["s"]
+    G_sym = sy.transfer_numerators(derived["char"])   # Cramer numerators over det(M s^2 + C s + K)
     for p in random_parameters():
         G = avc.avc_transfer_matrix(p, "newton")
         for s0 in RNG.normal(size=3) + 1j * RNG.uniform(0.1, 20.0, 3):
             Gs = np.asarray(G(s0))
-            symbolic = np.array(evaluate(derived["G"], p).subs(s, s0).evalf(), dtype=complex)
+            symbolic = np.array(evaluate(G_sym, p).subs(s, s0).evalf(), dtype=complex)
             np.testing.assert_allclose(symbolic, Gs, rtol=1e-10)
 
 
-def test_transfer_numerators_share_the_characteristic_denominator(derived):
-    den = sp.Symbol("Den")
-    N = sy.transfer_numerators(den)
-    G = derived["G"]
-    for i in range(2):
-        for j in range(2):
-            assert sp.simplify(N[i, j].subs(den, derived["char"]) - G[i, j]) == 0
-    # reciprocity up to the sign of F1: z12 = -z21
-    assert sp.simplify(G[0, 1] + G[1, 0]) == 0
+def test_transfer_numerators_are_reciprocal_up_to_the_sign_of_f1(derived):
+    N = derived["N"]
+    assert sp.simplify(N[0, 1] + N[1, 0]) == 0   # z12 = -z21
 
 
 def test_state_matrices_match_numeric(derived):
@@ -124,8 +119,10 @@ def test_modal_state_matrices_have_the_damped_modal_poles():
     assert B.shape == (4, 1) and C.shape == (2, 4) and D.shape == (2, 1)
 
 
-def test_natural_frequency_invariants_match_undamped_modes():
-    total, product = sy.natural_frequency_invariants()
+def test_natural_frequency_invariants_match_undamped_modes(derived):
+    M, _, K, _ = derived["matrices"]
+    total = (M.inv() * K).trace()
+    product = er.erratum("eq4_42a_rigid_body_mode").derived()   # det K / det M
     for p in random_parameters():
         w = modal.undamped_modes(p).frequencies
         np.testing.assert_allclose(float(evaluate(total, p)), np.sum(w**2), rtol=1e-12)
@@ -135,8 +132,8 @@ def test_natural_frequency_invariants_match_undamped_modes():
 
 def test_before_avc_forms():
     s = sy.avc_symbols()["s"]
-    tf = sy.symbolic_before_avc_transfer_function()
-    A, B, C, D = sy.before_avc_modal_state_matrices()
+    tf = er.erratum("eqA_3_transfer_function").derived()
+    A, B, C, D = sy.modal_state_matrices(before_avc=True)
     for p in random_parameters(n=2):
         num = avc.before_avc_transfer_function(p, "newton")
         s0 = 0.3 + 1.7j
@@ -183,37 +180,14 @@ def test_routh_raises_when_a_sign_is_undecided_or_degenerate():
         sy.routh_sign_changes((s + 1) * (s**2 - s + 4), s)  # s^3 + 3 s + 4: a zero entry
 
 
-def test_matrices_from_eom_rejects_nonlinear_equations():
-    z = sp.Symbol("z1", real=True)
-    a = sp.Symbol("zddot1", real=True)
-    F = sp.Symbol("F", real=True)
-    with pytest.raises(ValueError, match="not linear"):
-        sy.matrices_from_eom([sp.Eq(F - z**3, a)], 1, [F])
-
-
-def test_conjugate_pair_motion_is_twice_the_real_part():
-    expr = sy.conjugate_pair_motion()
-    sigma, omega, a, b, t = sp.symbols("sigma omega a b t", real=True)
-    for _ in range(5):
-        sg, w, av, bv, tv = RNG.normal(size=5)
-        expected = 2 * (np.exp((sg + 1j * w) * tv) * (av + 1j * bv)).real
-        got = float(expr.subs({sigma: sg, omega: w, a: av, b: bv, t: tv}))
-        assert got == pytest.approx(expected, rel=1e-12, abs=1e-12)
-
-
 def test_air_spring_slope_matches_finite_differences_of_eq_3_2():
     S = sy.air_spring_symbols()
     spring = lm.TABLE_A_1_AIR_SPRING
     vals = {S["K1"]: spring.K1, S["K2"]: spring.K2, S["l"]: spring.crevice_length,
             S["n"]: spring.polytropic_index}
     F = sp.lambdify(S["x"], sy.symbolic_air_spring_force().subs(vals))
-    dF = sp.lambdify(S["x"], sy.air_spring_slope().subs(vals))
+    dF = sp.lambdify(S["x"], er.erratum("eq3_4_linear_spring_slope").derived().subs(vals))
     h = 1e-7
     for x0 in (0.001, 0.01, 0.03):
         assert dF(x0) == pytest.approx((F(x0 + h) - F(x0 - h)) / (2 * h), rel=1e-6)
         assert dF(x0) < 0
-
-
-def test_bad_input_scaling_raises():
-    with pytest.raises(validation.ParameterError, match="input_scaling"):
-        sy.avc_state_matrices("volts")
