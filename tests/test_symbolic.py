@@ -53,7 +53,8 @@ def test_matrices_equal_the_numeric_model(derived):
 
 def test_characteristic_polynomial_matches_numeric_and_eigenvalues(derived):
     for p in random_parameters():
-        coeffs = [float(x) for x in sp.Poly(evaluate(derived["char"], p), sy.avc_symbols()["s"]).all_coeffs()]
+        poly = sp.Poly(evaluate(derived["char"], p), sy.avc_symbols()["s"])
+        coeffs = [float(x) for x in poly.all_coeffs()]
         np.testing.assert_allclose(coeffs, avc.characteristic_polynomial(p), rtol=1e-12)
         roots = np.sort_complex(np.roots(coeffs))
         eig = np.sort_complex(np.linalg.eigvals(avc.avc_state_space(p).A))

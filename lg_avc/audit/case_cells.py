@@ -32,11 +32,12 @@ from lg_avc.core.validation import ParameterError, ParameterSet, checked, choice
 from lg_avc.studies.case_study import FEATURES, TABLES, before_avc_modal_state_space, check_feature, check_table, exact_feature, sampled_feature
 from lg_avc.studies.methodology import rule_damping_rate
 
-__all__ = ["table_tolerance", "printed_table_frequencies", "grid_fit", "matlab_grid", "TABLE_PREFIX",
-           "ModelHypothesis", "AS_PRINTED", "HYPOTHESES", "lg_system", "feature_values",
-           "sibling_frequency", "compare_cell", "comparisons", "paired_comparisons", "printed_points",
-           "grid_points", "grid_consistency", "fit_damping_matrix", "coupling_variant_misses",
-           "thesis_before_avc_modal_state_space", "appendix_a_checks"]
+__all__ = ["table_tolerance", "printed_table_frequencies", "grid_fit", "matlab_grid",
+           "TABLE_PREFIX", "ModelHypothesis", "AS_PRINTED", "HYPOTHESES", "lg_system",
+           "feature_values", "sibling_frequency", "compare_cell", "comparisons",
+           "paired_comparisons", "printed_points", "grid_points", "grid_consistency",
+           "fit_damping_matrix", "coupling_variant_misses", "thesis_before_avc_modal_state_space",
+           "appendix_a_checks"]
 
 
 #: Significant digits of every cell of Tables 6.1 and 6.2 (2.583, 10.84, -1.144, ...).
@@ -81,12 +82,6 @@ def matlab_grid() -> LogspaceGrid:
     return fit.best
 
 
-def _damping_rule(p: AVCParameters, zeta: float = DAMPING_RATIO.value, digits: int = 3) -> float:
-    """``c = 2 zeta sqrt(k2 M2)`` to ``digits`` significant digits, N s/m (our reading of the
-    Table 4.1 footnote "zeta = 2 %")."""
-    return round_significant(rule_damping_rate(p.k2, p.M2, zeta), digits)
-
-
 @dataclasses.dataclass(frozen=True)
 class ModelHypothesis(ParameterSet):
     """A stated guess at what the author simulated, applied to Table 4.1.
@@ -117,27 +112,19 @@ class ModelHypothesis(ParameterSet):
         p = get_case(p)
         if self.k2_parallel:
             p = p.replace(k2=p.k1 + p.k3)
-        if self.c_rule:
-            p = p.replace(c=_damping_rule(p))
+        if self.c_rule:  # our reading of the Table 4.1 footnote "zeta = 2 %"
+            c = rule_damping_rate(p.k2, p.M2, DAMPING_RATIO.value)
+            p = p.replace(c=round_significant(c, 3))
         return p
 
-    def damping_matrix(self, p: AVCParameters | str) -> np.ndarray:
-        """The damping matrix simulated (eq. 4.5 with a term dropped)."""
-        C = self.parameters(p).c * np.array([[1.0, -1.0], [-1.0, 1.0]])
-        if self.dropped_coupling == "lg":
-            C[1, 0] = 0.0
-        elif self.dropped_coupling == "lm":
-            C[0, 1] = 0.0
-        return C
-
     def after_avc(self, p: AVCParameters | str) -> ct.StateSpace:
-        """State space of eq. 4.13-4.17 under the hypothesis (thesis input scaling)."""
+        """State space of eq. 4.13-4.17 under the hypothesis (thesis input scaling), its
+        damping matrix eq. 4.5 with a term dropped."""
         p = self.parameters(p)
-        return avc_state_space(p, damping=self.damping_matrix(p))
-
-    def before_avc(self, p: AVCParameters | str) -> ct.StateSpace:
-        """Appendix A state space (eq. A.6, A.7) under the hypothesis."""
-        return before_avc_state_space(self.parameters(p))
+        C = p.c * np.array([[1.0, -1.0], [-1.0, 1.0]])
+        if self.dropped_coupling is not None:
+            C[(1, 0) if self.dropped_coupling == "lg" else (0, 1)] = 0.0
+        return avc_state_space(p, damping=C)
 
     def summary(self, p: AVCParameters | str) -> str:
         """The hypothesis applied to one case, in a few words with its numbers."""
@@ -162,8 +149,9 @@ HYPOTHESES: tuple[ModelHypothesis, ...] = (
     ModelHypothesis("k2 = k1 + k3", "Table 4.1's k2 read as k1 + k3", k2_parallel=True),
     ModelHypothesis("+ c z1' dropped", "k2 = k1 + k3 and the c z1'/M2 term missing from the "
                     "LG row of A (eq. 4.13)", k2_parallel=True, dropped_coupling="lg"),
-    ModelHypothesis("+ c rule", f"k2 = k1 + k3, c z1'/M2 missing, and c = 2({DAMPING_RATIO.value:g})sqrt(k2 M2) "
-                    "to 3 digits", k2_parallel=True, dropped_coupling="lg", c_rule=True),
+    ModelHypothesis("+ c rule", f"k2 = k1 + k3, c z1'/M2 missing, and c = "
+                    f"2({DAMPING_RATIO.value:g})sqrt(k2 M2) to 3 digits",
+                    k2_parallel=True, dropped_coupling="lg", c_rule=True),
 )
 
 
@@ -177,7 +165,9 @@ def lg_system(table: str, case: AVCParameters | str,
 
 @functools.lru_cache(maxsize=None)
 def _lg_system(table: str, p: AVCParameters, hypothesis: ModelHypothesis) -> ct.StateSpace:
-    return hypothesis.before_avc(p) if table == "6.1" else hypothesis.after_avc(p)[1, 1]
+    if table == "6.1":
+        return before_avc_state_space(hypothesis.parameters(p))
+    return hypothesis.after_avc(p)[1, 1]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -211,18 +201,9 @@ def _exact(table: str, case: AVCParameters, feature: str, hypothesis: ModelHypot
 def feature_values(table: str, case: AVCParameters | str, feature: str,
                    hypothesis: ModelHypothesis = AS_PRINTED,
                    grid: LogspaceGrid | None = None) -> _FeatureValues:
-    """Exact, true-extremum and grid-sampled values of one table feature.
-
-    Parameters
-    ----------
-    table : {"6.1", "6.2"}
-    case : str or AVCParameters
-    feature : str
-        A key of ``FEATURES[table]``.
-    hypothesis : ModelHypothesis
-    grid : LogspaceGrid, optional
-        Default :func:`matlab_grid`.
-    """
+    """Exact, true-extremum and grid-sampled values of a feature (a key of
+    ``FEATURES[table]``) of Table ``table`` ("6.1", "6.2") on ``grid`` (default
+    :func:`matlab_grid`)."""
     check_feature(table, feature)
     return _feature_values(table, case, feature, hypothesis,
                            matlab_grid() if grid is None else grid)
@@ -281,21 +262,18 @@ def compare_cell(pv: PrintedValue) -> _CellComparison:
     """Recompute one printed cell (a), (b), (c), on the grid and under the hypotheses."""
     table, case, feature, quantity = _parse_cell_key(pv.key)
     base = feature_values(table, case, feature)
-    words = FEATURES[table][feature][1]
     if quantity == "frequency":
-        return _CellComparison(pv.key, table, case, words, quantity, pv.unit, pv.value,
-                               base.frequency, base.peak.frequency, math.nan,
-                               base.sampled.frequency, base.sampled.index, (),
-                               table_tolerance(pv.value))
-    w_printed = sibling_frequency(pv.key)
-    at_printed = float(magnitude_db(frequency_response(lg_system(table, case), [w_printed], 0, 0))[0])
-    hyps = () if table == "6.1" else tuple(
-        (h.name, feature_values(table, case, feature, h, matlab_grid()).sampled.magnitude_db)
-        for h in HYPOTHESES)
-    return _CellComparison(pv.key, table, case, words, quantity, pv.unit, pv.value,
-                           base.peak.magnitude_db, base.peak.frequency, at_printed,
-                           base.sampled.magnitude_db, base.sampled.index, hyps,
-                           table_tolerance(pv.value))
+        exact, at_printed, grid, hyps = base.frequency, math.nan, base.sampled.frequency, ()
+    else:
+        exact, grid = base.peak.magnitude_db, base.sampled.magnitude_db
+        w = sibling_frequency(pv.key)
+        at_printed = float(magnitude_db(frequency_response(lg_system(table, case), [w], 0, 0))[0])
+        hyps = () if table == "6.1" else tuple(
+            (h.name, feature_values(table, case, feature, h, matlab_grid()).sampled.magnitude_db)
+            for h in HYPOTHESES)
+    return _CellComparison(pv.key, table, case, FEATURES[table][feature][1], quantity, pv.unit,
+                           pv.value, exact, base.peak.frequency, at_printed, grid,
+                           base.sampled.index, hyps, table_tolerance(pv.value))
 
 
 def comparisons(table: str, values=PRINTED_VALUES) -> tuple[_CellComparison, ...]:
@@ -319,8 +297,8 @@ def printed_points(table: str, values=PRINTED_VALUES) -> dict[str, list[tuple[st
     for feature, (_, words) in FEATURES[table].items():
         for case in CASES:
             base = f"{TABLE_PREFIX[table]}{case.lower()}.{feature}"
-            out.setdefault(case, []).append((words, printed_value(base + "_frequency", values).value,
-                                             printed_value(base + "_magnitude", values).value))
+            out.setdefault(case, []).append((words, printed_value(f"{base}_frequency", values).value,
+                                             printed_value(f"{base}_magnitude", values).value))
     return out
 
 

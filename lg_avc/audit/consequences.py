@@ -37,7 +37,8 @@ def _values(p: AVCParameters) -> dict[str, float]:
 
 def _coefficients(expr, p: AVCParameters) -> list[float]:
     """Coefficients in ``s`` of ``expr`` at the parameters ``p``, highest power first."""
-    return [float(x) for x in sp.Poly(sp.expand(_at(expr, _values(p))), sy.avc_symbols()["s"]).all_coeffs()]
+    poly = sp.Poly(sp.expand(_at(expr, _values(p))), sy.avc_symbols()["s"])
+    return [float(x) for x in poly.all_coeffs()]
 
 
 def _polynomials(p: AVCParameters | str) -> dict[str, np.ndarray]:
@@ -128,7 +129,7 @@ def printed_modal_state_space(p: AVCParameters | str, zeta: float = DAMPING_RATI
 
 
 def derived_modal_z22(p: AVCParameters | str, zeta: float = DAMPING_RATIO.value) -> ct.StateSpace:
-    """The derived modal model (two elastic modes) in the form of :func:`printed_modal_state_space`."""
+    """The derived modal model (two elastic modes), as :func:`printed_modal_state_space`."""
     return modal_state_space(get_case(p), zeta, "newton")
 
 
@@ -169,6 +170,6 @@ def input_scaling_shift_db(p: AVCParameters | str, omega: float = 1.0) -> float:
     on the unit of the input."""
     p = get_case(p)
     w = np.array([float(omega)])
-    thesis, newton = (magnitude_db(frequency_response(before_avc_transfer_function(p, scaling), w)[0, 0])
-                      for scaling in ("thesis", "newton"))
+    thesis, newton = (magnitude_db(frequency_response(before_avc_transfer_function(p, u), w)[0, 0])
+                      for u in ("thesis", "newton"))
     return float(thesis[0] - newton[0])

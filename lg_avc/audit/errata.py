@@ -218,7 +218,8 @@ def _leading_coefficients():
 
 
 def _pair_motion():
-    """``e^{lambda t} x + e^{conj(lambda) t} conj(x)``, ``lambda = sigma + j omega``, ``x = a + j b``."""
+    """The real motion of a conjugate eigen-pair (eq. 4.24): ``e^{lambda t} x + conj(...)``
+    with ``lambda = sigma + j omega``, ``x = a + j b``."""
     sigma, omega, a, b, t = sp.symbols("sigma omega a b t", real=True)
     x = a + sp.I * b
     pair = (sp.exp((sigma + sp.I * omega) * t) * x
@@ -284,8 +285,7 @@ _ERRATA_AVC_MODEL: tuple[Erratum, ...] = (
                     "root for every case, and so has the modal section's indefinite stiffness "
                     "matrix eq. 4.40 (entry eq4_40_textbook_stiffness, det -5 k^2): two printed "
                     "equations produce the abstract's claim, and nothing shows which one the "
-                    "author computed.",
-        impact="conclusion"),
+                    "author computed.", impact="conclusion"),
     Erratum(
         id="eq3_4_linear_spring_slope", location="Eq. 3.2-3.4", chapter="III",
         title="Linear air-spring law F = k x: its sign depends on how x is defined",
@@ -316,8 +316,7 @@ _ERRATA_AVC_MODEL: tuple[Erratum, ...] = (
                     "(about a tenth and a quarter) of the cycle rate 2 pi/T in every case "
                     "(notebook 03), so the 5BM model is the 3BM model with time compressed by "
                     "0.14/0.22, and Chapter VI's ranking of the cases by resonant frequency "
-                    "restates the ratio of the cycle times.",
-        impact="conclusion"),
+                    "restates the ratio of the cycle times.", impact="conclusion"),
     Erratum(
         id="table4_1_k2_3bm", location="Table 4.1 (3BM and 3BC)", chapter="IV",
         title="k2 is not k1 + k3 for 3BM and 3BC", lhs=r"k_2\ (\mathrm{N/m})",
@@ -354,8 +353,7 @@ _ERRATA_AVC_MODEL: tuple[Erratum, ...] = (
         consequence="The Abstract ('a real pole at the right hand side') and section 7.3 ('No "
                     "presence of RHP') use one acronym for two different sets, so they cannot be "
                     "reconciled as written. For the derived model both sets are empty, so under "
-                    "either reading the model is stable.",
-        impact="conclusion"),
+                    "either reading the model is stable.", impact="conclusion"),
     Erratum(
         id="eq4_8_first_line", location="Eq. 4.8, first line", chapter="IV",
         title="(cs - k2)^2 instead of (cs + k2)^2", lhs=r"\mathrm{Den}",
@@ -399,8 +397,7 @@ _ERRATA_AVC_MODEL: tuple[Erratum, ...] = (
         consequence="As printed z12 = z21. Derived z12 = -z21 at every frequency because F1 acts "
                     "as -F1 (eq. 4.1): the 180 deg phase difference section 4.3.5 reports and "
                     "attributes to 'the consideration of available forces': the thesis's text "
-                    "describes the derived behaviour. No number changes.",
-        impact="none"),
+                    "describes the derived behaviour. No number changes.", impact="none"),
     Erratum(
         id="eq4_9d_z22", location="Eq. 4.9d", chapter="IV",
         title="Z2/F2: numerator of Z1/F1, an undefined 'c4' with a minus sign", lhs=r"Z_2/F_2",
@@ -413,14 +410,14 @@ _ERRATA_AVC_MODEL: tuple[Erratum, ...] = (
                     "left') and the LG anti-resonance at sqrt((k2 + k3)/M2) instead of sqrt((k1 "
                     "+ k2)/M1). Table 6.2's LG zero frequencies lie near the derived values "
                     "(notebook 08), so the thesis's results were computed from the correct "
-                    "numerator: a misprint.",
-        impact="none"),
+                    "numerator: a misprint.", impact="none"),
     Erratum(
         id="eq4_13_input_term", location="Eq. 4.13 (also eq. A.6)", chapter="IV",
         title="The input vector u is missing from the state equation",
         lhs=r"\dot{\mathbf{x}} - \mathbf{A}\mathbf{x}",
         printed=lambda: printed_form("eq. 4.16")[1],
-        derived=lambda: sy.avc_state_matrices("thesis")[1] * sp.Matrix(sp.symbols("u1 u2", real=True)),
+        derived=lambda: (sy.avc_state_matrices("thesis")[1]
+                         * sp.Matrix(sp.symbols("u1 u2", real=True))),
         check="first-order form of eq. 4.5 (sympy): the forcing term is B u, 4 x 1; the printed "
               "equation adds the 4 x 2 matrix B itself (eq. 4.16 restores B u).",
         consequence="None (notation).", impact="none"),
@@ -441,16 +438,15 @@ _ERRATA_AVC_MODEL: tuple[Erratum, ...] = (
         consequence="As printed a mode would decay without oscillating; the text around it "
                     "(counter-rotating vectors) describes the derived form, which "
                     "lg_avc.core.modal.complex_mode_motion uses. No result depends on the "
-                    "misprint.",
-        impact="none"),
+                    "misprint.", impact="none"),
     Erratum(
         id="eq4_28_phase", location="Eq. 4.28", chapter="IV",
         title="Im(e^{j omega t + phi}) instead of Im(e^{j (omega t + phi)})",
         lhs=r"\mathbf{x}_i / \mathbf{x}_{mi}", printed=lambda: printed_form("eq. 4.28"),
         derived=_phase,
         check="sympy: the printed exponential gives e^phi sin(omega t), not the sin(omega t + "
-              "phi) on the left of the same equation.",
-        consequence="None (notation).", impact="none"),
+              "phi) on the left of the same equation.", consequence="None (notation).",
+        impact="none"),
     Erratum(
         id="eq4_40_textbook_stiffness", location="Eq. 4.40", chapter="IV",
         title="The physical-coordinate EOM of the modal section are not those of eq. 4.5",
@@ -465,8 +461,7 @@ _ERRATA_AVC_MODEL: tuple[Erratum, ...] = (
         consequence="The modal development (eq. 4.40-4.45, Figures 4.13-4.16) starts from an "
                     "example unrelated to the AVC model (apparently copied from a textbook; eq. "
                     "4.32-4.39, which it cites, are not printed). Its conclusions are those of "
-                    "eq4_42a_rigid_body_mode.",
-        impact="conclusion"),
+                    "eq4_42a_rigid_body_mode.", impact="conclusion"),
     Erratum(
         id="eq4_42a_rigid_body_mode", location="Eq. 4.42a, 4.43b", chapter="IV",
         title="A rigid-body mode x_p1'' = -F_p1 in a model grounded through k1 and k3",
@@ -479,8 +474,7 @@ _ERRATA_AVC_MODEL: tuple[Erratum, ...] = (
                     "sections 4.4.7, 4.5 and 7.3 reject the modal approach as a 'contradiction "
                     "to the dynamic modeling'. With the two elastic modes the "
                     "proportional-damped model moves and matches the exact one except for the "
-                    "damping of the in-phase mode (notebook 04).",
-        impact="conclusion"),
+                    "damping of the in-phase mode (notebook 04).", impact="conclusion"),
     Erratum(
         id="eq4_44_modal_state_space", location="Eq. 4.44", chapter="IV",
         title="Modal state matrices with a zero row for mode 1 and -F_p1",
@@ -504,27 +498,25 @@ _ERRATA_AVC_MODEL: tuple[Erratum, ...] = (
               "velocities.",
         consequence="Figures 4.15-4.16, 'plotted based on eq. 4.44 and 4.45', label their panels "
                     "z11 ... z22, which needs the back-transformation; "
-                    "lg_avc.core.modal.modal_state_space applies it.",
-        impact="figure"),
+                    "lg_avc.core.modal.modal_state_space applies it.", impact="figure"),
     Erratum(
         id="sec6_1_unstable_before_avc", location="Section 6.1", chapter="VI",
         title="'all resonances have positive magnitude, which reflect the responds of LG are "
-              "unstable'",
-        lhs=r"\operatorname{sign}\max\operatorname{Re} p", printed=lambda: sp.Integer(1),
-        derived=_before_avc_sign,
+              "unstable'", lhs=r"\operatorname{sign}\max\operatorname{Re} p",
+        printed=lambda: sp.Integer(1), derived=_before_avc_sign,
         check="poles of eq. A.3 by sympy: +- j sqrt(k3/M2), on the imaginary axis (undamped, "
               "marginally stable), none in the RHP. The dB value of a resonance peak moves by 20 "
               "log10 F2 with the unit of the input (notebook 08), so its sign carries no "
               "stability information.",
         consequence="The instability claim does not follow. Before AVC the model is undamped: "
                     "its resonance is unbounded, and the finite peak magnitudes of Table 6.1 "
-                    "come from the frequency grid (Chapter VI ledger rows).",
-        impact="conclusion"),
+                    "come from the frequency grid (Chapter VI ledger rows).", impact="conclusion"),
     Erratum(
         id="eqA_7_output_equation", location="Eq. A.7", chapter="Appendix A",
         title="Output equation written in the outputs, y1 = [1 0][y1 y2]^T", lhs=r"y_1",
         printed=lambda: printed_form("eq. A.7"),
-        derived=lambda: sy.avc_state_matrices(before_avc=True)[2] * sp.Matrix(sp.symbols("x1 x2", real=True)),
+        derived=lambda: (sy.avc_state_matrices(before_avc=True)[2]
+                         * sp.Matrix(sp.symbols("x1 x2", real=True))),
         check="first-order form of eq. A.1 (sympy): y1 = C x with x = (z2, z2').",
         consequence="None (notation).", impact="none"),
     Erratum(
@@ -539,8 +531,7 @@ _ERRATA_AVC_MODEL: tuple[Erratum, ...] = (
                     "shows no sign of zeta'. The derived one is an oscillator at sqrt(k3/M2) "
                     "that takes a modal damping ratio like any other mode, so 'modal state-space "
                     "approach cannot apply for the case before the application of AVC' (Appendix "
-                    "A, section 4.4.6) does not follow.",
-        impact="conclusion"),
+                    "A, section 4.4.6) does not follow.", impact="conclusion"),
 )
 
 
@@ -622,8 +613,7 @@ _ERRATA_QUARTER_CAR: tuple[Erratum, ...] = (
               "5.1-5.2); eq. 5.9 prints -1 for the same model",
         consequence="With the printed L a constant road velocity leaves a permanent tyre "
                     "deflection 2 bt/kt per m/s instead of none, and the suspension-deflection "
-                    "response changes sign; the derived L is used",
-        impact="figure"),
+                    "response changes sign; the derived L is used", impact="figure"),
     Erratum(
         id="eq5_12_smart_road_input", location="Eq. 5.12", chapter="V",
         title="Smart [44] model: the same sign error in L as eq. 5.7",
@@ -637,8 +627,7 @@ _ERRATA_QUARTER_CAR: tuple[Erratum, ...] = (
               "(sympy)",
         consequence="The printed entry makes the sprung mass's own damping m_s/m_u times too "
                     "large and breaks the action-reaction symmetry of the damper; the derived A "
-                    "is used for the LQR designs (Figure 5.13 draws both)",
-        impact="figure"),
+                    "is used for the LQR designs (Figure 5.13 draws both)", impact="figure"),
     Erratum(
         id="appE_riccati_quadratic_term", location="Appendix E", chapter="Appendix E",
         title="Algebraic Riccati equation printed with P B R^-1 instead of P B R^-1 B' P",
@@ -646,8 +635,7 @@ _ERRATA_QUARTER_CAR: tuple[Erratum, ...] = (
         check="the ARE of the LQR problem (Appendix E's own gain K = R^-1 B' P); the printed "
               "term is n x r, not n x n",
         consequence="None on the results (control.lqr solves the correct equation; the residual "
-                    "is checked in the tests)",
-        impact="none"),
+                    "is checked in the tests)", impact="none"),
 )
 
 

@@ -69,7 +69,8 @@ def avc_matrices(before_avc: bool = False) -> tuple[sp.Matrix, ...]:
     q, v, a = _coordinates(len(eom))
     forces = [S["F2"]] if before_avc else [S["F1"], S["F2"]]
     residual = sp.Matrix([eq.rhs - eq.lhs for eq in eom])
-    return residual.jacobian(a), residual.jacobian(v), residual.jacobian(q), -residual.jacobian(forces)
+    J = residual.jacobian
+    return J(a), J(v), J(q), -J(forces)
 
 
 def dynamic_stiffness(before_avc: bool = False) -> sp.Matrix:
@@ -119,7 +120,8 @@ def _first_order_form(M, C, K, Bf) -> tuple[sp.Matrix, ...]:
     return A.applyfunc(sp.cancel), B.applyfunc(sp.cancel), C_out, sp.zeros(n, m)
 
 
-def avc_state_matrices(input_scaling: str = "thesis", before_avc: bool = False) -> tuple[sp.Matrix, ...]:
+def avc_state_matrices(input_scaling: str = "thesis",
+                       before_avc: bool = False) -> tuple[sp.Matrix, ...]:
     """``A, B, C, D`` of eq. 4.13-4.17 (before AVC: eq. A.4-A.7).
 
     ``input_scaling="thesis"``: a unit input is the Table 4.1 force (``B`` holds
@@ -347,7 +349,8 @@ def numeric_matrix(matrix, p, **extra) -> np.ndarray:
     quarter-car parameter table; ``extra`` gives the other symbols (``v``, ``x1``, ...)."""
     s = _sym()
     values = {s[f"{name[0]}_{name[1:]}"]: getattr(p, name)
-              for name in ("ms", "mu", "ks", "kt", "bs", "bt", "cst", "cs", "ct") if hasattr(p, name)}
+              for name in ("ms", "mu", "ks", "kt", "bs", "bt", "cst", "cs", "ct")
+              if hasattr(p, name)}
     values.update({s[k]: v for k, v in extra.items()})
     return np.array(sp.Matrix(matrix).subs(values).tolist(), dtype=float)
 
