@@ -262,6 +262,7 @@ def _riccati_derived():
 
 
 def _chapter_v(model: str, name: str) -> dict:
+    """``printed`` and ``derived`` of one Chapter V matrix."""
     return {"printed": lambda: sy.printed_matrices(model)[name],
             "derived": lambda: sy.derived_matrices(model)[name]}
 
@@ -601,8 +602,6 @@ CONFIRMED: tuple[Confirmation, ...] = (
 )
 
 
-
-
 #: Chapter V (and Appendix E) printed matrices that differ from the derived ones.
 _ERRATA_QUARTER_CAR: tuple[Erratum, ...] = (
     Erratum(
@@ -637,8 +636,6 @@ _ERRATA_QUARTER_CAR: tuple[Erratum, ...] = (
         consequence="None on the results (control.lqr solves the correct equation; the residual "
                     "is checked in the tests)", impact="none"),
 )
-
-
 
 
 @dataclasses.dataclass(frozen=True)
