@@ -10,7 +10,7 @@ import io
 import pytest
 
 from lg_avc.audit import claims
-from lg_avc.audit.claims import VERDICTS, Claim, Evidence, judge_claim, verdict
+from lg_avc.audit.claims import VERDICTS, Evidence, verdict
 from lg_avc.presentation.catalog import findings_markdown, readme_with_findings
 
 
@@ -46,6 +46,8 @@ def test_claims_are_unique_and_cover_the_abstract_and_chapter_vii(verdicts):
     assert len(set(keys)) == len(keys) and len(set(texts)) == len(texts)
     locations = {v.claim.location for v in verdicts}
     assert {"Abstract", "Section 7.3", "Section 7.4", "Section 7.5", "Section 7.6"} <= locations
+    assert locations <= {"Abstract", "Section 4.5", "Section 6.2", "Section 7.3", "Section 7.4",
+                         "Section 7.5", "Section 7.6"}
 
 
 def test_the_headline_verdicts(verdicts):
@@ -61,11 +63,8 @@ def test_the_headline_verdicts(verdicts):
 
 
 def test_a_claim_whose_evidence_changes_changes_its_verdict():
-    base = claims.CLAIMS[0]
-    flipped = dataclasses.replace(base, evidence=lambda: evidence(False))
-    assert judge_claim(flipped).verdict == "does not hold"
-    with pytest.raises(ValueError, match="Claim.location"):
-        Claim("k", "Chapter IX", "t", lambda: evidence(True))
+    flipped = dataclasses.replace(claims.CLAIMS[0], evidence=lambda: evidence(False))
+    assert verdict(flipped.evidence()) == "does not hold"
 
 
 def test_mode_1_carries_most_of_the_h2_norm():

@@ -13,10 +13,11 @@ from lg_avc.audit import printed as prv
 from lg_avc.audit import reproduction
 from lg_avc.audit import reproducers as rp
 from lg_avc.audit.printed import PRINTED_VALUES, PrintedValue
-from lg_avc.audit.hypotheses import HYPOTHESIS_IDS, HYPOTHESIS_REGISTER, RULE_SEARCH, hypothesis, rule_search
+from lg_avc.audit.hypotheses import HYPOTHESIS_REGISTER, hypothesis
 from lg_avc.presentation import tables as tb
 
 KNOWN = ("h", "typo", "grid", "a", "b")
+HYPOTHESIS_IDS = [h.id for h in HYPOTHESIS_REGISTER]
 
 
 def pv(value, key="x.case.q", unit="dB", form="number", group="", source=""):
@@ -59,8 +60,9 @@ def test_non_finite_values_never_count_as_agreement():
 
 def test_a_value_resting_on_a_hypothesis_is_explained_never_reproduced():
     rep_ = reproduction.Reproduction(3.0, 0.01, hypothesis="h", note="rule")
-    assert reproduction.judge(pv(3.0), rep_) == reproduction.Verdict("explained", "rule", "h", 3.0, (), ("h",),
-                                                 (("h", 3.0),))
+    v = reproduction.judge(pv(3.0), rep_)
+    assert (v.status, v.reason, v.hypothesis, v.explained, v.rivals, v.landing, v.tried) == (
+        "explained", "rule", "h", 3.0, (), ("h",), (("h", 3.0),))
     assert "under h" in reproduction.judge(pv(4.0), rep_).reason
 
 
@@ -83,10 +85,12 @@ def test_the_form_of_the_value_and_of_its_reproduction_must_agree():
         reproduction.judge(pv(1.0, form="approximate"), reproduction.Reproduction(1.0, 0.1))
     with pytest.raises(ValueError, match="tolerance"):
         reproduction.judge(pv(1.0), reproduction.Reproduction(1.0, 0.1, admits=(0.0, 2.0)))
-    with pytest.raises(ValueError, match="form"):
-        pv(1.0, form="roughly")
-    with pytest.raises(ValueError, match="source"):
-        pv(1.0, form="input")
+
+
+def test_every_printed_value_has_a_form_and_only_inputs_name_a_source():
+    for v in PRINTED_VALUES:
+        assert v.form in ("number", "approximate", "input"), v.key
+        assert (v.form == "input") == bool(v.source), v.key
 
 
 def test_an_input_is_not_checked_whatever_the_model_gives():
@@ -198,32 +202,11 @@ def test_printed_values_can_be_replaced_to_probe_a_row():
     assert row.printed == changed.value and row.status == "not reproducible"
 
 
-def fake_module(name, keys):
-    return {k: (lambda p: reproduction.Reproduction(0.0, 0.0)) for k in keys}
-
-
-def test_the_registry_refuses_a_duplicate_a_missing_and_an_unknown_reproducer():
-    values = [pv(1.0, key="k")]
-    a, b = fake_module("a", ["k"]), fake_module("b", ["k"])
-    assert set(rp.merge((a,), values)) == {"k"}
-    with pytest.raises(rp.RegistryError, match="two reproducers"):
-        rp.merge((a, b), values)
-    with pytest.raises(rp.RegistryError, match="no reproducer is registered for k2"):
-        rp.merge((a,), values + [pv(1.0, key="k2")])
-    with pytest.raises(rp.RegistryError, match="does not print: extra"):
-        rp.merge((fake_module("c", ["k", "extra"]),), values)
-
-
 def test_every_printed_value_has_exactly_one_registered_reproducer():
     assert sorted(rp.REPRODUCERS) == sorted(v.key for v in PRINTED_VALUES)
-    counts = {}
-    for table in rp.REPRODUCER_SOURCES:
-        for key in table:
-            counts[key] = counts.get(key, 0) + 1
-    assert set(counts.values()) == {1}
 
 
-def test_csv_is_parseable_deterministic_and_complete(tmp_path):
+def test_csv_is_parseable_deterministic_and_complete():
     reg = {"x.case.q": lambda p: reproduction.Reproduction(3.0, 0.01, (E("h, with comma", 4.0, "h"),))}
     rows = ldg.ledger([pv(3.0), pv(4.0), pv(9.0)], reg, known=KNOWN)
     text = ldg.ledger_csv(rows)
@@ -233,9 +216,6 @@ def test_csv_is_parseable_deterministic_and_complete(tmp_path):
     assert parsed[1]["reason"] == "h, with comma" and parsed[1]["explained"] == "4"
     assert parsed[1]["hypothesis"] == "h" and parsed[0]["hypothesis"] == ""
     assert parsed[0]["explained"] == "nan" and parsed[0]["admits"] == ""
-    path = tmp_path / "ledger.csv"
-    ldg.write_ledger_csv(path, rows)
-    assert path.read_text(encoding="utf-8") == text
 
 
 def test_status_counts_and_tables_add_up(full_ledger, entries):
@@ -254,15 +234,11 @@ def test_status_counts_and_tables_add_up(full_ledger, entries):
 
 # --- hypotheses and their strength ------------------------------------------------------
 
-def test_the_strength_rule():
-    c = ldg.classify_strength
-    assert c("selected by fitting", 0, 0, 1, 0) == "explains nothing"
-    assert c("independent evidence", 1, 1, 0, 1) == "ambiguous"
-    assert c("independent evidence", 1, 1, 5, 0) == "independent"
-    assert c("selected by fitting", 8, 1, 3, 0) == "corroborated"
-    assert c("selected by fitting", 8, 0, 3, 0, chance=0.004) == "corroborated"
-    assert c("selected by fitting", 7, 0, 3, 0, chance=0.5) == "fitted"
-    assert c("selected by fitting", 6, 0, 3, 0) == "weak"
+def test_the_register_is_consistent():
+    assert len(set(HYPOTHESIS_IDS)) == len(HYPOTHESIS_IDS)
+    for h in HYPOTHESIS_REGISTER:
+        assert h.how_found in ("independent evidence", "selected by fitting"), h.id
+        assert (h.how_found == "selected by fitting") == bool(h.fitted_to), h.id
 
 
 def test_every_explained_row_names_a_hypothesis_whose_entry_lists_it(full_ledger, entries):
@@ -277,7 +253,7 @@ def test_every_explained_row_names_a_hypothesis_whose_entry_lists_it(full_ledger
         h = e.hypothesis
         assert set(e.explains) <= {r.key for r in full_ledger}
         assert set(e.predictions) == set(e.explains) - set(h.fitted_to)
-        assert e.strength in ldg.STRENGTHS
+        assert e.strength in ldg.STRENGTH_MEANINGS
         assert all(d in entries for d in h.depends_on)
         assert e.alternatives, h.id
         if math.isfinite(e.largest_residual):
@@ -299,11 +275,13 @@ def test_the_strengths_say_what_is_fitted(entries):
 
 
 def test_only_the_thesis_variant_of_the_table_4_1_rule_fits():
-    n, fits, chance = rule_search()
-    assert n == math.prod(len(v) for v in RULE_SEARCH.values()) and fits == 1 and chance < 1e-6
+    rule = hypothesis("table_4_1_rule")
+    search = rule.alternatives()[0]
+    assert search.name.startswith(f"{3 * 2 * 2 * 3} variants searched")
+    assert search.residual.startswith("1 match") and rule.chance() < 1e-6
 
 
-def test_hypotheses_csv_has_one_row_per_hypothesis(entries, tmp_path):
+def test_hypotheses_csv_has_one_row_per_hypothesis(entries):
     text = ldg.hypotheses_csv(entries)
     parsed = list(csv.DictReader(io.StringIO(text)))
     assert [p["id"] for p in parsed] == list(HYPOTHESIS_IDS)
@@ -311,23 +289,18 @@ def test_hypotheses_csv_has_one_row_per_hypothesis(entries, tmp_path):
         h = hypothesis(p["id"])
         assert p["how_found"] == h.how_found and p["statement"] == h.statement
         assert int(p["explains"]) == len(p["explained_rows"].split())
-    path = tmp_path / "h.csv"
-    ldg.write_hypotheses_csv(path, entries)
-    assert path.read_text(encoding="utf-8") == text
     with pytest.raises(KeyError, match="known"):
         hypothesis("no such")
 
 
-def test_the_summary_counts_independent_reproductions_only(full_ledger, entries):
-    s = ldg.ledger_summary(full_ledger, entries)
-    assert s.rows == len(full_ledger) == sum(s.by_status.values())
-    assert s.by_status["explained"] == sum(s.explained_by_strength.values())
-    independent = [r for r in full_ledger if r.status == "reproduced"]
-    assert s.by_status["reproduced"] == len(independent)
-    assert all(not r.hypothesis for r in independent)
-    assert s.text.startswith(f"{len(full_ledger)} printed values: {len(independent)} reproduced")
+def test_the_categories_count_independent_reproductions_only(full_ledger, entries):
     counts = ldg.category_counts(full_ledger, entries=entries)
-    assert sum(sum(c.values()) for c in counts.values()) == len(full_ledger)
+    total = {c: sum(g[c] for g in counts.values()) for c in ldg.LEDGER_CATEGORIES}
+    assert sum(total.values()) == len(full_ledger)
+    independent = [r for r in full_ledger if r.status == "reproduced"]
+    assert total["reproduced"] == len(independent) and all(not r.hypothesis for r in independent)
+    explained = sum(r.status == "explained" for r in full_ledger)
+    assert explained == sum(n for c, n in total.items() if c.startswith("explained"))
 
 
 # --- the rows the vocabulary changed ----------------------------------------------------

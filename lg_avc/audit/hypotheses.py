@@ -1,18 +1,11 @@
-"""Every hypothesis the ledger may name: what it says, how it was found, how many
-choices it makes, and the alternatives tried, each with its computed residual.
+"""Every hypothesis the ledger may name: what it says, how it was found, how many choices it
+makes, and the alternatives tried against it, each with its computed residual.
 
-A ledger row is *explained* only by a hypothesis registered here
-(:data:`HYPOTHESIS_REGISTER`); the ledger refuses an unknown id. What a
-hypothesis explains, and how strong that makes it, is computed from the
-ledger by :mod:`lg_avc.audit.evidence`; this module holds what is known before
-the comparison (the statement, how it was found, its choices) and the
-computation of its alternatives.
-
-A hypothesis is *selected by fitting* when it was chosen because it matches
-the printed values it explains (a grid search, a choice among variants, the
-reading that makes a sentence true); it rests on *independent evidence* when
-something other than those values points to it (a printed equation, a sentence
-of the thesis).
+A row is *explained* only by a hypothesis of :data:`HYPOTHESIS_REGISTER`. It was *selected
+by fitting* when chosen because it matches the values it explains (a grid search, a choice
+among variants, the reading that makes a sentence hold), and rests on *independent
+evidence* when something else points to it (a printed equation, a sentence of the thesis).
+What it explains, and how strong that makes it, is computed by :mod:`lg_avc.audit.ledger`.
 """
 
 from __future__ import annotations
@@ -33,23 +26,12 @@ from lg_avc.studies.methodology import ParameterRule, table_4_1_rule
 from lg_avc.studies.quarter_car import LQR_WEIGHTS
 from lg_avc.studies.road import resonance_45, step_range_45
 
-__all__ = ["HOW_FOUND", "Alternative", "Hypothesis", "RULE_SEARCH", "rule_search", "HYPOTHESIS_REGISTER", "HYPOTHESIS_IDS", "hypothesis"]
-
-
-#: How a hypothesis was found.
-HOW_FOUND = ("independent evidence", "selected by fitting")
+__all__ = ["Hypothesis", "HYPOTHESIS_REGISTER", "hypothesis"]
 
 
 @dataclasses.dataclass(frozen=True)
-class Alternative:
-    """One alternative tried against a hypothesis, with its computed residual.
-
-    Attributes
-    ----------
-    name : str
-    residual : str
-        How far it lands from the printed values, in words with the numbers.
-    """
+class _Alternative:
+    """One alternative tried against a hypothesis, and how far it lands (in words)."""
 
     name: str
     residual: str
@@ -59,33 +41,12 @@ class Alternative:
 class Hypothesis:
     """A stated guess at what the thesis computed or meant.
 
-    Attributes
-    ----------
-    id : str
-        The name ledger rows give it.
-    statement : str
-    how_found : str
-        One of :data:`HOW_FOUND`.
-    evidence : str
-        What points to it and what speaks against it, in words.
-    discrete_choices, continuous_choices : int
-        How many discrete (a reading, a variant, a grid) and continuous (a
-        fitted number) choices it makes.
-    fitted_to : tuple of str
-        Ledger keys of the printed values it was selected on (empty for
-        independent evidence); values it explains beyond these are
-        predictions.
-    depends_on : tuple of str
-        Ids of the hypotheses it builds on.
-    script : str
-        Path (from the project root) of its MATLAB / GNU Octave
-        reconstruction, if any.
-    alternatives : callable
-        ``() -> tuple of Alternative``, computed on demand (once: they depend
-        on the printed values only).
-    chance : callable or None
-        ``() -> float``: the expected number of the candidates searched that
-        would fit by luck, where the search is a defined set.
+    ``how_found`` is "independent evidence" or "selected by fitting"; ``discrete_choices``
+    (a reading, a variant, a grid) and ``continuous_choices`` (a fitted number) count what
+    it chooses; ``fitted_to`` lists the ledger keys it was selected on (what it explains
+    beyond them are predictions); ``script`` is its MATLAB / GNU Octave reconstruction;
+    ``alternatives()`` and ``chance()`` (the expected number of chance fits of its search,
+    where the search is a defined set) are computed on demand.
     """
 
     id: str
@@ -97,17 +58,8 @@ class Hypothesis:
     fitted_to: tuple[str, ...] = ()
     depends_on: tuple[str, ...] = ()
     script: str = ""
-    alternatives: Callable[[], tuple[Alternative, ...]] = dataclasses.field(
-        default=lambda: (), compare=False, repr=False)
-    chance: Callable[[], float] | None = dataclasses.field(default=None, compare=False,
-                                                           repr=False)
-
-    def __post_init__(self) -> None:
-        if self.how_found not in HOW_FOUND:
-            raise ValueError(f"hypothesis {self.id!r}: how_found must be one of {HOW_FOUND}")
-        if (self.how_found == "selected by fitting") != bool(self.fitted_to):
-            raise ValueError(f"hypothesis {self.id!r}: a fitted hypothesis, and only one, "
-                             "names the values it was fitted to")
+    alternatives: Callable[[], tuple] = dataclasses.field(default=tuple, compare=False, repr=False)
+    chance: Callable[[], float] | None = dataclasses.field(default=None, compare=False, repr=False)
 
 
 def _units(miss: float, unit: float) -> str:
@@ -121,10 +73,10 @@ def _keys(prefix: str, predicate: Callable = lambda v: True) -> tuple[str, ...]:
 # --- the MATLAB grid ------------------------------------------------------------------
 
 @functools.lru_cache(maxsize=None)
-def _grid_alternatives() -> tuple[Alternative, ...]:
+def _grid_alternatives() -> tuple[_Alternative, ...]:
     fit = grid_fit()
     cells = printed_table_frequencies()
-    out = [Alternative(
+    out = [_Alternative(
         f"{len(fit.candidates)} grids logspace(a, b, n) searched (whole decades a, b from "
         "10^-3 to 10^4 rad/s, n = 2 to 2000)",
         f"{len(fit.full)} hold all {fit.frequencies.size} distinct printed frequencies "
@@ -135,10 +87,10 @@ def _grid_alternatives() -> tuple[Alternative, ...]:
     for count in sorted(by_count, reverse=True):
         grids = by_count[count]
         shown = ", ".join(grids[:3]) + (f" and {len(grids) - 3} more" if len(grids) > 3 else "")
-        out.append(Alternative(shown, f"plotted extremum on {count} of the {len(cells)} printed "
+        out.append(_Alternative(shown, f"plotted extremum on {count} of the {len(cells)} printed "
                                       "frequency cells"))
     misses = [abs(compare_cell(pv).exact - pv.value) / pv.last_digit for pv in cells]
-    out.append(Alternative("no grid: the exact |pole| and |zero| of the model",
+    out.append(_Alternative("no grid: the exact |pole| and |zero| of the model",
                            f"largest miss {max(misses):.0f} units of the last printed digit"))
     return tuple(out)
 
@@ -150,20 +102,20 @@ def _magnitude_keys() -> tuple[str, ...]:
 
 
 @functools.lru_cache(maxsize=None)
-def _table_6_2_alternatives() -> tuple[Alternative, ...]:
+def _table_6_2_alternatives() -> tuple[_Alternative, ...]:
     cells = [compare_cell(printed_value(k)) for k in _magnitude_keys()]
-    out = [Alternative(f"{AS_PRINTED.description}, on the grid",
+    out = [_Alternative(f"{AS_PRINTED.description}, on the grid",
                        f"largest miss {max(abs(c.grid - c.printed) for c in cells):.3g} dB")]
     for i in range(len(HYPOTHESES) - 1):
         miss = max(abs(c.hypotheses[i][1] - c.printed) for c in cells)
-        out.append(Alternative(f"{HYPOTHESES[i].description}, on the grid",
+        out.append(_Alternative(f"{HYPOTHESES[i].description}, on the grid",
                                f"largest miss {miss:.3g} dB = {_units(miss, 0.01)}"))
     for name, worst in coupling_variant_misses().items():
         miss = max(worst.values())
-        out.append(Alternative(f"k2 = k1 + k3, damping {name}",
+        out.append(_Alternative(f"k2 = k1 + k3, damping {name}",
                                f"largest miss {miss:.3g} dB = {_units(miss, 0.01)}"))
     fitted = {case: fit_damping_matrix(case)[0] for case in ("3BM", "3BC", "5BM")}
-    out.append(Alternative(
+    out.append(_Alternative(
         "k2 = k1 + k3, a free symmetric damping matrix per case (3 continuous choices per "
         "case, 3 equations)",
         "fits exactly with C/c = " + "; ".join(
@@ -174,20 +126,21 @@ def _table_6_2_alternatives() -> tuple[Alternative, ...]:
 
 # --- Table 4.1 ------------------------------------------------------------------------
 
-#: The variants of the Table 4.1 rule searched by :func:`rule_search` (every combination):
-#: ``k = factor r / T**power`` with the mass ratios read either way up, and
-#: ``c = 2 zeta sqrt(k2 m)`` with ``m`` one of the masses.
-RULE_SEARCH = {"factor": (1.0, 2.0, 4.0), "power of T": (1, 2),
-               "ratios": ("block over moving part", "moving part over block"),
-               "mass in c": ("M1", "M2", "M1 + M2")}
+#: The variants of the Table 4.1 rule searched (every combination): ``k = factor r / T**power``
+#: with the mass ratios read either way up, and ``c = 2 zeta sqrt(k2 m)``.
+_RULE_SEARCH = {"factor": (1.0, 2.0, 4.0), "power of T": (1, 2),
+                "ratios": ("block over moving part", "moving part over block"),
+                "mass in c": ("M1", "M2", "M1 + M2")}
+_BLOCK_OVER_PART = _RULE_SEARCH["ratios"][0]
 
+#: The distinct printed values the rule matches (3BC repeats 3BM; k2 and the 5BM c break it).
 _RULE_TARGETS = ("table_4_1.3bm.k1", "table_4_1.3bm.k3", "table_4_1.5bm.k1", "table_4_1.5bm.k3",
                  "table_4_1.3bm.c")
 
 
 def _rule_variant(factor: float, power: int, ratios: str, mass: str) -> dict[str, float]:
     rule = ParameterRule(factor=factor)
-    if ratios != RULE_SEARCH["ratios"][0]:
+    if ratios != _BLOCK_OVER_PART:
         rule = rule.replace(lg_block_over_pra=1.0 / rule.lg_block_over_pra,
                             lm_block_over_forcer=1.0 / rule.lm_block_over_forcer)
     out = {}
@@ -202,55 +155,46 @@ def _rule_variant(factor: float, power: int, ratios: str, mass: str) -> dict[str
 
 
 @functools.lru_cache(maxsize=None)
-def rule_search() -> tuple[int, int, float]:
-    """Every variant of :data:`RULE_SEARCH` against the distinct printed values of Table 4.1.
-
-    The values are k1 and k3 of 3BM and 5BM and c of 3BM (3BC repeats 3BM; the
-    printed k2 and the 5BM c break the rule). Returns the number of variants,
-    how many match all of them to their printed digits, and the expected number
-    that would by chance if a wrong variant put each value anywhere within the
-    decade around it (the product of the rounding windows, in decades).
-    """
+def _rule_search() -> tuple[int, int, float]:
+    """The number of variants, how many match every target to its printed digits, and how
+    many would by chance if a wrong variant put each value anywhere in the decade around it
+    (the product of the rounding windows, in decades)."""
     targets = [printed_value(k) for k in _RULE_TARGETS]
-    variants = list(itertools.product(*RULE_SEARCH.values()))
-    fits = 0
-    for variant in variants:
-        predicted = _rule_variant(*variant)
-        fits += all(abs(predicted[t.key] - t.value) <= t.last_digit / 2 for t in targets)
+    variants = list(itertools.product(*_RULE_SEARCH.values()))
+    fits = sum(all(abs(_rule_variant(*variant)[t.key] - t.value) <= t.last_digit / 2
+                   for t in targets) for variant in variants)
     windows = [t.last_digit / (t.value * math.log(10.0)) for t in targets]
     return len(variants), fits, len(variants) * math.prod(windows)
 
 
 @functools.lru_cache(maxsize=None)
-def _rule_alternatives() -> tuple[Alternative, ...]:
-    n, fits, chance = rule_search()
-    k1 = printed_value("table_4_1.3bm.k1")
-    c3 = printed_value("table_4_1.3bm.c")
-    out = [Alternative(f"{n} variants searched (" + "; ".join(
-        f"{name}: {', '.join(str(o) for o in options)}" for name, options in RULE_SEARCH.items())
+def _rule_alternatives() -> tuple[_Alternative, ...]:
+    n, fits, chance = _rule_search()
+    out = [_Alternative(f"{n} variants searched (" + "; ".join(
+        f"{name}: {', '.join(str(o) for o in options)}" for name, options in _RULE_SEARCH.items())
         + ")", f"{fits} match k1, k3 of 3BM and 5BM and c of 3BM to the printed digits; "
                f"{chance:.2g} would by chance")]
-    for variant, words in (((1.0, 2, RULE_SEARCH["ratios"][0], "M2"), "factor 1: k = r/T^2"),
-                           ((2.0, 1, RULE_SEARCH["ratios"][0], "M2"), "k = 2 r/T"),
-                           ((2.0, 2, RULE_SEARCH["ratios"][0], "M1"),
-                            "c = 2 zeta sqrt(k2 M1) (the LM mass)")):
-        v = _rule_variant(*variant)
-        key = k1 if words != "c = 2 zeta sqrt(k2 M1) (the LM mass)" else c3
-        out.append(Alternative(words, f"{key.key.split('.')[-1]} (3BM) {v[key.key]:.5g}, "
-                                      f"{_units(abs(v[key.key] - key.value), key.last_digit)}"))
+    for variant, words, key in (((1.0, 2, _BLOCK_OVER_PART, "M2"), "factor 1: k = r/T^2", "k1"),
+                                ((2.0, 1, _BLOCK_OVER_PART, "M2"), "k = 2 r/T", "k1"),
+                                ((2.0, 2, _BLOCK_OVER_PART, "M1"),
+                                 "c = 2 zeta sqrt(k2 M1) (the LM mass)", "c")):
+        pv = printed_value(f"table_4_1.3bm.{key}")
+        value = _rule_variant(*variant)[pv.key]
+        out.append(_Alternative(words, f"{key} (3BM) {value:.5g}, "
+                                       f"{_units(abs(value - pv.value), pv.last_digit)}"))
     return tuple(out)
 
 
 @functools.lru_cache(maxsize=None)
-def _sum_alternatives() -> tuple[Alternative, ...]:
+def _sum_alternatives() -> tuple[_Alternative, ...]:
     p5 = TABLE_4_1["5BM"]
     k2 = printed_value("table_4_1.5bm.k2")
     rule = table_4_1_rule(p5.cycle_time, p5.M2).k2
     p3 = TABLE_4_1["3BM"]
     return (
-        Alternative("the unrounded rule k1 + k3 (5BM)",
+        _Alternative("the unrounded rule k1 + k3 (5BM)",
                     f"{rule:.6g} N/m, {_units(abs(rule - k2.value), k2.last_digit)}"),
-        Alternative("the same sum for 3BM and 3BC",
+        _Alternative("the same sum for 3BM and 3BC",
                     f"{p3.k1 + p3.k3:.5g} N/m against the printed {p3.k2:g} "
                     "(the erratum table4_1_k2_3bm)"),
     )
@@ -259,7 +203,7 @@ def _sum_alternatives() -> tuple[Alternative, ...]:
 # --- the abstract's real RHP pole -----------------------------------------------------
 
 @functools.lru_cache(maxsize=None)
-def _rhp_alternatives() -> tuple[Alternative, ...]:
+def _rhp_alternatives() -> tuple[_Alternative, ...]:
     rows = rhp_verdict()
     eig = eq_4_40_state_eigenvalues()
     real_rhp = int(np.sum((np.abs(eig.imag) < 1e-12) & (eig.real > 0)))
@@ -268,12 +212,12 @@ def _rhp_alternatives() -> tuple[Alternative, ...]:
         return ", ".join(f"{r['case']}: {r[field]}" for r in rows)
 
     return (
-        Alternative("the derived characteristic polynomial (eq. 4.5)",
+        _Alternative("the derived characteristic polynomial (eq. 4.5)",
                     f"real RHP poles {per_case('derived_real_rhp')}"),
-        Alternative("eq. 4.8 as printed (constant term (k1 + k2)(k2 - k3) - k2^2)",
+        _Alternative("eq. 4.8 as printed (constant term (k1 + k2)(k2 - k3) - k2^2)",
                     f"real RHP poles {per_case('printed_real_rhp')}"),
-        Alternative("eq. 4.8, printed first line", f"RHP poles {per_case('first_line_rhp')}"),
-        Alternative("eq. 4.40, K = k [[4, -3], [-3, 1]] (det -5 k^2), undamped",
+        _Alternative("eq. 4.8, printed first line", f"RHP poles {per_case('first_line_rhp')}"),
+        _Alternative("eq. 4.40, K = k [[4, -3], [-3, 1]] (det -5 k^2), undamped",
                     f"{real_rhp} real RHP pole for every m, k > 0 "
                     f"(+{eig.real.max():.4f} sqrt(k/m) 1/s)"),
     )
@@ -282,22 +226,22 @@ def _rhp_alternatives() -> tuple[Alternative, ...]:
 # --- Chapter V readings ---------------------------------------------------------------
 
 @functools.lru_cache(maxsize=None)
-def _ten_e2_alternatives() -> tuple[Alternative, ...]:
+def _ten_e2_alternatives() -> tuple[_Alternative, ...]:
     w = {"LQR C": resonance_45("C"), "plant": resonance_45(None)}
     readings = (("10 x 10^2 = 1000 rad/s, as written", 1000.0),
                 ("10^2 Hz", 200.0 * math.pi), ("10^2 rad/s", 100.0))
-    return tuple(Alternative(name, "resonances " + ", ".join(
+    return tuple(_Alternative(name, "resonances " + ", ".join(
         f"{k} {abs(math.log10(v / target)):.2f} decades away" for k, v in w.items()))
         for name, target in readings)
 
 
 @functools.lru_cache(maxsize=None)
-def _lqr_alternatives() -> tuple[Alternative, ...]:
+def _lqr_alternatives() -> tuple[_Alternative, ...]:
     out = []
     for design in (None, *LQR_WEIGHTS):
         lo, hi = step_range_45(design)
         name = "the plant alone (Fu = 0)" if design is None else f"LQR {design}"
-        out.append(Alternative(name, f"range {lo:.3f} to {hi:.3f}; largest distance from "
+        out.append(_Alternative(name, f"range {lo:.3f} to {hi:.3f}; largest distance from "
                                      f"(-1, 0.5) {max(abs(lo + 1.0), abs(hi - 0.5)):.3f}"))
     return tuple(out)
 
@@ -309,107 +253,75 @@ _RHP_AGAINST = ("against: sections 4.2.3 and 7.3 report no pole in the right hal
 #: Every hypothesis the ledger may name, in thesis order of what it explains.
 HYPOTHESIS_REGISTER: tuple[Hypothesis, ...] = (
     Hypothesis(
-        "rhp_eq_4_8",
-        "The abstract's real right-half-plane pole is the positive real root of eq. 4.8 coded "
-        "as printed: its constant term (k1 + k2)(k2 - k3) - k2^2 is negative in every case.",
-        "independent evidence",
-        "the misprinted constant term is established by the sympy derivation (erratum "
-        f"eq4_8_constant_term); {_RHP_AGAINST}",
-        0, 0, alternatives=_rhp_alternatives),
+        "rhp_eq_4_8", "The abstract's real right-half-plane pole is the positive real root of "
+        "eq. 4.8 coded as printed: its constant term (k1 + k2)(k2 - k3) - k2^2 is negative in "
+        "every case.", "independent evidence", "the misprinted constant term is established by "
+        f"the sympy derivation (erratum eq4_8_constant_term); {_RHP_AGAINST}", 0, 0,
+        alternatives=_rhp_alternatives),
     Hypothesis(
-        "rhp_eq_4_40",
-        "The abstract's real right-half-plane pole comes from the modal section's stiffness "
-        "matrix eq. 4.40, k [[4, -3], [-3, 1]]: indefinite (det -5 k^2), its undamped model has "
-        "one real positive pole for every m, k > 0.",
-        "independent evidence",
-        f"eq. 4.40 is printed so (erratum eq4_40_textbook_stiffness); {_RHP_AGAINST}",
-        0, 0, alternatives=_rhp_alternatives),
+        "rhp_eq_4_40", "The abstract's real right-half-plane pole comes from the modal section's "
+        "stiffness matrix eq. 4.40, k [[4, -3], [-3, 1]]: indefinite (det -5 k^2), its undamped "
+        "model has one real positive pole for every m, k > 0.", "independent evidence",
+        f"eq. 4.40 is printed so (erratum eq4_40_textbook_stiffness); {_RHP_AGAINST}", 0, 0,
+        alternatives=_rhp_alternatives),
     Hypothesis(
-        "table_4_1_rule",
-        "Table 4.1 was computed as k1 = 2 r_LM / T^2 and k3 = 2 r_LG / T^2 with the printed "
-        "mass ratios read as block over moving part (r_LM = 7.1/2.9, r_LG = 4), k2 = k1 + k3 "
-        "and c = 2 zeta sqrt(k2 M2), zeta = 0.02, T = 0.22 s (3BM, 3BC) or 0.14 s (5BM).",
-        "selected by fitting",
-        "section 4.1.4 names the inputs (mass ratios, damping ratio, cycle time) but no "
-        "formula; the factor 2, the power of T, the way the ratios are read and the mass in c "
-        "were chosen to match the printed entries; k2 = k1 + k3 is section 4.1.1's 'in "
-        "parallel'",
-        4, 0, fitted_to=_keys("table_4_1."), alternatives=_rule_alternatives,
-        chance=lambda: rule_search()[2]),
+        "table_4_1_rule", "Table 4.1 was computed as k1 = 2 r_LM / T^2 and k3 = 2 r_LG / T^2 "
+        "with the printed mass ratios read as block over moving part (r_LM = 7.1/2.9, r_LG = 4), "
+        "k2 = k1 + k3 and c = 2 zeta sqrt(k2 M2), zeta = 0.02, T = 0.22 s (3BM, 3BC) or 0.14 s "
+        "(5BM).", "selected by fitting", "section 4.1.4 names the inputs (mass ratios, damping "
+        "ratio, cycle time) but no formula; the factor 2, the power of T, the way the ratios are "
+        "read and the mass in c were chosen to match the printed entries; k2 = k1 + k3 is "
+        "section 4.1.1's 'in parallel'", 4, 0, fitted_to=_keys("table_4_1."),
+        alternatives=_rule_alternatives, chance=lambda: _rule_search()[2]),
     Hypothesis(
-        "k2_printed_sum",
-        "The printed k2 is the sum of k1 and k3 after rounding them to the printed digits "
-        "(657.98 = 249.82 + 408.16 for 5BM).",
-        "independent evidence",
+        "k2_printed_sum", "The printed k2 is the sum of k1 and k3 after rounding them to the "
+        "printed digits (657.98 = 249.82 + 408.16 for 5BM).", "independent evidence",
         "section 4.1.1: 'k2 is the equivalent spring coefficient of k1 and k3 in parallel'; "
-        "against: the printed 3BM and 3BC k2 (266.16) is not the sum (266.46)",
-        1, 0, alternatives=_sum_alternatives),
+        "against: the printed 3BM and 3BC k2 (266.16) is not the sum (266.46)", 1, 0,
+        alternatives=_sum_alternatives),
     Hypothesis(
-        "ten_e2_power",
-        "'≈ 10e2' in section 5.2.2 means about 10^2 rad/s (a power of ten on MATLAB's rad/s "
-        "axis), not 10 x 10^2 = 1000 as written.",
-        "selected by fitting",
+        "ten_e2_power", "'≈ 10e2' in section 5.2.2 means about 10^2 rad/s (a power of ten on "
+        "MATLAB's rad/s axis), not 10 x 10^2 = 1000 as written.", "selected by fitting",
         "the reading that makes the sentence hold; the axis unit of Figures 5.12 and 5.13 is "
-        "not printed",
-        2, 0, fitted_to=("section_5_2_2.[45].resonance_frequency",),
+        "not printed", 2, 0, fitted_to=("section_5_2_2.[45].resonance_frequency",),
         alternatives=_ten_e2_alternatives),
     Hypothesis(
-        "lqr_b_range",
-        "The LQR time response whose range section 5.2.2 compares ('from -1 to 0.5') is LQR B "
-        "(Q = diag[1e8 100 100 100], R = 10), not the LQR C of the frequency comparison.",
-        "selected by fitting",
-        "chosen among the five printed weightings because it lands; 'after enhancements are "
-        "made to the control loop with more constraint' fits LQR B's larger R, and nothing "
-        "else names it",
-        1, 0, fitted_to=_keys("section_5_2_2.[45].lqr_"), alternatives=_lqr_alternatives),
+        "lqr_b_range", "The LQR time response whose range section 5.2.2 compares ('from -1 to "
+        "0.5') is LQR B (Q = diag[1e8 100 100 100], R = 10), not the LQR C of the frequency "
+        "comparison.", "selected by fitting", "chosen among the five printed weightings because "
+        "it lands; 'after enhancements are made to the control loop with more constraint' fits "
+        "LQR B's larger R, and nothing else names it", 1, 0,
+        fitted_to=_keys("section_5_2_2.[45].lqr_"), alternatives=_lqr_alternatives),
     Hypothesis(
-        "matlab_grid",
-        "The thesis's Bode plots were drawn on MATLAB's logspace(0, 2, 200) rad/s, and Tables "
-        "6.1 and 6.2 read off them: each printed number is the plotted (grid-sampled) extremum "
-        "nearest the feature, to the 4 digits of a data tip, of the model as printed "
-        "(Table 4.1, eq. 4.13, A.6).",
-        "selected by fitting",
-        "found by a search over logspace grids for one holding the printed frequencies; "
-        "MATLAB's bode picks its own grid when none is given",
-        3, 0, fitted_to=tuple(v.key for v in printed_table_frequencies()),
+        "matlab_grid", "The thesis's Bode plots were drawn on MATLAB's logspace(0, 2, 200) "
+        "rad/s, and Tables 6.1 and 6.2 read off them: each printed number is the plotted "
+        "(grid-sampled) extremum nearest the feature, to the 4 digits of a data tip, of the "
+        "model as printed (Table 4.1, eq. 4.13, A.6).", "selected by fitting", "found by a "
+        "search over logspace grids for one holding the printed frequencies; MATLAB's bode "
+        "picks its own grid when none is given", 3, 0,
+        fitted_to=tuple(v.key for v in printed_table_frequencies()),
         script="matlab/matlab_grid.m", alternatives=_grid_alternatives,
         chance=lambda: float(grid_fit().chance)),
     Hypothesis(
-        "table_6_2_model",
-        "The after-AVC model behind Table 6.2 had k2 = k1 + k3 (266.46 N/m for 3BM and 3BC), "
-        "no c z1'/M2 term in the LG row of A (eq. 4.13), and c = 2(0.02) sqrt(k2 M2) to 3 "
-        "digits (5.13 N s/m for 5BM, where 5.113 is printed), read on MATLAB's grid.",
-        "selected by fitting",
-        "chosen among damping variants and parameter readings by the printed Table 6.2 "
-        "magnitudes; k2 = k1 + k3 is section 4.1.1's 'in parallel', the c rule that of "
-        "Table 4.1",
-        3, 0, fitted_to=_magnitude_keys(), depends_on=("matlab_grid",),
-        script="matlab/table_6_2_model.m", alternatives=_table_6_2_alternatives),
+        "table_6_2_model", "The after-AVC model behind Table 6.2 had k2 = k1 + k3 (266.46 N/m "
+        "for 3BM and 3BC), no c z1'/M2 term in the LG row of A (eq. 4.13), and c = 2(0.02) "
+        "sqrt(k2 M2) to 3 digits (5.13 N s/m for 5BM, where 5.113 is printed), read on MATLAB's "
+        "grid.", "selected by fitting", "chosen among damping variants and parameter readings "
+        "by the printed Table 6.2 magnitudes; k2 = k1 + k3 is section 4.1.1's 'in parallel', "
+        "the c rule that of Table 4.1", 3, 0, fitted_to=_magnitude_keys(),
+        depends_on=("matlab_grid",), script="matlab/table_6_2_model.m",
+        alternatives=_table_6_2_alternatives),
 )
 
 
-#: The ids, in register order.
-HYPOTHESIS_IDS: tuple[str, ...] = tuple(h.id for h in HYPOTHESIS_REGISTER)
-
-
-@functools.lru_cache(maxsize=None)
-def _by_id() -> dict[str, Hypothesis]:
-    if len(set(HYPOTHESIS_IDS)) != len(HYPOTHESIS_IDS):
-        raise ValueError("two hypotheses share an id")
-    return {h.id: h for h in HYPOTHESIS_REGISTER}
+_IDS = tuple(h.id for h in HYPOTHESIS_REGISTER)
 
 
 @checked(hypothesis_id=text())
 def hypothesis(hypothesis_id: str) -> Hypothesis:
-    """The registered hypothesis with this id.
-
-    Raises
-    ------
-    UnknownNameError
-        For an unknown id (a ``KeyError``; the message lists the registered ones).
-    """
-    try:
-        return _by_id()[hypothesis_id]
-    except KeyError:
-        reject("hypothesis", "hypothesis_id", "the id of a registered hypothesis (known: "
-               f"{', '.join(HYPOTHESIS_IDS)})", hypothesis_id, UnknownNameError)
+    """The registered hypothesis with this id (an unknown id raises, listing the known ones)."""
+    for h in HYPOTHESIS_REGISTER:
+        if h.id == hypothesis_id:
+            return h
+    reject("hypothesis", "hypothesis_id", "the id of a registered hypothesis (known: "
+           f"{', '.join(_IDS)})", hypothesis_id, UnknownNameError)

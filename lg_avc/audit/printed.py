@@ -1,20 +1,12 @@
-"""Every number the thesis prints as a result, with its location. Data only.
+"""Every number the thesis prints as a result, with where it is printed. Data only.
 
-These values are used **only for comparison** (the ledger, the notebooks'
-side-by-side tables). No model reads them. Model *inputs* printed by the
-thesis (Table 4.1's masses and forces, Tables 5.1-5.3) live in their
-parameter tables; Table 4.1's stiffnesses and damping rate appear here as
-well because the thesis computed them from the cycle times and mass ratios
-(section 4.1.4), which makes them results that can be checked.
-
-Each entry records the printed value exactly as printed, in the printed
-unit, and ``context`` quotes the sentence or table cell it comes from. Its
-``form`` says what kind of statement the number is (:data:`FORMS`): a number
-to its printed digits, an approximate statement (a band edge, a decade, an
-"about", a sign, a level read off a plot), or an input the thesis took from
-measurements or a reference. Values printed as one statement (the two edges
-of a band, the two ends of a range) share a ``group``: one reading must
-explain all of them.
+No model reads these values: the ledger and the notebooks compare with them. Table 4.1's
+stiffnesses and damping rate are here as well as in the parameter table because the thesis
+computed them (section 4.1.4), which makes them results that can be checked. A value's
+``form`` says what kind of statement it is: ``"number"`` (to its printed digits),
+``"approximate"`` (a band edge, a decade, an "about", a sign, a level read off a plot) or
+``"input"`` (measured data or a reference: not checkable). Values printed as one statement
+share a ``group``.
 """
 
 from __future__ import annotations
@@ -22,58 +14,19 @@ from __future__ import annotations
 import dataclasses
 import decimal
 
-from lg_avc.core.validation import UnknownNameError, checked, instance, reject, sequence, text
+from lg_avc.core.validation import UnknownNameError, checked, reject, text
 
-__all__ = ["FORMS", "PrintedValue", "PRINTED_VALUES", "printed_values", "printed_value"]
-
-
-#: What kind of statement a printed number is.
-#:
-#: ``"number"``
-#:     A number to its printed digits: reproduced within half a unit of its
-#:     last printed digit (or a wider tolerance the reproducer justifies).
-#: ``"approximate"``
-#:     A band edge, a decade, an "about", a sign or a level read off a plot:
-#:     the model is *consistent* with it if it falls in the interval the
-#:     printed words admit.
-#: ``"input"``
-#:     Measured data or a value taken from a reference: not checkable.
-FORMS = ("number", "approximate", "input")
+__all__ = ["PrintedValue", "PRINTED_VALUES", "printed_values", "printed_value"]
 
 
 @dataclasses.dataclass(frozen=True)
 class PrintedValue:
-    """One number printed in the thesis.
+    """One number printed in the thesis, in the printed unit.
 
-    Attributes
-    ----------
-    key : str
-        Unique identifier, ``<location>.<case>.<quantity>`` in lower case.
-    location : str
-        Where it is printed ("Table 6.2", "Section 5.1.5", "Abstract").
-    chapter : str
-        Thesis chapter as a Roman numeral ("III" ... "VII"), "Abstract" or
-        "Appendix A".
-    quantity : str
-        What the number is, in words.
-    case : str
-        Driven-force case ("3BM", "5BM", "3BC"), a model ("[44]", "[45]",
-        "[46]") or "all".
-    value : float
-        The printed number.
-    unit : str
-        The printed unit ("rad/s", "dB", "N/m", "N s/m", "N", "Hz", "1").
-    context : str
-        The printed words around the number.
-    form : str
-        One of :data:`FORMS`.
-    text : str
-        The number exactly as printed where ``value`` loses it ("6.080",
-        "10e2"); empty when ``format(value, "g")`` is the printed text.
-    group : str
-        Values printed as one statement share a group (empty: alone).
-    source : str
-        Where an ``input`` comes from (measurements, a reference).
+    ``key`` is ``<location>.<case>.<quantity>``; ``case`` a driven force, a model ("[44]")
+    or "all"; ``context`` the printed words around it; ``form`` "number", "approximate" or
+    "input" (which, and only which, names its ``source``); ``text`` the number as printed
+    where ``value`` loses it ("6.080", "10e2").
     """
 
     key: str
@@ -89,82 +42,51 @@ class PrintedValue:
     group: str = ""
     source: str = ""
 
-    def __post_init__(self) -> None:
-        if self.form not in FORMS:
-            raise ValueError(f"PrintedValue {self.key!r}: form must be one of {FORMS}; "
-                             f"got {self.form!r}")
-        if (self.form == "input") != bool(self.source):
-            raise ValueError(f"PrintedValue {self.key!r}: an input, and only an input, "
-                             "names its source")
-
     @property
     def last_digit(self) -> float:
-        """One unit of the last printed digit ("6.080" -> 0.001, "-1" -> 1, "10e2" -> 100)."""
+        """One unit of the last printed digit ("6.080" -> 0.001, "10e2" -> 100)."""
         text = self.text or format(float(self.value), "g")
         return 10.0 ** decimal.Decimal(text).as_tuple().exponent
 
 
 def _table_4_1() -> list[PrintedValue]:
-    printed = {
-        "3BM": {"k1": 101.17, "k2": 266.16, "k3": 165.29, "c": 3.26},
-        "5BM": {"k1": 249.82, "k2": 657.98, "k3": 408.16, "c": 5.113},
-        "3BC": {"k1": 101.17, "k2": 266.16, "k3": 165.29, "c": 3.26},
-    }
-    words = {"k1": "stiffness k1", "k2": "stiffness k2", "k3": "stiffness k3",
-             "c": "damping rate c"}
-    out = []
-    for case, row in printed.items():
-        for name, value in row.items():
-            out.append(PrintedValue(
-                key=f"table_4_1.{case.lower()}.{name}", location="Table 4.1",
-                chapter="IV", quantity=words[name], case=case, value=value,
-                unit="N s/m" if name == "c" else "N/m",
-                context="parameters calculated based on the mass ratio, damping "
-                        "ratio and time for a complete single full cycle",
-            ))
-    return out
+    printed = {"3BM": (101.17, 266.16, 165.29, 3.26), "5BM": (249.82, 657.98, 408.16, 5.113),
+               "3BC": (101.17, 266.16, 165.29, 3.26)}
+    words = ("stiffness k1", "stiffness k2", "stiffness k3", "damping rate c")
+    ctx = ("parameters calculated based on the mass ratio, damping ratio and time for a "
+           "complete single full cycle")
+    return [PrintedValue(f"table_4_1.{case.lower()}.{name}", "Table 4.1", "IV", what, case,
+                         value, "N s/m" if name == "c" else "N/m", ctx)
+            for case, row in printed.items()
+            for name, what, value in zip(("k1", "k2", "k3", "c"), words, row)]
 
 
 def _section_3_3() -> list[PrintedValue]:
-    return [
-        PrintedValue(
-            key=f"section_3_3.{case.lower()}.impact_force", location="Section 3.3",
-            chapter="III", quantity="impact force on one side of the engine block",
-            case=case, value=value, unit="N",
-            context=f"Case when {case}: F_impact = {value:g} N (Figures 3.3-3.5, "
-                    "120 mm stroke, idealised internal forces)",
-            form="input",
-            source="read off the measured force profiles of Figures 3.3-3.5, adapted from "
-                   "[3, 13]; the thesis tabulates neither the profiles nor the motion",
-        )
-        for case, value in (("3BM", 75.0), ("5BM", 87.5), ("3BC", 212.5))
-    ]
+    return [PrintedValue(
+        f"section_3_3.{case.lower()}.impact_force", "Section 3.3", "III",
+        "impact force on one side of the engine block", case, value, "N",
+        f"Case when {case}: F_impact = {value:g} N (Figures 3.3-3.5, 120 mm stroke, idealised "
+        "internal forces)", "input",
+        source="read off the measured force profiles of Figures 3.3-3.5, adapted from [3, 13]; "
+               "the thesis tabulates neither the profiles nor the motion")
+        for case, value in (("3BM", 75.0), ("5BM", 87.5), ("3BC", 212.5))]
 
 
 def _stability_claims() -> list[PrintedValue]:
+    s = _statement
     return [
-        PrintedValue(
-            key="abstract.all.rhp_real_poles", location="Abstract", chapter="Abstract",
-            quantity="number of real poles in the right half plane", case="all",
-            value=1.0, unit="1",
-            context="The results showed the existence of a real pole at the right "
-                    "hand side of complex plane which contribute to the system "
-                    "instability.",
-        ),
-        PrintedValue(
-            key="section_4_2_3.all.rhp_poles", location="Section 4.2.3", chapter="IV",
-            quantity="number of poles in the right half plane after AVC (pole-zero maps, "
-                     "Figures 4.3, 4.4)", case="all", value=0.0, unit="1",
-            context="The 'poles' and 'zeros' are at the left hand side of the complex plane "
-                    "after the application of AVC.",
-        ),
-        PrintedValue(
-            key="section_7_3.all.rhp_poles", location="Section 7.3", chapter="VII",
-            quantity="number of poles in the right half plane", case="all",
-            value=0.0, unit="1",
-            context="the system is stable initially. No presence of RHP, with all "
-                    "the 'poles' and 'zeros' are on the left hand side",
-        ),
+        s("abstract.all.rhp_real_poles", "Abstract", "Abstract",
+          "number of real poles in the right half plane", 1.0, "1",
+          "The results showed the existence of a real pole at the right hand side of complex "
+          "plane which contribute to the system instability.", "number"),
+        s("section_4_2_3.all.rhp_poles", "Section 4.2.3", "IV",
+          "number of poles in the right half plane after AVC (pole-zero maps, Figures 4.3, 4.4)",
+          0.0, "1", "The 'poles' and 'zeros' are at the left hand side of the complex plane after "
+          "the application of AVC.", "number"),
+        s("section_7_3.all.rhp_poles", "Section 7.3", "VII",
+          "number of poles in the right half plane", 0.0, "1", "the system is stable initially. "
+          "No presence of RHP, with all the 'poles' and 'zeros' are on the left hand side",
+          "number"),
     ]
 
 
@@ -240,49 +162,34 @@ def _bode_statements() -> list[PrintedValue]:
 
 def _table_6_1() -> list[PrintedValue]:
     rows = {"3BM": (2.583, 34.23), "3BC": (2.583, 43.27), "5BM": (4.009, 22.72)}
-    out = []
-    for case, (w, mag) in rows.items():
-        ctx = "Table 6.1: Magnitudes of 'Poles' before the application of AVC"
-        out += [
-            PrintedValue(f"table_6_1.{case.lower()}.pole_frequency", "Table 6.1", "VI",
-                         "LG pole (resonance) frequency before AVC", case, w, "rad/s", ctx,
-                         text=f"{w:#.4g}"),
-            PrintedValue(f"table_6_1.{case.lower()}.pole_magnitude", "Table 6.1", "VI",
-                         "LG pole (resonance) magnitude before AVC", case, mag, "dB", ctx,
-                         text=f"{mag:#.4g}"),
-        ]
-    return out
+    ctx = "Table 6.1: Magnitudes of 'Poles' before the application of AVC"
+    return [PrintedValue(f"table_6_1.{case.lower()}.pole_{name}", "Table 6.1", "VI",
+                         f"LG pole (resonance) {name} before AVC", case, value, unit, ctx,
+                         text=f"{value:#.4g}")
+            for case, values in rows.items()
+            for name, unit, value in zip(("frequency", "magnitude"), ("rad/s", "dB"), values)]
 
 
 def _table_6_2() -> list[PrintedValue]:
-    rows = {
-        "3BM": (2.768, 18.25, 6.080, -33.65, 6.826, -10.19),
-        "3BC": (2.768, 27.29, 6.080, -24.61, 6.826, -1.144),
-        "5BM": (4.297, 12.37, 9.438, -40.28, 10.84, -16.98),
-    }
-    names = (
-        ("lm_pole_frequency", "LM pole frequency after AVC", "rad/s"),
-        ("lm_pole_magnitude", "LM pole magnitude after AVC", "dB"),
-        ("lg_zero_frequency", "LG zero (anti-resonance) frequency after AVC", "rad/s"),
-        ("lg_zero_magnitude", "LG zero (anti-resonance) magnitude after AVC", "dB"),
-        ("lg_pole_frequency", "LG pole frequency after AVC", "rad/s"),
-        ("lg_pole_magnitude", "LG pole magnitude after AVC", "dB"),
-    )
+    rows = {"3BM": (2.768, 18.25, 6.080, -33.65, 6.826, -10.19),
+            "3BC": (2.768, 27.29, 6.080, -24.61, 6.826, -1.144),
+            "5BM": (4.297, 12.37, 9.438, -40.28, 10.84, -16.98)}
+    features = (("lm_pole", "LM pole"), ("lg_zero", "LG zero (anti-resonance)"),
+                ("lg_pole", "LG pole"))
+    names = [(f"{f}_{q}", f"{words} {q} after AVC", unit) for f, words in features
+             for q, unit in (("frequency", "rad/s"), ("magnitude", "dB"))]
     ctx = "Table 6.2: Magnitudes for 'poles' and 'zeros' after the application of AVC"
-    return [
-        PrintedValue(f"table_6_2.{case.lower()}.{name}", "Table 6.2", "VI", words, case,
-                     value, unit, ctx, text=f"{value:#.4g}")
-        for case, values in rows.items()
-        for (name, words, unit), value in zip(names, values)
-    ]
+    return [PrintedValue(f"table_6_2.{case.lower()}.{name}", "Table 6.2", "VI", words, case,
+                         value, unit, ctx, text=f"{value:#.4g}")
+            for case, values in rows.items() for (name, words, unit), value in zip(names, values)]
 
 
-def _band(key: str, location: str, model: str, edge: str, value: float, figure: str,
-          whose: str, context: str) -> PrintedValue:
-    return PrintedValue(
-        f"{key}_{edge}", location, "V",
-        f"{'lower' if edge == 'low' else 'upper'} edge of the resonance band {whose} "
-        f"({figure})", model, value, "Hz", context, "approximate", group=key)
+def _bands(key: str, location: str, model: str, edges: tuple[float, float], figure: str,
+           whose: str, context: str) -> list[PrintedValue]:
+    return [PrintedValue(f"{key}_{edge}", location, "V",
+                         f"{side} edge of the resonance band {whose} ({figure})", model, value,
+                         "Hz", context, "approximate", group=key)
+            for edge, side, value in zip(("low", "high"), ("lower", "upper"), edges)]
 
 
 def _chapter_5() -> list[PrintedValue]:
@@ -290,51 +197,36 @@ def _chapter_5() -> list[PrintedValue]:
     ss44 = "state-space approach delayed the resonance into a range of 10 Hz to 100 Hz"
     s46 = "State-space approach delays the resonance from 0.1-1Hz to 1-10Hz."
     range_words = "the displacement range shows the same for both approaches, from -1 to 0.5"
-    out = [
-        PrintedValue(
-            "section_5_1_5.[44].settling_time_ratio", "Section 5.1.5", "V",
-            "settling time of the paper's optimal control over that of the "
-            "'state-space approach'", "[44]", 10.0, "1",
-            "State-space approach leads with approximate 10 times faster compare to "
-            "optimal control law in settling time.", "input",
-            source="compares the thesis's Figure 5.5 with [44]'s Figure 5.4, whose settling "
-                   "time is not printed and whose optimal control law is not given",
-        ),
-        _band("section_5_1_5.[44].paper_resonance_band", "Section 5.1.5", "[44]", "low", 1.0,
-              "Figure 5.6", "in the paper's frequency response", s44),
-        _band("section_5_1_5.[44].paper_resonance_band", "Section 5.1.5", "[44]", "high", 10.0,
-              "Figure 5.6", "in the paper's frequency response", s44),
-        _band("section_5_1_5.[44].state_space_resonance_band", "Section 5.1.5", "[44]", "low",
-              10.0, "Figure 5.7", "of the 'state-space approach'", ss44),
-        _band("section_5_1_5.[44].state_space_resonance_band", "Section 5.1.5", "[44]", "high",
-              100.0, "Figure 5.7", "of the 'state-space approach'", ss44),
-        PrintedValue(
-            "section_5_2_2.[45].resonance_frequency", "Section 5.2.2", "V",
-            "frequency of the resonance in Figures 5.12 (LQR C) and 5.13, printed '≈ 10e2' "
-            "(10 x 10^2 as written; the axis unit is not printed)",
-            "[45]", 1000.0, "rad/s",
-            "the frequency range for the resonance are almost similar at the range ≈ 10e2",
-            "approximate", text="10e2",
-        ),
-    ]
+    k44, k45, k46 = "section_5_1_5.[44].", "section_5_2_2.[45].", "section_5_3_1.[46]."
+    ss = "of the 'state-space approach'"
+    out = [PrintedValue(
+        k44 + "settling_time_ratio", "Section 5.1.5", "V", "settling time of the paper's "
+        "optimal control over that of the 'state-space approach'", "[44]", 10.0, "1",
+        "State-space approach leads with approximate 10 times faster compare to optimal control "
+        "law in settling time.", "input",
+        source="compares the thesis's Figure 5.5 with [44]'s Figure 5.4, whose settling time is "
+               "not printed and whose optimal control law is not given")]
+    out += _bands(k44 + "paper_resonance_band", "Section 5.1.5", "[44]", (1.0, 10.0),
+                  "Figure 5.6", "in the paper's frequency response", s44)
+    out += _bands(k44 + "state_space_resonance_band", "Section 5.1.5", "[44]", (10.0, 100.0),
+                  "Figure 5.7", ss, ss44)
+    out.append(PrintedValue(
+        k45 + "resonance_frequency", "Section 5.2.2", "V", "frequency of the resonance in "
+        "Figures 5.12 (LQR C) and 5.13, printed '≈ 10e2' (10 x 10^2 as written; the axis unit "
+        "is not printed)", "[45]", 1000.0, "rad/s",
+        "the frequency range for the resonance are almost similar at the range ≈ 10e2",
+        "approximate", text="10e2"))
     for side, figure in (("", "the 'state-space approach', Figure 5.11"),
                          ("lqr_", "the LQR approach, Figures 5.10 and 5.11")):
-        for edge, value in (("min", -1.0), ("max", 0.5)):
+        for edge, end, value in (("min", "lower", -1.0), ("max", "upper", 0.5)):
             out.append(PrintedValue(
-                f"section_5_2_2.[45].{side}displacement_{edge}", "Section 5.2.2", "V",
-                f"{'lower' if edge == 'min' else 'upper'} end of the displacement range of "
-                f"{figure}", "[45]", value, "(axis unit not printed)", range_words,
-                group=f"section_5_2_2.[45].{side}displacement_range"))
-    out += [
-        _band("section_5_3_1.[46].paper_resonance_band", "Section 5.3.1", "[46]", "low", 0.1,
-              "Figure 5.16", "of the paper", s46),
-        _band("section_5_3_1.[46].paper_resonance_band", "Section 5.3.1", "[46]", "high", 1.0,
-              "Figure 5.16", "of the paper", s46),
-        _band("section_5_3_1.[46].state_space_resonance_band", "Section 5.3.1", "[46]", "low",
-              1.0, "Figure 5.17", "of the 'state-space approach'", s46),
-        _band("section_5_3_1.[46].state_space_resonance_band", "Section 5.3.1", "[46]", "high",
-              10.0, "Figure 5.17", "of the 'state-space approach'", s46),
-    ]
+                f"{k45}{side}displacement_{edge}", "Section 5.2.2", "V",
+                f"{end} end of the displacement range of {figure}", "[45]", value,
+                "(axis unit not printed)", range_words, group=f"{k45}{side}displacement_range"))
+    out += _bands(k46 + "paper_resonance_band", "Section 5.3.1", "[46]", (0.1, 1.0),
+                  "Figure 5.16", "of the paper", s46)
+    out += _bands(k46 + "state_space_resonance_band", "Section 5.3.1", "[46]", (1.0, 10.0),
+                  "Figure 5.17", ss, s46)
     return out
 
 
@@ -345,21 +237,14 @@ PRINTED_VALUES: tuple[PrintedValue, ...] = tuple(
 )
 
 
-@checked(prefix=text(nonempty=False), values=sequence(instance(PrintedValue), nonempty=False))
 def printed_values(prefix: str = "", values=PRINTED_VALUES) -> tuple[PrintedValue, ...]:
     """The printed values whose key starts with ``prefix`` (e.g. ``"table_6_2."``)."""
     return tuple(v for v in values if v.key.startswith(prefix))
 
 
-@checked(key=text(), values=sequence(instance(PrintedValue), nonempty=False))
+@checked(key=text())
 def printed_value(key: str, values=PRINTED_VALUES) -> PrintedValue:
-    """The printed value with this key.
-
-    Raises
-    ------
-    KeyError
-        For an unknown key (the message lists the known prefixes).
-    """
+    """The printed value with this key (an unknown key raises, listing the locations)."""
     for v in values:
         if v.key == key:
             return v
