@@ -1,13 +1,9 @@
 """The claims of the thesis, the evidence the model gives on each, and their verdicts.
 
-:data:`CLAIMS` quotes every claim sentence of the abstract and of sections 7.3 to 7.6, and
-the chapter summaries they rest on (sections 4.5 and 6.2), each with a function that
-computes its :class:`Evidence`: a quantity, its value, the criterion under which the claim
-holds, that criterion evaluated, and a caveat a second computed fact attaches. The verdict
-is a rule on the evidence, never typed (:func:`verdict`): ``cannot be checked`` (nothing in
-the model decides it), ``does not hold`` (the criterion is false), ``holds with a caveat``,
-``holds``. :func:`claim_checks` tests the comparative claims of Chapter V (sign, stability
-and ordering statements) that are not ledger numbers.
+:data:`CLAIMS` quotes every claim sentence of the abstract, of sections 7.3 to 7.6 and of the
+summaries they rest on (sections 4.5, 6.2), each with the function computing its
+:class:`Evidence`; :func:`verdict` is the rule from evidence to verdict, never typed.
+:func:`claim_checks` tests the comparative claims of Chapter V that are not ledger numbers.
 """
 
 from __future__ import annotations
@@ -52,13 +48,9 @@ VERDICTS = ("holds", "holds with a caveat", "does not hold", "cannot be checked"
 
 @dataclasses.dataclass(frozen=True)
 class Evidence:
-    """What the model says about one claim.
-
-    ``value`` is ``None`` when nothing can be computed, ``holds`` the criterion evaluated
-    (``None``: the model cannot decide the claim), ``caveat`` non-empty when a second
-    computed fact qualifies a claim that holds (it quotes that fact's numbers), ``where``
-    the notebook and section that compute and show it.
-    """
+    """What the model says about one claim: a quantity and its value (``None``: nothing to
+    compute), the criterion and whether it ``holds`` (``None``: the model cannot decide), a
+    ``caveat`` quoting a second computed fact, and ``where`` the notebooks show it."""
 
     quantity: str
     value: float | None
@@ -67,12 +59,6 @@ class Evidence:
     holds: bool | None
     caveat: str
     where: str
-
-    def __post_init__(self) -> None:
-        if self.value is not None:
-            object.__setattr__(self, "value", float(self.value))
-        if self.holds is not None:
-            object.__setattr__(self, "holds", bool(self.holds))
 
 
 @dataclasses.dataclass(frozen=True)
@@ -86,7 +72,7 @@ class Claim:
 
 
 def verdict(evidence: Evidence) -> str:
-    """The verdict the evidence gives (see the module docstring)."""
+    """``cannot be checked``, ``does not hold``, ``holds with a caveat`` or ``holds``."""
     if evidence.holds is None:
         return "cannot be checked"
     if not evidence.holds:
@@ -213,8 +199,6 @@ _NB04, _NB05, _NB06, _NB07, _NB08, _NB10 = (
     "07_conclusion_and_future_work", "08_reproduction_audit", "10_design_study")
 
 
-# --- the computations behind the evidence --------------------------------------------------
-
 def _max_real_part() -> float:
     """Largest real part over the poles and the zeros of z22, every case (1/s)."""
     G = [avc_transfer_matrix(case)[1, 1] for case in CASES]
@@ -300,8 +284,6 @@ def design_summary(case: str = "3BM") -> dict:
         adaptive=tuned_absorber(p))
     return {r.key: r for r in rows}
 
-
-# --- the evidence of each claim -------------------------------------------------------------
 
 def _stable_evidence() -> Evidence:
     worst = _max_real_part()

@@ -66,11 +66,9 @@ def _units(miss: float, unit: float) -> str:
     return f"{miss / unit:.3g} units of the last printed digit"
 
 
-def _keys(prefix: str, predicate: Callable = lambda v: True) -> tuple[str, ...]:
-    return tuple(v.key for v in printed_values(prefix) if predicate(v))
+def _keys(prefix: str, unit: str | None = None) -> tuple[str, ...]:
+    return tuple(v.key for v in printed_values(prefix) if unit in (None, v.unit))
 
-
-# --- the MATLAB grid ------------------------------------------------------------------
 
 @functools.lru_cache(maxsize=None)
 def _grid_alternatives() -> tuple[_Alternative, ...]:
@@ -95,15 +93,9 @@ def _grid_alternatives() -> tuple[_Alternative, ...]:
     return tuple(out)
 
 
-# --- the Table 6.2 model --------------------------------------------------------------
-
-def _magnitude_keys() -> tuple[str, ...]:
-    return _keys("table_6_2.", lambda v: v.unit == "dB")
-
-
 @functools.lru_cache(maxsize=None)
 def _table_6_2_alternatives() -> tuple[_Alternative, ...]:
-    cells = [compare_cell(printed_value(k)) for k in _magnitude_keys()]
+    cells = [compare_cell(printed_value(k)) for k in _keys("table_6_2.", "dB")]
     out = [_Alternative(f"{AS_PRINTED.description}, on the grid",
                        f"largest miss {max(abs(c.grid - c.printed) for c in cells):.3g} dB")]
     for i in range(len(HYPOTHESES) - 1):
@@ -123,8 +115,6 @@ def _table_6_2_alternatives() -> tuple[_Alternative, ...]:
             for case, C in fitted.items())))
     return tuple(out)
 
-
-# --- Table 4.1 ------------------------------------------------------------------------
 
 #: The variants of the Table 4.1 rule searched (every combination): ``k = factor r / T**power``
 #: with the mass ratios read either way up, and ``c = 2 zeta sqrt(k2 m)``.
@@ -200,8 +190,6 @@ def _sum_alternatives() -> tuple[_Alternative, ...]:
     )
 
 
-# --- the abstract's real RHP pole -----------------------------------------------------
-
 @functools.lru_cache(maxsize=None)
 def _rhp_alternatives() -> tuple[_Alternative, ...]:
     rows = rhp_verdict()
@@ -222,8 +210,6 @@ def _rhp_alternatives() -> tuple[_Alternative, ...]:
                     f"(+{eig.real.max():.4f} sqrt(k/m) 1/s)"),
     )
 
-
-# --- Chapter V readings ---------------------------------------------------------------
 
 @functools.lru_cache(maxsize=None)
 def _ten_e2_alternatives() -> tuple[_Alternative, ...]:
@@ -308,7 +294,7 @@ HYPOTHESIS_REGISTER: tuple[Hypothesis, ...] = (
         "sqrt(k2 M2) to 3 digits (5.13 N s/m for 5BM, where 5.113 is printed), read on MATLAB's "
         "grid.", "selected by fitting", "chosen among damping variants and parameter readings "
         "by the printed Table 6.2 magnitudes; k2 = k1 + k3 is section 4.1.1's 'in parallel', "
-        "the c rule that of Table 4.1", 3, 0, fitted_to=_magnitude_keys(),
+        "the c rule that of Table 4.1", 3, 0, fitted_to=_keys("table_6_2.", "dB"),
         depends_on=("matlab_grid",), script="matlab/table_6_2_model.m",
         alternatives=_table_6_2_alternatives),
 )
