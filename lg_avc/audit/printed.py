@@ -137,8 +137,7 @@ def _bode_statements() -> list[PrintedValue]:
           "The phase shifted back right after the resonance without delay."),
         s("section_6_1.all.lg_peak_magnitude", "Section 6.1", "VI",
           f"LG resonance peak before AVC (Figure 6.1; 'positive', {_SIGN})", 0.0, "dB",
-          "all resonances have positive magnitude, which reflect the responds of LG are "
-          "unstable"),
+          "all resonances have positive magnitude, which reflect the responds of LG are unstable"),
         s("section_6_2.all.z22_peak_count", "Section 6.2", "VI",
           "number of resonance peaks of |z22| after AVC (Figure 6.2(a))", 2.0, "1",
           "Figure 6.2(a) indicates the presence of two peaks for all driven forces.", "number"),

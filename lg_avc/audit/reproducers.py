@@ -306,9 +306,8 @@ def _band(models: Sequence[str], hypotheses: Sequence[tuple[str, dict]], note: s
 
 
 _44_PAPER_NOTE = ("peaks of |suspension deflection / road velocity| of the paper's three "
-                  "suspensions, Table 5.1; the paper's optimal control law is not given, so "
-                  "the semi-active and smart ones have constant elements "
-                  "(REPRESENTATIVE_ELEMENTS), Hz")
+                  "suspensions, Table 5.1; the paper's optimal control law is not given, so the "
+                  "semi-active and smart ones have constant elements (REPRESENTATIVE_ELEMENTS), Hz")
 _44_STATE_SPACE_HYPOTHESES = (
     ("the thesis's rad/s axis (MATLAB bode) read as Hz", {"unit": "rad/s"}),
     ("rad/s read as Hz, road displacement instead of road velocity as input",
