@@ -6,6 +6,9 @@
   matplotlib is switched to Agg inside the test process only.
 * **Figures go to a temporary folder**: ``LG_AVC_FIGURES`` points
   ``save_figure`` (in nbval's kernels too) at a folder outside the checkout.
+* **Every saved figure is linted** (``tools/figure_lint.py``): the lint is installed in
+  this process and, by a startup file of the pinned IPython profile, in every kernel the
+  tests start, so a figure that fails it fails its notebook under nbval.
 * **Pictures are compared as pictures**: nbval compares the text outputs
   exactly and skips PNGs; here every cell's PNG outputs are compared too, decoded,
   within the tolerance of ``tools/pictures.py`` (anti-aliasing that another CPU's
@@ -35,12 +38,22 @@ import pytest
 
 ROOT = Path(__file__).resolve().parent
 sys.path.insert(0, str(ROOT / "tools"))
-from kernel_environment import pin  # noqa: E402  (tools/ is not a package)
+import figure_lint  # noqa: E402  (tools/ is not a package)
+from kernel_environment import pin  # noqa: E402
 from pictures import png_outputs_differ  # noqa: E402
 
 pin()
-os.environ["LG_AVC_FIGURE_LINT"] = "1"   # save_figure checks every figure (nbval kernels inherit this)
+figure_lint.install()
 if not os.environ.get("PYTEST_XDIST_WORKER"):
+    # every kernel started under the pinned profile loads the lint from tools/ (its sys.path
+    # and namespace unchanged); the xdist workers inherit the profile
+    _STARTUP = Path(os.environ["IPYTHONDIR"]) / "profile_default" / "startup"
+    _STARTUP.mkdir(parents=True, exist_ok=True)
+    (_STARTUP / "00-lg-avc-figure-lint.py").write_text(
+        "import importlib.util as _u\n"
+        f"_s = _u.spec_from_file_location('figure_lint', {str(ROOT / 'tools' / 'figure_lint.py')!r})\n"
+        "_m = _u.module_from_spec(_s)\n_s.loader.exec_module(_m)\n_m.install()\n"
+        "del _u, _s, _m\n", encoding="utf-8")
     _FIGURES = tempfile.mkdtemp(prefix="lg-avc-figures-")
     atexit.register(shutil.rmtree, _FIGURES, True)
     os.environ["LG_AVC_FIGURES"] = _FIGURES   # the xdist workers inherit it

@@ -164,7 +164,7 @@ def test_explorers_in_jupyterlab(session):
     for key, spec in em.EXPLORERS.items():
         root = bench.explorer_root(page, key)
         root.scroll_into_view_if_needed()
-        boxes = ex.Renderer(spec).panel_boxes()
+        boxes = ex.Explorer(spec).renderer.panel_boxes()
         boxes = {k: v for k, v in boxes.items() if k != "phase"}   # a twin of "bode"
         page.evaluate("""(root) => { const img = root.querySelector('img.lg-avc-picture');
             root.__minh = img.getBoundingClientRect().height;

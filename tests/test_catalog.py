@@ -1,21 +1,26 @@
-"""The catalogue, figures/, the notebooks and the README front page agree."""
+"""The catalogue (tools/catalog.py), figures/, the notebooks, notebook 00 and the README agree."""
 
 from pathlib import Path
 
+import catalog   # tools/ (on the path from conftest.py)
 import nbformat
 import pytest
 
 from lg_avc.audit.ledger import ledger
-from lg_avc.presentation import catalog
 
 ROOT = Path(__file__).resolve().parents[1]
 FIGURES = ROOT / "figures"
 NAMED = [name for entry in catalog.CATALOG for name in entry.files]
 
 
+def read(relative: str) -> str:
+    path = ROOT / relative
+    return path.read_text(encoding="utf-8") if path.exists() else ""
+
+
 def test_every_named_file_exists():
     missing = [name for name in NAMED if not (FIGURES / name).is_file()]
-    assert not missing, f"named in lg_avc.catalog but not in figures/: {missing}"
+    assert not missing, f"named in tools/catalog.py but not in figures/: {missing}"
 
 
 def test_every_figure_file_is_named_once():
@@ -33,7 +38,6 @@ def test_notebooks_listed_exist_and_make_their_figures():
     sources = {name: "\n".join(c.source for c in nbformat.read(ROOT / "notebooks" / name, 4).cells
                                if c.cell_type == "code") for name in on_disk}
     for entry in catalog.CATALOG:
-        assert entry.notebook in sources, entry
         for name in entry.files:
             if name.endswith(".png"):
                 assert f'"{name[:-4]}"' in sources[entry.notebook], \
@@ -57,29 +61,37 @@ def rows():
     return ledger()
 
 
-def test_readme_results_section_is_generated_from_the_catalog(rows):
-    readme = (ROOT / "README.md").read_text(encoding="utf-8")
-    assert catalog.readme_with_results(readme, rows) == readme, \
-        "README results section is stale: run `make reports`"
-    for name in NAMED:
-        assert f"figures/{name}" in readme
-
-
-def test_results_table_has_one_row_per_entry(rows):
+def test_the_results_table_has_one_row_per_entry(rows):
     lines = catalog.results_markdown(rows).splitlines()
     assert len(lines) == 2 + len(catalog.CATALOG)
     assert all(line.count(" | ") >= 3 for line in lines[2:])
+    readme = read("README.md")
+    assert all(f"figures/{name}" in readme for name in NAMED)
 
 
-def test_readme_markers_are_required():
+def test_the_readme_markers_are_required():
     with pytest.raises(ValueError, match="markers"):
         catalog.readme_with_results("no markers here")
+    with pytest.raises(ValueError, match="markers"):
+        catalog.readme_with_findings("no markers here")
 
 
-def test_every_committed_artifact_is_what_the_package_renders():
-    from lg_avc.presentation.catalog import render
-
-    root = Path(__file__).resolve().parents[1]
-    read = lambda rel: (root / rel).read_text(encoding="utf-8") if (root / rel).exists() else ""  # noqa: E731
-    for relative, text in render(read).items():
+def test_every_committed_derived_file_is_what_the_catalogue_renders():
+    for relative, text in catalog.render(read).items():
         assert read(relative) == text, f"{relative} is stale: run the report command"
+
+
+def test_the_generated_cells_of_notebook_00_are_up_to_date(rows):
+    cells = {c.get("id"): c.source for c in nbformat.read(ROOT / catalog.INDEX, 4).cells}
+    for key, source in catalog.index_cells(rows).items():
+        assert cells.get(key) == source, f"{catalog.INDEX}: cell {key!r} is stale: run the " \
+                                         "report command"
+    assert all(c.cell_type == "markdown" for c in nbformat.read(ROOT / catalog.INDEX, 4).cells)
+
+
+def test_the_presentation_layer_knows_no_notebook_file_and_no_readme_marker():
+    for path in (ROOT / "lg_avc" / "presentation").rglob("*.py"):
+        text = path.read_text(encoding="utf-8")
+        assert "results:start" not in text and "findings:start" not in text, path
+        for name, _, _ in catalog.NOTEBOOKS:
+            assert name not in text, f"{path.relative_to(ROOT)} names {name}"

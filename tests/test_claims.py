@@ -11,7 +11,8 @@ import pytest
 
 from lg_avc.audit import claims
 from lg_avc.audit.claims import VERDICTS, Claim, Evidence, judge_claim, verdict
-from lg_avc.presentation.catalog import findings_markdown, readme_with_findings
+from catalog import readme_with_findings   # tools/ (on the path from conftest.py)
+from lg_avc.presentation.tables import findings_markdown
 
 
 @pytest.fixture(scope="module")

@@ -19,12 +19,11 @@ import re
 from pathlib import Path
 
 import pytest
-from pictures import TOLERANCE, rms_difference   # tools/ (on the path from conftest.py)
+from catalog import CATALOG   # tools/ (on the path from conftest.py)
+from pictures import TOLERANCE, rms_difference
 
 from lg_avc.presentation import explorer_models as em
 from lg_avc.presentation import explorers as ex
-from lg_avc.presentation.catalog import CATALOG
-from lg_avc.presentation.style import figures_folder
 
 ROOT = Path(__file__).resolve().parents[1]
 FIGURES = ROOT / "figures"
@@ -86,8 +85,7 @@ def test_no_temporary_file_is_left_in_figures():
 @pytest.mark.parametrize("name", sorted(EXPLORER_PICTURES))
 def test_an_explorer_picture_is_its_default_state(name):
     spec = em.EXPLORERS[EXPLORER_PICTURES[name]]
-    ex.ExplorerView(spec, name[:-4]).save_default_figure()      # into the tests' figure folder
-    fresh = figures_folder() / name
+    fresh = ex.ExplorerView(spec, name[:-4]).save_default_figure().path   # the tests' folder
     assert fresh.resolve() != (FIGURES / name).resolve(), "the tests must not write figures/"
     difference = rms_difference((FIGURES / name).read_bytes(), fresh.read_bytes())
     assert difference <= TOLERANCE, (

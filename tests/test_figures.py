@@ -1,10 +1,10 @@
 """Figures a vibration engineer can trust: resolved responses, the root-locus gains, the
 phase convention, and the figure lint (every rule catches its defect; a clean figure passes).
 
-nbval draws every figure of every notebook with ``LG_AVC_FIGURE_LINT=1`` (tests/conftest.py),
-so the lint's resonance rule checks each drawn local maximum of every registered magnitude
-curve against its exact peak; the last test makes sure that every Bode figure of notebooks
-03-06 is drawn on declared magnitude axes, where an unregistered curve fails the lint.
+nbval lints every figure a notebook saves (``tools/figure_lint.py``, installed in every kernel
+by ``conftest.py``), so the lint's resonance rule checks each drawn local maximum of every
+magnitude curve against its exact peak; the last test makes sure that every Bode figure of
+notebooks 03-06 is drawn on declared magnitude axes, where an unregistered curve fails the lint.
 """
 
 from __future__ import annotations
@@ -19,6 +19,7 @@ import control as ct
 import matplotlib.pyplot as plt
 import numpy as np
 import pytest
+from figure_lint import PEAK_TOLERANCE_DB, FigureLintError, has_unit, lint_figure  # tools/
 from helpers import random_avc_parameters
 
 from lg_avc.core import avc
@@ -27,7 +28,6 @@ from lg_avc.core import parameters
 from lg_avc.core import resolved as rs
 from lg_avc.core import validation
 from lg_avc.presentation import style as lp
-from lg_avc.presentation.style import PEAK_TOLERANCE_DB, has_unit, lint_figure, register_curve
 from lg_avc.studies import methodology as lm
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -224,6 +224,32 @@ def test_the_lint_leaves_the_saved_file_unchanged():
         assert png(fig) == plain
 
 
+def test_save_figure_refuses_a_figure_the_lint_fails(tmp_path):
+    fig, ax = _labelled()
+    ax.set_xlabel("time")
+    with pytest.raises(FigureLintError, match="ext0_01_bad.*no label with a unit"):
+        lp.save_figure(fig, "ext0_01_bad", directory=tmp_path)
+    assert not (tmp_path / "ext0_01_bad.png").exists()
+
+
+def test_every_kernel_the_tests_start_lints_the_figures_it_saves(tmp_path):
+    from jupyter_client.manager import start_new_kernel
+
+    km, kc = start_new_kernel(kernel_name="python3")
+    try:
+        reply = kc.execute_interactive(
+            "import matplotlib.pyplot as plt\nfrom lg_avc.presentation import style as lp\n"
+            "fig, ax = plt.subplots()\nax.plot([0, 1], [0, 1])\nax.set_xlabel('time')\n"
+            f"lp.save_figure(fig, 'ext0_01_bad', directory={str(tmp_path)!r})",
+            timeout=120, output_hook=lambda msg: None)
+    finally:
+        kc.stop_channels()
+        km.shutdown_kernel(now=True)
+    assert reply["content"]["status"] == "error"
+    assert reply["content"]["ename"] == "FigureLintError", reply["content"]
+    assert not (tmp_path / "ext0_01_bad.png").exists()
+
+
 def test_a_curve_on_a_coarse_grid_fails_the_peak_rule():
     sys = avc.avc_transfer_matrix("3BM", "newton")
     exact = rs.resolved_response(sys, 1, 100, "z2", "F2")
@@ -231,7 +257,8 @@ def test_a_curve_on_a_coarse_grid_fails_the_peak_rule():
     ax.set_xscale("log")
     grid = np.logspace(0, 2, 200)
     line, = ax.plot(grid, fr.magnitude_db(fr.frequency_response(sys, grid, "z2", "F2")), label="coarse")
-    register_curve(line, [e.frequency for e in exact.peaks], [e.magnitude_db for e in exact.peaks])
+    line.lg_avc_peaks = ([e.frequency for e in exact.peaks], [e.magnitude_db for e in exact.peaks],
+                         "resolved")              # what plot_magnitude records for the lint
     ax.set_xlabel("Frequency (rad/s)")
     ax.set_ylabel("Magnitude (dB re 1 m/N)")
     problems = lint_figure(fig)

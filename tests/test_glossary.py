@@ -1,4 +1,5 @@
-"""The glossary: every technical term a notebook uses is defined, and every notebook links to it."""
+"""The glossary (the last section of notebook 00): every technical term a notebook uses is
+defined there, one sentence each, and every notebook links to it."""
 
 from __future__ import annotations
 
@@ -8,9 +9,21 @@ from pathlib import Path
 
 import pytest
 
-from lg_avc.presentation.tables import GLOSSARY, GLOSSARY_LINK, glossary_markdown
-
 NOTEBOOKS = sorted((Path(__file__).resolve().parents[1] / "notebooks").glob("[0-9][0-9]_*.ipynb"))
+INDEX = NOTEBOOKS[0]
+#: The anchor every notebook links to.
+GLOSSARY_LINK = "00_index.ipynb#Glossary"
+
+
+def glossary_lines() -> list[str]:
+    """The lines of the glossary cell of notebook 00."""
+    cells = json.loads(INDEX.read_text(encoding="utf-8"))["cells"]
+    (cell,) = [c for c in cells if c.get("id") == "glossary"]
+    return "".join(cell["source"]).splitlines()
+
+
+#: Term -> its sentence.
+GLOSSARY = dict(re.fullmatch(r"- \*\*(.+?)\*\*: (.+)", line).groups() for line in glossary_lines())
 
 #: Technical terms (regular expressions, lower case) and the glossary entry that defines each.
 JARGON = {
@@ -61,8 +74,9 @@ def test_every_term_a_notebook_uses_is_defined_and_linked(path):
         assert GLOSSARY_LINK.lower() in text, f"{path.name} does not link to the glossary"
 
 
-def test_the_glossary_is_one_sentence_per_term():
-    md = glossary_markdown()
-    assert md.count("\n") == len(GLOSSARY)
+def test_the_glossary_is_one_sentence_per_term_in_alphabetical_order():
+    assert INDEX.name == "00_index.ipynb" and len(GLOSSARY) == len(glossary_lines())
+    assert list(GLOSSARY) == sorted(GLOSSARY, key=str.lower)
     for term, sentence in GLOSSARY.items():
         assert sentence.endswith(".") and (sentence[0].isupper() or sentence[0].isdigit()), term
+        assert ". " not in sentence.replace("eq. ", "").replace("e.g. ", ""), term

@@ -2,9 +2,9 @@
 
 Executes each notebook under ``notebooks/`` in place (nbclient, the
 ``python3`` kernel of the running environment), which refreshes the PNG
-figures under ``figures/``; writes the derived files of
-``lg_avc.presentation.artifacts`` (the reproduction ledger
-``figures/reproduction_ledger.csv``, the results section of ``README.md``) and
+figures under ``figures/``; writes the derived files of ``catalog.py`` (the
+CSVs under ``figures/``, the generated sections of ``README.md``, the generated
+cells of ``notebooks/00_index.ipynb``, set before that notebook runs) and
 an HTML copy of each notebook to ``reports/`` (git-ignored). Prints one line
 per notebook with its wall time.
 
@@ -74,6 +74,8 @@ ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOKS = ROOT / "notebooks"
 REPORTS = ROOT / "reports"
 FIGURES = ROOT / "figures"
+#: The notebook whose generated cells the derived files include (catalog.INDEX).
+INDEX = "notebooks/00_index.ipynb"
 #: Wall times of the last build (in the reports folder), for the schedule of the next.
 TIMINGS = "timings.json"
 
@@ -334,16 +336,19 @@ _RENDER = """
 import json, sys
 from pathlib import Path
 root = Path(sys.argv[1])
-from lg_avc.presentation.catalog import render
+sys.path.insert(0, str(root / "tools"))
+from catalog import index_cells, render
 def read(relative):
     path = root / relative
     return path.read_text(encoding="utf-8") if path.exists() else ""
-json.dump(render(read), sys.stdout)
+json.dump({"files": render(read), "index": index_cells()}, sys.stdout)
 """
 
 
-async def render_artifacts() -> dict[str, str]:
-    """The new text of every derived file, rendered in a separate process (path -> text).
+async def render_artifacts() -> dict[str, dict[str, str]]:
+    """The new text of every derived file (``"files"``: path -> text) and the generated
+    cells of the index notebook (``"index"``: cell id -> source), rendered in a separate
+    process.
 
     The process has a session of its own (a Ctrl-C reaches the builder only, which stops it).
     """
@@ -358,7 +363,7 @@ async def render_artifacts() -> dict[str, str]:
         raise
     if proc.returncode:
         lines = [line for line in stderr.decode("utf-8", "replace").splitlines() if line.strip()]
-        raise NotebookFailed(f"derived files (lg_avc.presentation.catalog): "
+        raise NotebookFailed(f"derived files (tools/catalog.py): "
                              f"{lines[-1] if lines else f'exit status {proc.returncode}'}")
     return json.loads(stdout.decode("utf-8"))
 
@@ -391,8 +396,15 @@ async def build(notebooks: list[tuple[Path, object]], jobs: int, artifacts: bool
     slots = asyncio.Semaphore(jobs)
     times: dict[str, float] = {}
     written: list[str] = []
+    # the index notebook's generated cells, set before it runs
+    index = asyncio.get_running_loop().create_future() if artifacts else None
 
     async def notebook(path, nb):
+        if index is not None and path == ROOT / INDEX:
+            cells = await index
+            for cell in nb.cells:
+                if cell.get("id") in cells:
+                    cell.source = cells[cell.id]
         async with slots:
             elapsed = await execute(path, nb, reports, figures)
         times[shown(path)] = elapsed
@@ -401,7 +413,8 @@ async def build(notebooks: list[tuple[Path, object]], jobs: int, artifacts: bool
     async def derived():
         async with slots:
             texts = await render_artifacts()
-        written.extend(write_artifacts(texts))
+        written.extend(write_artifacts(texts["files"]))
+        index.set_result(texts["index"])
 
     jobs_in_order = [lambda p=p, nb=nb: notebook(p, nb) for p, nb in queue]
     if artifacts:
@@ -472,7 +485,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--jobs", "-j", type=int, default=jobs_available() + 1,
                         help="notebooks run at the same time (default: the available cores + 1)")
     parser.add_argument("--no-artifacts", action="store_true",
-                        help="do not rewrite the derived files (ledger CSV, README results)")
+                        help="do not rewrite the derived files (the CSVs, the README sections, "
+                             "the generated cells of notebook 00)")
     parser.add_argument("--reports", type=Path, default=REPORTS,
                         help="folder of the HTML copies (default: reports/)")
     parser.add_argument("--no-html", action="store_true", help="do not write the HTML copies")

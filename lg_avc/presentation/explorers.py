@@ -1,35 +1,21 @@
-"""The one explorer mechanism: controls, states, drawing in place and rendering.
+"""The explorers' mechanism: controls, a figure redrawn in place, and its ipywidgets view.
 
-An explorer is an :class:`ExplorerSpec`: its controls (:class:`Slider`,
-:class:`Choice`), a ``panels`` function that lays out fixed axes once, a
-``compute`` function from control values to figure data (or an
-:class:`Invalid` state carrying the validation message) and a ``draw``
-function that puts the data on the axes through a :class:`Canvas`.
+An explorer is an :class:`ExplorerSpec`: its controls (:class:`Slider`, :class:`Choice`),
+a ``panels`` function that lays out fixed axes once, a ``compute`` function from control
+values to the data of the figure, and a ``draw`` function that puts the data on the axes
+through a canvas. The canvas creates each named artist at its first call and moves its
+data after; an artist one update does not draw is hidden. The static part of the figure
+(axes, ticks, labels, legends) is drawn once and kept as a background; each update
+restores it and draws only the moving artists on top (blitting), then encodes a PNG.
 
-The canvas is immediate in its interface and retained underneath: the first
-call of ``canvas.line("z2", "time", t, z2)`` creates a line, later calls move
-its data (``set_data``), an artist that one update does not draw is hidden, and
-nothing is laid out again. :class:`Renderer` draws the static part of the
-figure (axes, ticks, labels, legends) once, keeps it as a background, and on
-each update restores it and draws only the moving artists on top (blitting)
-before encoding the picture as PNG. :class:`Explorer` holds the control values
-and the last state, so that the widgets of :mod:`.view` and the tests drive the
-same object.
+Values a person types are checked here: an unknown control or option raises
+:class:`~lg_avc.core.validation.ParameterError`; a value that makes no valid model (a
+slider's own rule, or a parameter table refusing it) gives a state that is the message
+itself (a ``str`` naming the parameter and its valid range), shown instead of the figure.
 
-The ipywidgets view of an explorer: controls beside the picture, a status line under it.
-
-:class:`ExplorerView` builds one slider or drop-down per control of an
-:class:`~.mechanism.ExplorerSpec`, sends every change to its
-:class:`~.mechanism.Explorer` and shows the new picture in an ``Image``
-widget: the old picture stays on screen until the new one replaces it (no
-blank frame), an invalid state replaces the figure by a picture of the
-message, and the status line repeats the message or the state's notes.
-
-The controls column keeps a fixed width (readouts are never squeezed) and the
-picture scales to the width that is left; below about 800 px the picture
-wraps under the controls. Without a running kernel (a saved notebook, the HTML
-report) the output shows the saved default figure and says that the controls
-need a kernel.
+:class:`Explorer` holds the control values, the last state and the picture, so that the
+widgets of :class:`ExplorerView` and the tests drive the same object. Without a running
+kernel (a saved notebook, the HTML report) the view shows the saved default figure.
 """
 
 from __future__ import annotations
@@ -39,113 +25,51 @@ import dataclasses
 import functools
 import html
 import io
-import ipywidgets as widgets
-import math
-import matplotlib as mpl
-import numpy as np
 import textwrap
 import time
-from PIL import Image
 from collections.abc import Callable, Mapping
+
+import ipywidgets as widgets
+import matplotlib as mpl
+import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+from PIL import Image
 from threadpoolctl import ThreadpoolController
 
-from lg_avc.core.validation import FINITE, POSITIVE, ParameterError, ParameterSet, Rule, UnknownNameError, anything, checked, flag, function, instance, mapping, optional, pair, param, reject, sequence, text
-from lg_avc.presentation.style import FIGURE_NAME_RULE, STYLE, save_figure
+from lg_avc.core.validation import ParameterError, Rule, UnknownNameError
+from lg_avc.presentation.style import save_figure, use_style
 
-__all__ = ["Slider", "Choice", "Invalid", "ExplorerSpec", "Canvas", "Renderer", "Explorer", "check_values", "evaluate", "finite_or_nan", "one_blas_thread", "CONTROLS_WIDTH", "ExplorerView", "status_html", "static_html"]
-
-
-def _when(value) -> tuple[str, tuple[str, ...]]:
-    if isinstance(value, (str, bytes)):
-        raise TypeError
-    name, options = value
-    return _NAME.test(name), _OPTIONS.test(options)
-
-
-_NAME = text()
-_OPTIONS = sequence(text())
-
-#: When a control applies: ``(choice name, options)``.
-_WHEN = optional(Rule("a pair (choice name, options) of a string and a non-empty sequence of "
-                      "strings", _when))
+__all__ = ["Slider", "Choice", "ExplorerSpec", "Explorer", "ExplorerView"]
 
 
 @dataclasses.dataclass(frozen=True)
-class Slider(ParameterSet):
-    """A numeric control.
+class Slider:
+    """A numeric control: range ``lo..hi`` by ``step`` (of ``log10`` of the value if
+    ``log``), readout format ``fmt``; ``rule`` (a rule of :mod:`lg_avc.core.validation`)
+    is the validity of a value, ``when = (choice, options)`` the choices it applies to."""
 
-    Attributes
-    ----------
-    name : str
-        Key of the value in the mapping given to ``compute``.
-    label : str
-        Short label shown beside the slider (with the unit).
-    lo, hi, step : float
-        Range and step; for ``log=True`` the range and step of ``log10`` of the value.
-    log : bool
-        Logarithmic slider (values ``10**lo`` .. ``10**hi``).
-    fmt : str
-        Format of the readout.
-    when : tuple of (str, tuple of str), optional
-        ``(choice name, options)``: the slider applies only while that choice
-        has one of these options (it is disabled otherwise).
-    """
-
-    name: str = param(text())
-    label: str = param(text())
-    lo: float = param(FINITE)
-    hi: float = param(FINITE)
-    step: float = param(POSITIVE)
-    log: bool = param(flag(), False)
-    fmt: str = param(text(), ".4g")
-    when: tuple[str, tuple[str, ...]] | None = param(_WHEN, None)
-
-    def _check(self) -> None:
-        if not self.hi > self.lo:
-            self._fail("hi", f"a finite real number > lo = {self.lo:g}")
-
-    @checked(value=FINITE)
-    def contains(self, value: float) -> bool:
-        """Whether ``value`` lies on the slider's range."""
-        lo, hi = (10.0 ** self.lo, 10.0 ** self.hi) if self.log else (self.lo, self.hi)
-        return lo - 1e-12 * abs(lo) <= value <= hi + 1e-12 * abs(hi)
-
-
-def _option(value) -> tuple[str, str]:
-    if isinstance(value, (str, bytes)):
-        raise TypeError
-    option, label = value
-    return _NAME.test(option), _NAME.test(label)
-
-
-#: The options of a :class:`Choice`, ``(value, label)`` pairs.
-_CHOICE_OPTIONS = sequence(Rule("a pair (value, label) of strings", _option), unique=True)
+    name: str
+    label: str
+    lo: float
+    hi: float
+    step: float
+    log: bool = False
+    fmt: str = ".4g"
+    when: tuple[str, tuple[str, ...]] | None = None
+    rule: Rule | None = None
 
 
 @dataclasses.dataclass(frozen=True)
-class Choice(ParameterSet):
-    """A selector among named options.
+class Choice:
+    """A selector among ``(value, label)`` options; ``presets[option]`` holds the values
+    of other controls that selecting it loads (the case selector loads a row of Table 4.1)."""
 
-    Attributes
-    ----------
-    name, label : str
-    options : tuple of (str, str)
-        ``(value, label)`` pairs.
-    presets : mapping, optional
-        Option value -> values of other controls that selecting it loads (the
-        case selector loads a row of Table 4.1).
-    when : tuple of (str, tuple of str), optional
-        As for :class:`Slider`.
-    """
-
-    name: str = param(text())
-    label: str = param(text())
-    options: tuple[tuple[str, str], ...] = param(_CHOICE_OPTIONS)
-    presets: Mapping[str, Mapping[str, float]] | None = param(
-        optional(mapping(text(), mapping(text()))), None)
-    when: tuple[str, tuple[str, ...]] | None = param(_WHEN, None)
+    name: str
+    label: str
+    options: tuple[tuple[str, str], ...]
+    presets: Mapping[str, Mapping[str, float]] | None = None
+    when: tuple[str, tuple[str, ...]] | None = None
 
     @property
     def values(self) -> tuple[str, ...]:
@@ -153,68 +77,43 @@ class Choice(ParameterSet):
 
 
 @dataclasses.dataclass(frozen=True)
-class Invalid:
-    """A state with no figure: the controls do not make a valid model.
+class ExplorerSpec:
+    """One explorer.
 
     Attributes
     ----------
-    message : str
-        The validation message (it names the parameter and its valid range).
-    """
-
-    message: str
-
-
-@dataclasses.dataclass(frozen=True)
-class ExplorerSpec(ParameterSet):
-    """One explorer: controls, fixed panels, data and drawing.
-
-    Attributes
-    ----------
-    key : str
-        Short name (``"avc"``).
-    title : str
+    key, title : str
     controls : tuple of Slider or Choice
     defaults : mapping
-        Starting value of every control.
+        The starting value of every control.
     panels : callable
-        ``panels(figure) -> {name: Axes}``; labels, limits, titles and any
-        static line are set here, once.
+        ``panels(figure) -> {name: Axes}``: labels, limits and titles, set once.
     compute : callable
-        ``compute(values) -> data`` or :class:`Invalid`. A
-        :class:`~lg_avc.core.validation.ParameterError` it raises becomes an
-        :class:`Invalid` state too. ``data.notes`` (a tuple of str), if
-        present, is shown under the figure (for example why a response is zero).
+        ``compute(values) -> data``; its ``ParameterError`` makes the state invalid.
+        ``data.notes`` (a tuple of str) is shown under the figure.
     draw : callable
         ``draw(canvas, data)``.
     figsize : (float, float)
         Inches at 100 dpi.
     """
 
-    key: str = param(text())
-    title: str = param(text())
-    controls: tuple[Slider | Choice, ...] = param(sequence(instance((Slider, Choice))))
-    defaults: Mapping[str, object] = param(mapping(text()))
-    panels: Callable[[Figure], Mapping[str, object]] = param(function())
-    compute: Callable[[Mapping[str, object]], object] = param(function())
-    draw: Callable[["Canvas", object], None] = param(function())
-    figsize: tuple[float, float] = param(pair(POSITIVE, increasing=False), (8.0, 5.0))
+    key: str
+    title: str
+    controls: tuple
+    defaults: Mapping[str, object]
+    panels: Callable
+    compute: Callable
+    draw: Callable
+    figsize: tuple[float, float] = (8.0, 5.0)
 
-    def _check(self) -> None:
+    def __post_init__(self) -> None:
         names = [c.name for c in self.controls]
         if len(set(names)) != len(names) or set(names) != set(self.defaults):
             raise ParameterError(f"ExplorerSpec {self.key!r}: every control needs exactly one "
                                  f"default; controls {names}, defaults {sorted(self.defaults)}")
 
-    @checked(name=text())
-    def control(self, name: str) -> Slider | Choice:
-        """The control called ``name``.
-
-        Raises
-        ------
-        UnknownNameError
-            For a name that is not a control of this explorer.
-        """
+    def control(self, name: str):
+        """The control called ``name`` (:class:`UnknownNameError` for another name)."""
         for c in self.controls:
             if c.name == name:
                 return c
@@ -223,25 +122,32 @@ class ExplorerSpec(ParameterSet):
                                f"ExplorerSpec.control.name must be one of {names}; got {name!r}")
 
     def evaluate(self, **changes):
-        """``compute`` at the defaults with ``changes``: data or :class:`Invalid` (never raises
-        for a value of a known control)."""
-        return evaluate(self, check_values(self, dict(self.defaults, **changes)))
+        """The state at the defaults with ``changes``: the data, or the message (a str)."""
+        return _evaluate(self, _checked_values(self, dict(self.defaults, **changes)))
 
 
-_SPEC = instance(ExplorerSpec)
-_VALUES = mapping(text())
-
-
-@checked(spec=_SPEC, values=_VALUES)
-def check_values(spec: ExplorerSpec, values: Mapping[str, object]) -> dict:
-    """Values of ``spec``'s controls; an unknown name or option raises ParameterError."""
-    out = {}
+def _checked_values(spec: ExplorerSpec, values: Mapping[str, object]) -> dict:
+    """``values``, after refusing an unknown control or option (ParameterError)."""
     for name, value in values.items():
         control = spec.control(name)
         if isinstance(control, Choice) and value not in control.values:
-            raise ParameterError(f"{spec.key}.{name} must be one of {control.values}; got {value!r}")
-        out[name] = value
-    return out
+            raise ParameterError(f"{spec.key}.{name} must be one of {control.values}; "
+                                 f"got {value!r}")
+    return dict(values)
+
+
+def _evaluate(spec: ExplorerSpec, values: Mapping[str, object]):
+    """``spec.compute(values)``, or the message of the ParameterError (or singular matrix)
+    that a slider's rule or the computation raised."""
+    try:
+        for c in spec.controls:
+            if isinstance(c, Slider) and c.rule is not None:
+                c.rule(spec.key, c.name, values[c.name])
+        return spec.compute(values)
+    except ParameterError as exc:
+        return f"Invalid parameters: {exc}"
+    except (np.linalg.LinAlgError, ZeroDivisionError) as exc:
+        return str(exc)
 
 
 @functools.cache
@@ -249,50 +155,19 @@ def _blas() -> ThreadpoolController:
     return ThreadpoolController()
 
 
-def one_blas_thread():
-    """A context in which BLAS and LAPACK run on one thread: the explorers' matrices are
-    tiny, and waking a pool of threads for each product costs more than the product."""
-    return _blas().limit(limits=1, user_api="blas")
-
-
-@checked(spec=_SPEC, values=_VALUES)
-def evaluate(spec: ExplorerSpec, values: Mapping[str, object]):
-    """``spec.compute(values)``, or an :class:`Invalid` state with the message of the
-    :class:`~lg_avc.core.validation.ParameterError` (or singular matrix) it raised."""
-    try:
-        return spec.compute(values)
-    except (ParameterError, np.linalg.LinAlgError, ZeroDivisionError) as exc:
-        return Invalid(str(exc))
-
-
-_TEXT = text(nonempty=False)
-#: Axis limits ``(lo, hi)`` (either order: an axis may be inverted).
-_LIMITS = pair(FINITE, increasing=False)
-
-
-@checked(figure=instance(Figure, "a matplotlib Figure"),
-         panels=mapping(_NAME, anything("a matplotlib Axes")))
-class Canvas:
+class _Canvas:
     """Draw on fixed panels, creating each named artist once and updating it after.
 
-    Every artist made here is animated (drawn over the cached background);
-    :meth:`begin` and :meth:`end` bracket one update, and an artist not drawn
-    in between is hidden.
+    Every artist is animated (drawn over the cached background); an artist not drawn
+    between :meth:`begin` and :meth:`end` is hidden.
     """
 
-    def __init__(self, figure: Figure, panels: Mapping[str, object]):
-        self.figure = figure
+    def __init__(self, panels: Mapping[str, object]):
         self.panels = dict(panels)
         self.artists: dict[str, object] = {}
         self.legends: set[str] = set()
         self.static_changed = True
         self._touched: set[str] = set()
-
-    def _panel(self, panel: str):
-        try:
-            return self.panels[panel]
-        except KeyError:
-            raise ParameterError(f"no panel {panel!r}; panels: {', '.join(self.panels)}") from None
 
     def begin(self) -> None:
         self._touched = set()
@@ -302,61 +177,42 @@ class Canvas:
             if key not in self._touched:
                 artist.set_visible(False)
 
-    def _claim(self, key: str, kind: type):
-        artist = self.artists.get(key)
-        if artist is not None and not isinstance(artist, kind):
-            raise ParameterError(f"artist {key!r} is a {type(artist).__name__}, not a {kind.__name__}")
-        self._touched.add(key)
-        return artist
-
-    @checked(key=_NAME, panel=_NAME, x=anything("x data (array_like)"),
-             y=anything("y data (array_like)"))
     def line(self, key: str, panel: str, x, y, **style):
         """A line (or markers, with ``linestyle="none"``) of data ``x``, ``y``."""
-        artist = self._claim(key, mpl.lines.Line2D)
+        self._touched.add(key)
+        artist = self.artists.get(key)
         if artist is None:
-            (artist,) = self._panel(panel).plot(x, y, animated=True, **style)
+            (artist,) = self.panels[panel].plot(x, y, animated=True, **style)
             self.artists[key] = artist
         else:
             artist.set_data(x, y)
             artist.set_visible(True)
         return artist
 
-    @checked(key=_NAME, panel=_NAME, x=FINITE, y=FINITE, text=_TEXT)
     def text(self, key: str, panel: str, x: float, y: float, text: str, **style):
         """Text at axes coordinates ``(x, y)`` of ``panel``."""
-        artist = self._claim(key, mpl.text.Text)
+        self._touched.add(key)
+        artist = self.artists.get(key)
         if artist is None:
-            ax = self._panel(panel)
-            style.setdefault("transform", ax.transAxes)
-            artist = ax.text(x, y, text, animated=True, **style)
+            ax = self.panels[panel]
+            artist = ax.text(x, y, text, animated=True, **{"transform": ax.transAxes, **style})
             self.artists[key] = artist
         else:
             artist.set_text(text)
             artist.set_visible(True)
         return artist
 
-    @checked(panel=_NAME, keys=_OPTIONS)
     def legend(self, panel: str, keys, **style) -> None:
         """A legend of the named artists (static: made once, at the first update)."""
         if panel in self.legends:
             return
         handles = [self.artists[k] for k in keys]
-        legend = self._panel(panel).legend(handles, [h.get_label() for h in handles], **style)
+        legend = self.panels[panel].legend(handles, [h.get_label() for h in handles], **style)
         for part in legend.findobj():      # the legend's copies of the handles are static
             part.set_animated(False)
             part.set_visible(True)
         self.legends.add(panel)
         self.static_changed = True
-
-    @checked(panel=_NAME, xlim=optional(_LIMITS), ylim=optional(_LIMITS))
-    def limits(self, panel: str, xlim=None, ylim=None) -> None:
-        """Change a panel's limits (static: the background is drawn again)."""
-        ax = self._panel(panel)
-        for lim, get, set_ in ((xlim, ax.get_xlim, ax.set_xlim), (ylim, ax.get_ylim, ax.set_ylim)):
-            if lim is not None and tuple(get()) != tuple(lim):
-                set_(lim)
-                self.static_changed = True
 
 
 def _png(rgba: np.ndarray) -> bytes:
@@ -368,39 +224,23 @@ def _png(rgba: np.ndarray) -> bytes:
     return out.getvalue()
 
 
-def _data(value):
-    if isinstance(value, (type, Invalid)) or not dataclasses.is_dataclass(value):
-        raise TypeError
-    return value
-
-
-#: The data of a spec's ``compute``: a dataclass instance, not an :class:`Invalid` state.
-_DATA = Rule("the data of the spec's compute (a dataclass instance, not Invalid)", _data)
-
-
-@checked(spec=_SPEC)
-class Renderer:
-    """A fixed figure for one explorer, redrawn by blitting; PNG out."""
+class _Renderer:
+    """A fixed figure for one explorer, in the workbook's style, redrawn by blitting."""
 
     def __init__(self, spec: ExplorerSpec):
         self.spec = spec
-        with mpl.rc_context(STYLE):
+        with mpl.rc_context():
+            use_style()
             self.figure = Figure(figsize=spec.figsize, dpi=100, layout="constrained")
             FigureCanvasAgg(self.figure)
-            self.canvas = Canvas(self.figure, spec.panels(self.figure))
+            self.canvas = _Canvas(spec.panels(self.figure))
         self._background = None
 
-    @property
-    def size(self) -> tuple[int, int]:
-        """Picture width and height, pixels."""
-        w, h = self.figure.canvas.get_width_height()
-        return w, h
-
-    @checked(data=_DATA)
     def draw(self, data) -> None:
         """Update the artists for ``data`` and paint them (no encoding)."""
         agg = self.figure.canvas
-        with mpl.rc_context(STYLE):
+        with mpl.rc_context():
+            use_style()
             self.canvas.begin()
             self.spec.draw(self.canvas, data)
             self.canvas.end()
@@ -417,7 +257,7 @@ class Renderer:
 
     @contextlib.contextmanager
     def whole(self):
-        """The figure with every artist static (drawn by a plain ``savefig``), inside the block."""
+        """The figure with every artist static (drawn by a plain ``savefig``), in the block."""
         artists = list(self.canvas.artists.values())
         for artist in artists:
             artist.set_animated(False)
@@ -431,9 +271,6 @@ class Renderer:
         """The current picture, RGBA, shape (height, width, 4)."""
         return np.asarray(self.figure.canvas.buffer_rgba())
 
-    def png(self) -> bytes:
-        return _png(self.pixels())
-
     def panel_boxes(self) -> dict[str, tuple[float, float, float, float]]:
         """Each panel's box as fractions of the picture ``(left, top, right, bottom)``."""
         out = {}
@@ -442,34 +279,28 @@ class Renderer:
             out[name] = (x0, 1.0 - y1, x1, 1.0 - y0)
         return out
 
-    @checked(message=text())
     def message_png(self, message: str) -> bytes:
         """A picture of the figure's size showing only ``message``."""
-        with mpl.rc_context(STYLE):
+        with mpl.rc_context():
+            use_style()
             fig = Figure(figsize=self.spec.figsize, dpi=100)
             agg = FigureCanvasAgg(fig)
-            wrapped = "\n".join(textwrap.wrap(message, 70))
-            fig.text(0.5, 0.5, wrapped, ha="center", va="center", color="#b00000", fontsize=12,
-                     wrap=False)
+            fig.text(0.5, 0.5, "\n".join(textwrap.wrap(message, 70)), ha="center", va="center",
+                     color="#b00000", fontsize=12, wrap=False)
             agg.draw()
             return _png(np.asarray(agg.buffer_rgba()))
 
 
-@checked(spec=_SPEC)
 class Explorer:
-    """The state of one explorer: control values, the last data or message, the picture.
+    """The state of one explorer: control values, the last data (or message), the picture.
 
-    Parameters
-    ----------
-    spec : ExplorerSpec
-    **values
-        Starting values that differ from ``spec.defaults``.
+    ``Explorer(spec, **values)`` starts from ``spec.defaults`` with ``values`` changed.
     """
 
     def __init__(self, spec: ExplorerSpec, **values):
         self.spec = spec
-        self.values = check_values(spec, dict(spec.defaults, **values))
-        self.renderer = Renderer(spec)
+        self.values = _checked_values(spec, dict(spec.defaults, **values))
+        self.renderer = _Renderer(spec)
         self.state = None
         self.picture = b""
         self.timing: dict[str, float] = {}
@@ -477,105 +308,81 @@ class Explorer:
         self.update()
 
     @property
+    def valid(self) -> bool:
+        """Whether the current values make a valid model (the state is not a message)."""
+        return not isinstance(self.state, str)
+
+    @property
     def notes(self) -> tuple[str, ...]:
         """What the status line under the figure says."""
-        if isinstance(self.state, Invalid):
-            return (self.state.message,)
-        return tuple(getattr(self.state, "notes", ()))
+        return tuple(getattr(self.state, "notes", ())) if self.valid else (self.state,)
 
     def update(self, **changes):
-        """Set control values, recompute and redraw; return the data or :class:`Invalid`.
+        """Set control values, recompute and redraw; return the data or the message.
 
         ``timing`` then holds the seconds spent computing, drawing and encoding, their
-        ``total`` and the processor time of the update (``cpu``, which other processes on
-        the machine do not inflate).
+        ``total`` and the processor time of the update (``cpu``).
         """
-        self.values.update(check_values(self.spec, changes))
-        c0 = time.process_time()
-        t0 = time.perf_counter()
-        with one_blas_thread():
-            self.state = evaluate(self.spec, self.values)
+        self.values.update(_checked_values(self.spec, changes))
+        c0, t0 = time.process_time(), time.perf_counter()
+        # the matrices are tiny: waking a pool of BLAS threads costs more than the products
+        with _blas().limit(limits=1, user_api="blas"):
+            self.state = _evaluate(self.spec, self.values)
             t1 = time.perf_counter()
-            if isinstance(self.state, Invalid):
-                message = self.state.message
-                if message not in self._messages:
-                    self._messages[message] = self.renderer.message_png(message)
-                t2 = time.perf_counter()
-                self.picture = self._messages[message]
-            else:
+            if self.valid:
                 self.renderer.draw(self.state)
                 t2 = time.perf_counter()
-                self.picture = self.renderer.png()
+                self.picture = _png(self.renderer.pixels())
+            else:
+                if self.state not in self._messages:
+                    self._messages[self.state] = self.renderer.message_png(self.state)
+                t2 = time.perf_counter()
+                self.picture = self._messages[self.state]
         t3 = time.perf_counter()
         self.timing = {"compute": t1 - t0, "draw": t2 - t1, "encode": t3 - t2, "total": t3 - t0,
                        "cpu": time.process_time() - c0}
         return self.state
 
-    @checked(name=text(), option=text())
     def select(self, name: str, option: str):
         """Set a :class:`Choice` and load its preset values; return the new state."""
-        control = self.spec.control(name)
-        if not isinstance(control, Choice):
-            choices = tuple(c.name for c in self.spec.controls if isinstance(c, Choice))
-            reject("Explorer.select", "name", f"a choice of explorer {self.spec.key!r} "
-                   f"{choices}", name)
-        changes = {name: option}
-        check_values(self.spec, changes)
-        if control.presets and option in control.presets:
-            changes.update(control.presets[option])
+        presets = getattr(self.spec.control(name), "presets", None) or {}
+        changes = _checked_values(self.spec, {name: option})
+        changes.update(presets.get(option, {}))
         return self.update(**changes)
 
+    def active(self, name: str) -> bool:
+        """Whether control ``name`` applies to the current choices (its ``when``)."""
+        when = self.spec.control(name).when
+        return when is None or self.values[when[0]] in when[1]
+
     def default_figure(self) -> Figure:
-        """The figure of the default state, drawn whole (every artist static), for
-        :func:`~lg_avc.presentation.save_figure`; a figure of its own, so the live one is
-        left as it is."""
-        renderer = Renderer(self.spec)
+        """The figure of the default state, drawn whole, in a figure of its own."""
+        renderer = _Renderer(self.spec)
         data = self.spec.evaluate()
-        if isinstance(data, Invalid):
+        if isinstance(data, str):
             raise ParameterError(f"explorer {self.spec.key!r}: the default state is invalid: "
-                                 f"{data.message}")
+                                 f"{data}")
         renderer.draw(data)
         for artist in renderer.canvas.artists.values():
             artist.set_animated(False)
         return renderer.figure
 
-    @checked(name=text())
-    def active(self, name: str) -> bool:
-        """Whether control ``name`` applies to the current choices (see ``Slider.when``)."""
-        when = self.spec.control(name).when
-        return when is None or self.values[when[0]] in when[1]
-
-
-def _reals(value) -> np.ndarray:
-    if isinstance(value, (str, bytes, Mapping)) or value is None or np.iscomplexobj(value):
-        raise TypeError
-    return np.asarray(value, dtype=float)
-
-
-@checked(x=Rule("a real number or an array of them (inf and NaN allowed)", _reals))
-def finite_or_nan(x) -> np.ndarray:
-    """``x`` as float with non-finite entries replaced by NaN (not drawn)."""
-    a = x
-    return np.where(np.isfinite(a), a, math.nan)
-
 
 #: Width of the controls column, CSS.
-CONTROLS_WIDTH = "300px"
+_CONTROLS_WIDTH = "300px"
 
 
-@checked(explorer=instance(Explorer))
-def status_html(explorer: Explorer) -> str:
+def _status_html(explorer: Explorer) -> str:
     """The status line: the validation message (red) or the notes of the state."""
     if not explorer.notes:
         return "<div class='lg-avc-status'>&nbsp;</div>"
-    color = "#b00000" if isinstance(explorer.state, Invalid) else "#7a4b00"
+    color = "#7a4b00" if explorer.valid else "#b00000"
     lines = "<br>".join(html.escape(n) for n in explorer.notes)
     return (f"<div class='lg-avc-status' style='color:{color}; text-align:left; width:100%; "
             f"white-space:normal; line-height:1.35; overflow-wrap:anywhere'>{lines}</div>")
 
 
-@checked(spec=instance(ExplorerSpec), figure=FIGURE_NAME_RULE)
-def static_html(spec: ExplorerSpec, figure: str) -> str:
+def _static_html(spec: ExplorerSpec, figure: str) -> str:
     """What the output shows without a kernel: the saved default figure and a line."""
     return (f"<div class='lg-avc-explorer-static'><img src='../figures/{figure}.png' "
             f"alt='{html.escape(spec.title)}: default state' style='max-width:100%'>"
@@ -584,9 +391,8 @@ def static_html(spec: ExplorerSpec, figure: str) -> str:
             "</div>")
 
 
-@checked(spec=instance(ExplorerSpec), figure=FIGURE_NAME_RULE, continuous_update=flag())
 class ExplorerView:
-    """Widgets for one explorer.
+    """Widgets for one explorer: controls beside the picture, a status line under it.
 
     Parameters
     ----------
@@ -597,40 +403,39 @@ class ExplorerView:
         Redraw while a slider is dragged (default) or only when it is released.
     **values
         Starting values that differ from the defaults.
+
+    The controls column keeps a fixed width and the picture scales to the width that is
+    left (below about 800 px it wraps under the controls); the old picture stays on screen
+    until the new one replaces it.
     """
 
     def __init__(self, spec: ExplorerSpec, figure: str, continuous_update: bool = True, **values):
         self.explorer = Explorer(spec, **values)
         self.figure = figure
         self._syncing = False
-        style = {"description_width": "6.2em"}
         self.controls: dict[str, widgets.Widget] = {}
         for control in spec.controls:
-            value = self.explorer.values[control.name]
-            common = dict(description=control.label, style=style,
-                          layout=widgets.Layout(width="100%"))
+            common = dict(value=self.explorer.values[control.name], description=control.label,
+                          style={"description_width": "6.2em"}, layout=widgets.Layout(width="100%"))
             if isinstance(control, Choice):
-                w = widgets.Dropdown(options=[(label, v) for v, label in control.options],
-                                     value=value, **common)
+                w = widgets.Dropdown(options=[(label, v) for v, label in control.options], **common)
             else:
                 kind = widgets.FloatLogSlider if control.log else widgets.FloatSlider
-                extra = {"base": 10.0} if control.log else {}
-                w = kind(value=value, min=control.lo, max=control.hi, step=control.step,
+                w = kind(min=control.lo, max=control.hi, step=control.step,
                          readout_format=control.fmt, continuous_update=continuous_update,
-                         **extra, **common)
+                         **({"base": 10.0} if control.log else {}), **common)
             w.observe(self._changed, names="value")
             w.add_class(f"lg-avc-control-{control.name}")
             self.controls[control.name] = w
-        width, _ = self.explorer.renderer.size
+        width, _ = self.explorer.renderer.figure.canvas.get_width_height()
         self.image = widgets.Image(value=self.explorer.picture, format="png",
                                    layout=widgets.Layout(width="100%", height="auto"))
         self.image.add_class("lg-avc-picture")
-        self.status = widgets.HTML(value=status_html(self.explorer),
+        self.status = widgets.HTML(value=_status_html(self.explorer),
                                    layout=widgets.Layout(min_height="3.2em", width="100%"))
         self.status.add_class("lg-avc-status-line")
-        column = widgets.VBox(list(self.controls.values()),
-                              layout=widgets.Layout(flex=f"0 0 {CONTROLS_WIDTH}",
-                                                    width=CONTROLS_WIDTH, min_width=CONTROLS_WIDTH))
+        column = widgets.VBox(list(self.controls.values()), layout=widgets.Layout(
+            flex=f"0 0 {_CONTROLS_WIDTH}", width=_CONTROLS_WIDTH, min_width=_CONTROLS_WIDTH))
         picture = widgets.VBox([self.image, self.status],
                                layout=widgets.Layout(flex="1 1 480px", min_width="320px",
                                                      max_width=f"{width}px"))
@@ -663,21 +468,20 @@ class ExplorerView:
             self.explorer.update(**{name: change["new"]})
         # the status first: the picture's arrival is what a reader (and the browser test)
         # waits for, and the line under it must already say what it shows
-        self.status.value = status_html(self.explorer)
+        self.status.value = _status_html(self.explorer)
         self.image.value = self.explorer.picture
 
-    @checked(name=text(), value=anything("a value of that control"))
     def set(self, name: str, value) -> None:
         """Move one control as a reader would (the same path as a slider or selector change)."""
         self.controls[name].value = value
 
     def save_default_figure(self):
-        """Save the default state as ``figures/<figure>.png`` (see :func:`save_figure`), in the
+        """Save the default state as ``figures/<figure>.png`` (:func:`save_figure`), in the
         workbook's style whatever the caller's ``rcParams``."""
         explorer = self.explorer
-        with mpl.rc_context(STYLE):
-            if explorer.values == dict(explorer.spec.defaults) and not isinstance(explorer.state,
-                                                                                  Invalid):
+        with mpl.rc_context():
+            use_style()
+            if explorer.values == dict(explorer.spec.defaults) and explorer.valid:
                 with explorer.renderer.whole() as fig:       # the live figure, not a second one
                     return save_figure(fig, self.figure, close=False)
             return save_figure(explorer.default_figure(), self.figure)
@@ -686,5 +490,5 @@ class ExplorerView:
         bundle = self.widget._repr_mimebundle_(**kwargs)
         bundle["text/plain"] = (f"{self.explorer.spec.title}: live controls (they need a "
                                 "running kernel)")
-        bundle["text/html"] = static_html(self.explorer.spec, self.figure)
+        bundle["text/html"] = _static_html(self.explorer.spec, self.figure)
         return bundle
