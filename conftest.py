@@ -38,11 +38,12 @@ import pytest
 
 ROOT = Path(__file__).resolve().parent
 sys.path.insert(0, str(ROOT / "tools"))
-import figure_lint  # noqa: E402  (tools/ is not a package)
-from kernel_environment import pin  # noqa: E402
+from kernel_environment import pin  # noqa: E402  (tools/ is not a package)
 from pictures import png_outputs_differ  # noqa: E402
 
 pin()
+import figure_lint  # noqa: E402  (after pin(): it imports matplotlib, which reads MATPLOTLIBRC)
+
 figure_lint.install()
 if not os.environ.get("PYTEST_XDIST_WORKER"):
     # every kernel started under the pinned profile loads the lint from tools/ (its sys.path
