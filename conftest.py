@@ -46,15 +46,20 @@ import figure_lint  # noqa: E402  (after pin(): it imports matplotlib, which rea
 
 figure_lint.install()
 if not os.environ.get("PYTEST_XDIST_WORKER"):
-    # every kernel started under the pinned profile loads the lint from tools/ (its sys.path
-    # and namespace unchanged); the xdist workers inherit the profile
-    _STARTUP = Path(os.environ["IPYTHONDIR"]) / "profile_default" / "startup"
-    _STARTUP.mkdir(parents=True, exist_ok=True)
-    (_STARTUP / "00-lg-avc-figure-lint.py").write_text(
+    # The tests' copy of the pinned IPython profile, with a startup file that loads the lint
+    # from tools/ into every kernel (its sys.path and namespace unchanged). A copy of its own:
+    # a report build the tests interrupt removes the profile it inherited as lg-avc-ipython-*.
+    # The xdist workers inherit it.
+    _PROFILE = Path(tempfile.mkdtemp(prefix="lg-avc-tests-ipython-"))
+    atexit.register(shutil.rmtree, _PROFILE, True)
+    shutil.copytree(os.environ["IPYTHONDIR"], _PROFILE, dirs_exist_ok=True)
+    (_PROFILE / "profile_default" / "startup").mkdir(parents=True, exist_ok=True)
+    (_PROFILE / "profile_default" / "startup" / "00-lg-avc-figure-lint.py").write_text(
         "import importlib.util as _u\n"
         f"_s = _u.spec_from_file_location('figure_lint', {str(ROOT / 'tools' / 'figure_lint.py')!r})\n"
         "_m = _u.module_from_spec(_s)\n_s.loader.exec_module(_m)\n_m.install()\n"
         "del _u, _s, _m\n", encoding="utf-8")
+    os.environ["LG_AVC_IPYTHONDIR"] = os.environ["IPYTHONDIR"] = str(_PROFILE)
     _FIGURES = tempfile.mkdtemp(prefix="lg-avc-figures-")
     atexit.register(shutil.rmtree, _FIGURES, True)
     os.environ["LG_AVC_FIGURES"] = _FIGURES   # the xdist workers inherit it
