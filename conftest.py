@@ -6,6 +6,9 @@
   matplotlib is switched to Agg inside the test process only.
 * **Figures go to a temporary folder**: ``LG_AVC_FIGURES`` points
   ``save_figure`` (in nbval's kernels too) at a folder outside the checkout.
+* **Every saved figure is linted** (``tools/figure_lint.py``): the lint is installed in
+  this process and, by a startup file of the pinned IPython profile, in every kernel the
+  tests start, so a figure that fails it fails its notebook under nbval.
 * **Pictures are compared as pictures**: nbval compares the text outputs
   exactly and skips PNGs; here every cell's PNG outputs are compared too, decoded,
   within the tolerance of ``tools/pictures.py`` (anti-aliasing that another CPU's
@@ -39,8 +42,24 @@ from kernel_environment import pin  # noqa: E402  (tools/ is not a package)
 from pictures import png_outputs_differ  # noqa: E402
 
 pin()
-os.environ["LG_AVC_FIGURE_LINT"] = "1"   # save_figure checks every figure (nbval kernels inherit this)
+import figure_lint  # noqa: E402  (after pin(): it imports matplotlib, which reads MATPLOTLIBRC)
+
+figure_lint.install()
 if not os.environ.get("PYTEST_XDIST_WORKER"):
+    # The tests' copy of the pinned IPython profile, with a startup file that loads the lint
+    # from tools/ into every kernel (its sys.path and namespace unchanged). A copy of its own:
+    # a report build the tests interrupt removes the profile it inherited as lg-avc-ipython-*.
+    # The xdist workers inherit it.
+    _PROFILE = Path(tempfile.mkdtemp(prefix="lg-avc-tests-ipython-"))
+    atexit.register(shutil.rmtree, _PROFILE, True)
+    shutil.copytree(os.environ["IPYTHONDIR"], _PROFILE, dirs_exist_ok=True)
+    (_PROFILE / "profile_default" / "startup").mkdir(parents=True, exist_ok=True)
+    (_PROFILE / "profile_default" / "startup" / "00-lg-avc-figure-lint.py").write_text(
+        "import importlib.util as _u\n"
+        f"_s = _u.spec_from_file_location('figure_lint', {str(ROOT / 'tools' / 'figure_lint.py')!r})\n"
+        "_m = _u.module_from_spec(_s)\n_s.loader.exec_module(_m)\n_m.install()\n"
+        "del _u, _s, _m\n", encoding="utf-8")
+    os.environ["LG_AVC_IPYTHONDIR"] = os.environ["IPYTHONDIR"] = str(_PROFILE)
     _FIGURES = tempfile.mkdtemp(prefix="lg-avc-figures-")
     atexit.register(shutil.rmtree, _FIGURES, True)
     os.environ["LG_AVC_FIGURES"] = _FIGURES   # the xdist workers inherit it
