@@ -1,10 +1,13 @@
-"""Every choice the workbook makes where the thesis is silent, once, with its reason.
+"""Every modelling choice the workbook makes where the thesis is silent, once, with its reason.
 
-Each :class:`Assumption` records what the thesis says, what is chosen here and
-why, the value the code uses, and the notebooks whose "choices" table lists it.
-Modules and notebooks read the values from here (``DAMPING_RATIO.value``); no
-other place types them. The choices tables at the top of the notebooks are
-generated from :data:`REGISTER` (:func:`lg_avc.presentation.choices_table`).
+Each :class:`Assumption` records what the thesis says, what is chosen here and why, the
+value the code uses, and the parts of the workbook whose choices table lists it (a thesis
+chapter, ``"III"`` to ``"VII"``, or ``"audit"``, ``"explorers"``, ``"design"``). Modules and
+notebooks read the values from here (``DAMPING_RATIO.value``); no other place types them.
+Readings that carry no number (how a printed word is read) are entries of
+:data:`REGISTER` without a name of their own. Display choices (axis ranges, time spans,
+slider ranges) are not modelling choices: they live in the notebook or the explorer that
+draws them.
 
 This module imports nothing from :mod:`lg_avc`: every layer may read it.
 """
@@ -17,7 +20,6 @@ from types import MappingProxyType
 from typing import Any
 
 
-
 @dataclasses.dataclass(frozen=True)
 class Assumption:
     """One choice made where the thesis is silent.
@@ -25,22 +27,16 @@ class Assumption:
     Attributes
     ----------
     key : str
-        Stable identifier (lower case, ``snake_case``).
-    topic : str
-        What is chosen, in a few words (first column of a choices table).
-    thesis : str
-        What the thesis says about it (Markdown).
-    choice : str
-        What is chosen here, in words (Markdown).
-    reason : str
-        Why (Markdown; may be empty when the choice explains itself).
+        Stable identifier (``snake_case``).
+    topic, thesis, choice, reason : str
+        What is chosen, what the thesis says about it, what is chosen here and why
+        (Markdown; the columns of a choices table).
     value : object
-        The value the code uses (a number, a string, or a read-only mapping
-        of named values); ``None`` for a reading that has no number.
+        The value the code uses (a number, a string or a read-only mapping of named
+        values); ``None`` for a reading that has no number.
     unit : str
-        Unit of ``value`` ("" if dimensionless or not a number).
-    notebooks : tuple of str
-        Notebook stems whose choices table lists the entry.
+    parts : tuple of str
+        The parts of the workbook whose choices table lists the entry.
     """
 
     key: str
@@ -50,22 +46,27 @@ class Assumption:
     reason: str
     value: Any
     unit: str
-    notebooks: tuple[str, ...]
+    parts: tuple[str, ...]
 
     def __getitem__(self, name: str) -> Any:
         """``value[name]`` for an assumption that bundles named values."""
         return self.value[name]
 
 
-def _a(key, topic, thesis, choice, reason="", value=None, unit="", notebooks=()):
+#: Every entry, in the order of the workbook.
+_ENTRIES: list[Assumption] = []
+
+
+def _a(key, topic, thesis, choice, reason="", value=None, unit="", parts=()):
     if isinstance(value, Mapping):
         value = MappingProxyType(dict(value))
-    return Assumption(key, topic, thesis, choice, reason, value, unit, tuple(notebooks))
+    entry = Assumption(key, topic, thesis, choice, reason, value, unit, tuple(parts))
+    _ENTRIES.append(entry)
+    return entry
 
 
-_NB03, _NB04, _NB05 = "03_methodology", "04_modeling_and_simulation", "05_quarter_car_validation"
-_NB06, _NB07, _NB08 = "06_case_study", "07_conclusion_and_future_work", "08_reproduction_audit"
-_NB09, _NB10 = "09_explore", "10_design_study"
+_NB03, _NB04, _NB05, _NB06, _NB07 = "III", "IV", "V", "VI", "VII"
+_NB08, _NB09, _NB10 = "audit", "explorers", "design"
 
 # --- Chapter III and the parameters --------------------------------------------------
 
@@ -76,7 +77,7 @@ DAMPING_RATIO = _a(
     "\"assumed 2 % or 0.02\"",
     "ζ = 0.02: the design ratio of the Table 4.1 rule, the modal damping of both elastic "
     "modes (section 4.4) and of Appendix A's modal form",
-    "the thesis's own value; the damper really gives other ratios (computed in notebook 03)",
+    "the thesis's own value; the damper really gives other ratios (computed with Chapter III)",
     0.02, "1", (_NB03, _NB04, _NB06, _NB08, _NB10))
 
 #: The mass ratios of section 4.1.4, read as masses.
@@ -93,7 +94,7 @@ TABLE_4_1_RULE = _a(
     "\"based on the mass ratio, damping ratio and time for a complete single full cycle\"",
     "$k=2r/T^2$, $k_2=k_1+k_3$, $c=2\\zeta\\sqrt{k_2M_2}$",
     "the constant-acceleration relation $x = aT^2/2$; it reproduces 8 of the 12 printed "
-    "entries to the last digit (recovered in notebook 03)",
+    "entries to the last digit (recovered with Chapter III)",
     2.0, "1", (_NB03,))
 
 #: The PRA travel of eq. 3.6.
@@ -111,7 +112,7 @@ TRAPPED_LENGTH = _a(
     0.040, "m", (_NB03,))
 
 #: The crevice length of eq. 3.2.
-CREVICE_LENGTH = _a(
+_a(
     "crevice_length", "crevice length $l$ of eq. 3.2", "\"equivalent crevice length\"",
     "$l$ = stroke/(CR − 1) with Table A.1's maximum compression ratio 14",
     "the clearance volume over the bore area", None, "", (_NB03,))
@@ -125,13 +126,6 @@ POLYTROPIC_INDEX = _a(
 TRAPPED_PRESSURE = _a(
     "trapped_pressure", "trapped pressure", "atmospheric (eq. 3.1)", "101 325 Pa", "",
     101325.0, "Pa", (_NB03,))
-
-#: The frequency axis scaled by the cycle rate (Chapter III).
-CYCLE_RATE_AXIS = _a(
-    "cycle_rate_axis", "frequency axis scaled by the cycle rate", "—",
-    "$\\omega/(2\\pi/T)$ from 0.02 to 5, on a resolving grid",
-    "both resonances and the first harmonics of the cycle rate; no thesis figure has this axis",
-    {"w_min": 0.02, "w_max": 5.0}, "1", (_NB03,))
 
 # --- Chapter IV ------------------------------------------------------------------------
 
@@ -151,7 +145,7 @@ RESOLVED_GRID = _a(
      "undamped_offset": 1e-7}, "", (_NB03, _NB04, _NB05, _NB06))
 
 #: The one phase convention of the Bode figures.
-PHASE_CONVENTION = _a(
+_a(
     "phase_convention", "phase of the Bode figures",
     "\"from 0 deg to 180 deg\" (section 4.2.5), \"from 0 deg to −180 deg\" (sections 4.3.5, 6.2)",
     "one convention in every panel: continuous in frequency, a step of exactly 180° (an undamped "
@@ -184,28 +178,6 @@ SS_INPUT_SCALING = _a(
     "$B$ holds $-F_1/M_1$ and $F_2/M_2$ (eq. 4.13)",
     "unit input = the Table 4.1 force (`input_scaling=\"thesis\"`): dB re 1 m per unit input",
     "eq. 4.13 as printed", "thesis", "", (_NB04, _NB06))
-
-#: Scaling and span of the complex-mode plots.
-MODE_PLOTS = _a(
-    "mode_plots", "complex-mode time responses (Figures 4.9, 4.10)",
-    "initial condition and span not stated",
-    "each mode with unit modal amplitude (eigenvector normalised so its largest displacement "
-    "entry is 1), 0–20 s", "", {"t_end": 20.0, "samples": 2001}, "s", (_NB04,))
-
-#: The span of the free responses.
-FREE_RESPONSE_SPAN = _a(
-    "free_response_span", "free response (exact against proportional)",
-    "not computed", "released from the static deflection under $F_2$, 0–60 s",
-    "long enough to see the in-phase mode ring after the proportional model has died out",
-    {"t_end": 60.0, "samples": 3001}, "s", (_NB04,))
-
-#: The range of the root locus over the damping rate.
-ROOT_LOCUS_RANGE = _a(
-    "root_locus_range", "root locus (Figure 4.5)", "\"a range of damping rates\"",
-    "$c$ from 0 to $10^4$ N s/m, 800 logarithmic steps refined (`lg_avc.refine_gains`) until no "
-    "pole in the map moves more than 0.05 1/s between neighbouring gains (the in-phase branch: "
-    "2e-5 1/s)", "past the breakaway of the anti-phase pair; the breakaway drawn as it is, not as a chord",
-    {"c_max": 1e4, "points": 800, "max_step": 0.05, "branch_step": 2e-5}, "N s/m, 1/s", (_NB04,))
 
 # --- Chapter V -------------------------------------------------------------------------
 
@@ -240,7 +212,7 @@ SUSPENSION_OUTPUT_45 = _a(
     "suspension travel $Z_s-Z_u$", "", "travel", "", (_NB05,))
 
 #: The physical formulation of [45].
-PHYSICAL_WEIGHTS_45 = _a(
+_a(
     "physical_weights_45", "[45] in physical coordinates",
     "eq. 5.17 regulates the absolute displacements $(\\dot Z_s, Z_s, \\dot Z_u, Z_u)$; LQR A–E "
     "weight them with Q = diag[…] (section 5.2.2)",
@@ -250,23 +222,8 @@ PHYSICAL_WEIGHTS_45 = _a(
     "to zero; every Chapter V verdict is still judged on the thesis's formulation", None, "",
     (_NB05,))
 
-#: The frequency axes of Chapter V.
-CHAPTER_5_AXIS = _a(
-    "chapter_5_axis", "frequency axis", "Hz in the papers, MATLAB's `bode` in rad/s",
-    "both shown (0.1–100 Hz), on resolving grids; the ledger states which",
-    "not Chapter VI's 1–100 rad/s: the papers' figures are in Hz and the bands the chapter "
-    "quotes span 0.1–100 Hz",
-    {"f_min": 0.1, "f_max": 100.0}, "Hz", (_NB05,))
-
-#: The time spans of Chapter V.
-CHAPTER_5_TIMES = _a(
-    "chapter_5_times", "time spans", "not stated",
-    "0–5 s ([44]), 0–3 s ([45]); 0–20 s with 10 001 points for settling times",
-    "each response settles within its span", {"t_44": 5.0, "t_45": 3.0, "t_long": 20.0},
-    "s", (_NB05,))
-
 #: The state ordering of eq. 5.17.
-STATE_ORDER_45 = _a(
+_a(
     "state_order_45", "state ordering of eq. 5.17", "not stated",
     "$(\\dot Z_s, Z_s, \\dot Z_u, Z_u)$", "forced by rows 2 and 4 of the printed $A$ and by Appendix E",
     None, "", (_NB05,))
@@ -298,19 +255,19 @@ SETTLING_BAND = _a(
 # --- Chapter VI ------------------------------------------------------------------------
 
 #: The parameters of the case study.
-PRINTED_PARAMETERS = _a(
+_a(
     "printed_parameters", "parameters", "Table 4.1",
     "Table 4.1 as printed; corrections appear only as stated hypotheses", "", None, "", (_NB06,))
 
 #: The grid of Figures 6.1 and 6.2.
-FIGURE_6_GRID = _a(
+_a(
     "figure_6_grid", "frequency grid of Figures 6.1, 6.2", "not stated",
     "`logspace(0, 2, 200)`, the grid on which every printed frequency lies (found in section "
     "6.3): the left column of the figures, labelled as such; the right column is resolved", "",
     None, "", (_NB06,))
 
 #: How a pole or zero's frequency and magnitude are read.
-FEATURE_READINGS = _a(
+_a(
     "feature_readings", "\"frequency\" and \"magnitude\" of a pole or zero", "not stated",
     "(a) $\\lvert\\lambda\\rvert$ or $\\lvert z\\rvert$ from the roots, as MATLAB's `damp` reports; "
     "(b) the model at the printed frequency, (c) the true peak or dip, and the plotted value "
@@ -349,32 +306,24 @@ SINUSOIDAL_READING = _a(
     "the reading under which the thesis's Bode plots apply", 0.5, "cycle", (_NB07,))
 
 #: The thesis's counter-force, read in time.
-THESIS_COUNTER_FORCE = _a(
+_a(
     "thesis_counter_force", "the thesis's counter-force",
     "\"$F_1$ is counter force from LM which is anti-phase to the impact force $F_2$\", $F_1 = F_2$",
     "$F_1(t) = F_2(t)$ fed to the $F_1$ input, which pushes the LM with $-F_2(t)$ (eq. 4.1)",
     "", None, "", (_NB07, _NB10))
 
 #: The collocated counter-force.
-COLLOCATED_FORCE = _a(
+_a(
     "collocated_force", "collocated counter-force", "not considered",
     "a force $F_c$ on the engine block $M_2$ (an inertial actuator), same masses, springs and "
     "damper", "the thesis's \"anti-phase momentum\" put where the impact force acts", None, "",
     (_NB07, _NB10))
 
 #: The force on the base.
-TRANSMITTED_FORCE = _a(
+_a(
     "transmitted_force", "force transmitted to the base", "not considered",
     "$F_T = k_1z_1 + k_3z_2$; the LM's own reaction is excluded (printed separately)",
     "only $k_1$ and $k_3$ touch the base; $k_2$ and $c$ are internal", None, "", (_NB07, _NB10))
-
-#: The frequency axes of Chapter VII.
-CHAPTER_7_AXES = _a(
-    "chapter_7_axes", "frequency axes", "—",
-    "0.5–500 rad/s beyond the cycle rate; 0.3–300 rad/s for the feedback designs",
-    "the cycle rate and its first harmonics lie above Chapter IV's axis",
-    {"beyond": {"w_min": 0.5, "w_max": 500.0, "points_per_decade": 200},
-     "feedback": {"w_min": 0.3, "w_max": 300.0, "points_per_decade": 100}}, "rad/s", (_NB07,))
 
 #: The parameter errors of the robustness studies.
 MODEL_ERROR = _a(
@@ -387,8 +336,7 @@ FXLMS_SETTINGS = _a(
     "64 samples per cycle, zero-order hold, harmonic reference at $\\omega_0$, normalised step "
     "0.2 per cycle, 60 cycles, LM velocity loop 80 N s/m, 4th-order Butterworth high-pass on "
     "the error at $0.7\\,\\omega_0$",
-    "without the velocity loop and the high-pass the canceller diverges (notebook 07, "
-    "section 7.5)",
+    "without the velocity loop and the high-pass the canceller diverges (section 7.5)",
     {"samples_per_cycle": 64, "cycles": 60, "step": 0.2, "damping_gain": 80.0,
      "highpass_order": 4, "highpass_fraction": 0.7}, "", (_NB07, _NB10))
 
@@ -442,28 +390,6 @@ MOUNT_SWEEP = _a(
     {"f_min": 0.1, "f_max": 30.0, "points_per_decade": 40, "summary_frequency": 3.0}, "Hz",
     (_NB09, _NB10))
 
-#: The tuned vibration absorber.
-ABSORBER_DESIGN = _a(
-    "absorber_design", "tuned vibration absorber",
-    "not considered; the LM branch is $k_1$, $k_2$, $c$ of Table 4.1",
-    "the LM mass on $k_2 = M_1\\omega_0^2$ with $k_1 = 0$ and Table 4.1's $c$; Den Hartog's "
-    "damping $\\zeta = \\sqrt{3\\mu/8(1+\\mu)^3}$; the band-optimal design by brute force over "
-    "tunings 0.85–1.15 $\\omega_0$ and damping ratios $10^{-3}$–0.5",
-    "the passive device a designer tries first, with the mass the thesis already has",
-    {"tuning_min": 0.85, "tuning_max": 1.15, "tunings": 61, "zeta_min": 1e-3, "zeta_max": 0.5,
-     "zetas": 40}, "1", (_NB10,))
-
-#: The consistent excitation.
-CONSISTENT_EXCITATION = _a(
-    "consistent_excitation", "force consistent with the PRA's travel",
-    "\"120mm of stroke\" (section 1.2, Chapter VI); forces of 75, 87.5, 212.5 N (section 3.3)",
-    "peak force scaled so that the 5 kg PRA, accelerated by the impact profile, travels the 60 mm "
-    "of notebook 03's reading (120 mm, the reading of the stroke as the PRA's travel, shown "
-    "beside); impact widths from 1/32 to 1/2 of the cycle",
-    "the printed forces move the PRA 13, 6 and 37 mm, far short of either reading",
-    {"alternative_travel": 0.120, "width_min": 1.0 / 32.0, "width_max": 0.5, "widths": 41},
-    "m, cycle", (_NB10,))
-
 #: Run-up, shut-down and misfire.
 TRANSIENT_SCENARIOS = _a(
     "transient_scenarios", "run-up, shut-down, misfire",
@@ -498,53 +424,14 @@ DESIGN_TARGET = _a(
      "cycle_times": 31, "f_min": 0.1, "f_max": 30.0, "mount_frequencies": 41}, "dB, 1, s, Hz",
     (_NB10,))
 
-#: The frequency axis of the design study.
-DESIGN_AXIS = _a(
-    "design_axis", "frequency axis", "—",
-    "0.3–300 rad/s, 200 points per decade, with every pole, zero and harmonic of "
-    "$\\omega_0$ added to the grid",
-    "both modes, the cycle rate and its first harmonics, every peak and notch resolved",
-    {"w_min": 0.3, "w_max": 300.0, "points_per_decade": 200}, "rad/s", (_NB10,))
-
 # --- the audit and the explorer --------------------------------------------------------------
 
-#: The frequency axis of the audit's figures.
-AUDIT_AXIS = _a(
-    "audit_axis", "frequency axis of the audit's figures", "not stated",
-    "0.1–50 rad/s, 400 points per decade", "", {"w_min": 0.1, "w_max": 50.0,
-                                                "points_per_decade": 400}, "rad/s", (_NB08,))
+#: Every assumption, in the order of the workbook.
+REGISTER: tuple[Assumption, ...] = tuple(_ENTRIES)
 
-#: Slider ranges and starting points of the explorers.
-EXPLORER_RANGES = _a(
-    "explorer_ranges", "slider ranges and starting points of the explorers", "—",
-    "AVC model: from 0 to about 4 times the largest Table 4.1 value. Cancellation: cycle time "
-    "0–0.5 s with the masses, stiffnesses and damping of the case kept (the mounts do not change "
-    "with the engine's rate), counter-force errors ±100 % and ±180°, starting from 10 % and 10°. "
-    "Quarter cars: masses 0–600 kg and 0–400 kg, the LQR and H2 weights on logarithmic sliders "
-    "over the printed values. Design study: mount 0-10 Hz, damping ratios 0-0.3, absorber tuning "
-    "0-1.5 of the cycle rate, drift 0-30 %, starting from notebook 10's summary design. The lower "
-    "ends of the mass, stiffness, cycle-time, mount-frequency and tuning ranges are "
-    "invalid values (zero) on purpose",
-    "a zero mass, stiffness or cycle time shows the validation message instead of a figure; "
-    "a perfect counter-force would start the cancellation explorer at an empty residual",
-    {"avc": {"M1": (0.0, 50.0, 0.1), "M2": (0.0, 100.0, 0.1), "k1": (0.0, 1000.0, 0.01),
-             "k2": (0.0, 2000.0, 0.01), "k3": (0.0, 1500.0, 0.01), "c": (0.0, 50.0, 0.001),
-             "F1": (0.0, 400.0, 0.5), "F2": (0.0, 400.0, 0.5)},
-     "cancellation": {"cycle_time": (0.0, 0.5, 0.005), "amplitude_error": (-1.0, 1.0, 0.01),
-                      "phase_error": (-180.0, 180.0, 1.0)},
-     "quarter_car": {"ms": (0.0, 600.0, 1.0), "mu": (0.0, 400.0, 1.0), "v1": (0.0, 4000.0, 10.0),
-                     "v2": (0.0, 32000.0, 100.0), "q1": (0.0, 10.0, 0.1), "q2": (0.0, 10.0, 0.1),
-                     "q3": (0.0, 10.0, 0.1), "q4": (0.0, 10.0, 0.1), "r": (-3.0, 2.0, 0.1),
-                     "rho_travel": (0.0, 8.0, 0.1), "rho_tyre": (0.0, 8.0, 0.1),
-                     "ct": (0.0, 2000.0, 10.0)},
-     "design": {"mount_frequency": (0.0, 10.0, 0.05), "mount_damping": (0.0, 0.3, 0.005),
-                "tuning": (0.0, 1.5, 0.01), "absorber_damping": (0.0, 0.3, 0.001),
-                "drift": (0.0, 0.3, 0.005)}},
-    "", (_NB09,))
-
-#: Every assumption, in notebook order.
-REGISTER: tuple[Assumption, ...] = tuple(
-    v for v in list(globals().values()) if isinstance(v, Assumption))
+#: The parts of the workbook that list choices: the thesis chapters, the audit, the
+#: explorers and the design study.
+PARTS = (_NB03, _NB04, _NB05, _NB06, _NB07, _NB08, _NB09, _NB10)
 
 
 def assumption(key: str) -> Assumption:
@@ -553,9 +440,8 @@ def assumption(key: str) -> Assumption:
     Raises
     ------
     KeyError
-        For an unknown key, in the message format of ``lg_avc.core.validation``
-        (this module imports nothing of ``lg_avc``): the function, the argument
-        and the known keys.
+        For an unknown key, in the message format of ``lg_avc.core.validation`` (this module
+        imports nothing of ``lg_avc``): the function, the argument and the known keys.
     """
     for a in REGISTER:
         if a.key == key:
@@ -564,20 +450,5 @@ def assumption(key: str) -> Assumption:
                    f"got {key!r}")
 
 
-def for_notebook(notebook: str) -> tuple[Assumption, ...]:
-    """The entries a notebook's choices table lists (``notebook`` is its file stem;
-    none for a notebook the register does not name).
-
-    Raises
-    ------
-    TypeError
-        If ``notebook`` is not a string.
-    """
-    if not isinstance(notebook, str):
-        raise TypeError(f"for_notebook.notebook must be a notebook's file stem (a string); "
-                        f"got {notebook!r} of type {type(notebook).__name__}")
-    return tuple(a for a in REGISTER if notebook in a.notebooks)
-
-
-__all__ = ["Assumption", "REGISTER", "assumption", "for_notebook",
+__all__ = ["Assumption", "REGISTER", "PARTS", "assumption",
            *(name for name, value in globals().items() if isinstance(value, Assumption))]

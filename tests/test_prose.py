@@ -32,6 +32,7 @@ ALLOWED: dict[str, dict[str, str]] = {
         "180": "phase angle of the sign convention (±180° are the same angle)",
         "-180": "phase angle of the sign convention (a lag of 180°)",
         "90": "phase angle: the quarter turn of the FXLMS stability limit",
+        "20": "the 20 of 20 log10, the decibel",
     },
     "00_index": {      # the results table (generated from the ledger) and the glossary
         "1": "ledger-row counts of the results table; unit factors in the glossary's formulas",

@@ -35,7 +35,7 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from lg_avc.assumptions import EXPLORER_RANGES, MOUNT_DAMPING, MOUNT_SWEEP, PRA_TRAVEL
+from lg_avc.assumptions import MOUNT_DAMPING, MOUNT_SWEEP, PRA_TRAVEL
 from lg_avc.core.avc import avc_state_space
 from lg_avc.core.frequency import frequency_response, log_grid, magnitude_db, phase_deg
 from lg_avc.core.parameters import AVCParameters, CASES, TABLE_4_1
@@ -52,6 +52,24 @@ from lg_avc.studies.road import road_frequency_response, road_step_response
 from lg_avc.studies.transients import consistent_profile
 
 __all__ = ["EXPLORERS"]
+
+#: Slider ranges (low, high, step) and their units as the controls show them. The lower ends
+#: of the mass, stiffness, cycle-time, mount-frequency and tuning ranges are zero on purpose:
+#: the explorer then shows the validation message instead of a figure.
+_RANGES = {
+    "avc": {"M1": (0.0, 50.0, 0.1), "M2": (0.0, 100.0, 0.1), "k1": (0.0, 1000.0, 0.01),
+            "k2": (0.0, 2000.0, 0.01), "k3": (0.0, 1500.0, 0.01), "c": (0.0, 50.0, 0.001),
+            "F1": (0.0, 400.0, 0.5), "F2": (0.0, 400.0, 0.5)},
+    "cancellation": {"cycle_time": (0.0, 0.5, 0.005), "amplitude_error": (-1.0, 1.0, 0.01),
+                      "phase_error": (-180.0, 180.0, 1.0)},
+     "quarter_car": {"ms": (0.0, 600.0, 1.0), "mu": (0.0, 400.0, 1.0), "v1": (0.0, 4000.0, 10.0),
+                     "v2": (0.0, 32000.0, 100.0), "q1": (0.0, 10.0, 0.1), "q2": (0.0, 10.0, 0.1),
+                     "q3": (0.0, 10.0, 0.1), "q4": (0.0, 10.0, 0.1), "r": (-3.0, 2.0, 0.1),
+                     "rho_travel": (0.0, 8.0, 0.1), "rho_tyre": (0.0, 8.0, 0.1),
+                     "ct": (0.0, 2000.0, 10.0)},
+     "design": {"mount_frequency": (0.0, 10.0, 0.05), "mount_damping": (0.0, 0.3, 0.005),
+                "tuning": (0.0, 1.5, 0.01), "absorber_damping": (0.0, 0.3, 0.001),
+                "drift": (0.0, 0.3, 0.005)}}
 
 _BOX = {"boxstyle": "round", "facecolor": "white", "edgecolor": "0.7"}   # readout boxes
 _GREY = {"color": "0.45", "linestyle": ":"}                              # the reference curve
@@ -178,7 +196,7 @@ _AVC_MODEL = ExplorerSpec(
     key="avc",
     title="The AVC model (Chapter IV)",
     controls=(_case_choice({c: _table_4_1(c) for c in CASES}),
-              *(Slider(f, f"{f} ({unit})", *EXPLORER_RANGES["avc"][f])
+              *(Slider(f, f"{f} ({unit})", *_RANGES["avc"][f])
                 for f, unit in _AVC_UNITS.items())),
     defaults={"case": "3BM", **_table_4_1("3BM")},
     panels=_avc_panels, compute=_avc_state, draw=_avc_draw)
@@ -312,7 +330,7 @@ def _cancellation_draw(canvas, d: _CancellationState) -> None:
                 ha="right", va="top", fontsize=8.5, bbox=_BOX)
 
 
-_R = EXPLORER_RANGES["cancellation"]
+_R = _RANGES["cancellation"]
 _ERRORS = ("strategy", tuple(k for k in STRATEGY_LABELS if k != "none"))
 
 _CANCELLATION = ExplorerSpec(
@@ -421,7 +439,7 @@ def _quarter_car_draw(canvas, d: _QuarterCarState) -> None:
                 ha="right", va="bottom", fontsize=8.5, bbox=_BOX)
 
 
-_Q = EXPLORER_RANGES["quarter_car"]
+_Q = _RANGES["quarter_car"]
 _LQR = {k: {q: getattr(w, q) for q in ("q1", "q2", "q3", "q4", "r")} for k, w in LQR_WEIGHTS.items()}
 
 
@@ -584,7 +602,7 @@ def _design_draw(canvas, d: _DesignState) -> None:
                 ha="right", va="top", fontsize=7.5, bbox=_BOX)
 
 
-_D = EXPLORER_RANGES["design"]
+_D = _RANGES["design"]
 
 _DESIGN = ExplorerSpec(
     key="design",

@@ -93,13 +93,14 @@ class Table:
         return "\n".join(lines)
 
 
-@checked(notebook=choice(sorted({n for a in assumptions.REGISTER for n in a.notebooks})))
-def choices_table(notebook: str) -> Table:
-    """The choices a notebook (its file stem) makes where the thesis is silent, from
-    :mod:`lg_avc.assumptions`."""
+@checked(part=choice(assumptions.PARTS))
+def choices_table(part: str) -> Table:
+    """The choices a part of the workbook makes where the thesis is silent, from
+    :mod:`lg_avc.assumptions`: a thesis chapter (``"III"`` ... ``"VII"``), ``"audit"``,
+    ``"explorers"`` or ``"design"``."""
     return Table(["input", "thesis", "chosen here", "why"],
                  [[a.topic, a.thesis, a.choice, a.reason or "—"]
-                  for a in assumptions.for_notebook(notebook)],
+                  for a in assumptions.REGISTER if part in a.parts],
                  formats=["s"] * 4, title="Choices where the thesis is silent (lg_avc.assumptions)")
 
 
