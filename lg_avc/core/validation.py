@@ -9,7 +9,6 @@ several values together raises through :func:`reject`. The shared argument rules
 
 from __future__ import annotations
 
-import cmath
 import control as ct
 import dataclasses
 import functools
@@ -18,16 +17,14 @@ import math
 import numbers
 import operator
 import numpy as np
-import os
 import re
 import reprlib
 from collections.abc import Callable, Iterable, Mapping
-from pathlib import Path
 from types import MappingProxyType
 from typing import Any
 
 
-__all__ = ["ParameterError", "UnknownNameError", "Rule", "real", "integer", "integers", "choice", "instance", "array", "text", "flag", "function", "optional", "unchanged", "anything", "pair", "sequence", "entry", "pattern", "path", "mapping", "any_of", "POSITIVE", "NONNEGATIVE", "FINITE", "param", "ParameterSet", "reject", "checked", "SYSTEM_RULE", "STATE_SPACE_RULE", "FREQUENCIES_RULE", "GRID_RULE", "BAND_RULE", "SIGNAL_RULE", "ROOTS_RULE", "TIMES_RULE", "PHASOR_RULE", "EXTENDED_REAL_RULE", "DECIBELS_RULE", "TRUTH_VALUES_RULE"]
+__all__ = ["ParameterError", "UnknownNameError", "Rule", "real", "integer", "integers", "choice", "instance", "array", "text", "flag", "optional", "sequence", "entry", "pattern", "mapping", "any_of", "POSITIVE", "NONNEGATIVE", "FINITE", "param", "ParameterSet", "reject", "checked", "SYSTEM_RULE", "STATE_SPACE_RULE", "FREQUENCIES_RULE", "BAND_RULE", "SIGNAL_RULE", "ROOTS_RULE", "TIMES_RULE"]
 
 
 class ParameterError(ValueError):
@@ -211,11 +208,6 @@ def flag() -> Rule:
     return _rule("True or False", lambda v: isinstance(v, (bool, np.bool_)), bool)
 
 
-def function() -> Rule:
-    """A callable."""
-    return _rule("callable", callable)
-
-
 def optional(rule: Rule) -> Rule:
     """``None`` or a value that passes ``rule``."""
     return Rule(f"None or {rule.wanted}", lambda v: None if v is None else rule.test(v))
@@ -230,17 +222,7 @@ def _plural(wanted: str) -> str:
     return f"values that are {wanted}"
 
 
-def unchanged(rule: Rule) -> Rule:
-    """``rule``'s check, the value passed on as given (not normalised)."""
-    return Rule(rule.wanted, lambda v: (rule.test(v), v)[1])
-
-
-def anything(words: str = "any value") -> Rule:
-    """Every value (an argument that takes any object, said explicitly)."""
-    return Rule(words, lambda value: value)
-
-
-def pair(rule: Rule, increasing: bool = True) -> Rule:
+def _pair(rule: Rule, increasing: bool = True) -> Rule:
     """Two values ``(low, high)`` passing ``rule``, ``low < high`` (returned as a tuple)."""
     wanted = f"a pair (low, high) of {_plural(rule.wanted)}" + \
         (" with low < high" if increasing else "")
@@ -293,12 +275,6 @@ def pattern(regex: str, words: str) -> Rule:
     """A string matching ``regex`` in full (``words`` describes it)."""
     compiled = re.compile(regex)
     return _rule(words, lambda v: isinstance(v, str) and compiled.fullmatch(v) is not None)
-
-
-def path() -> Rule:
-    """A file-system path (``str`` or ``os.PathLike``), returned as a :class:`pathlib.Path`."""
-    return _rule("a path (str or os.PathLike)",
-                 lambda v: isinstance(v, (str, os.PathLike)) and bool(str(v)), Path)
 
 
 def mapping(keys: Rule | None = None, values: Rule | None = None) -> Rule:
@@ -441,10 +417,8 @@ def _one_dimensional(rule: Rule) -> Callable:
 #: Frequencies of a response: a number or a 1-D array, rad/s, >= 0.
 FREQUENCIES_RULE = Rule("a frequency or a 1-D array of finite frequencies >= 0 (rad/s)",
                         _one_dimensional(array(ge=0)))
-#: A grid for peaks, bands and plots: 1-D, strictly increasing, every point > 0 rad/s.
-GRID_RULE = array(ndim=1, gt=0, increasing=True)
 #: A band ``(w_lo, w_hi)``, rad/s, ``0 < w_lo < w_hi``.
-BAND_RULE = pair(POSITIVE)
+BAND_RULE = _pair(POSITIVE)
 #: One input or output of a system: its name or index.
 SIGNAL_RULE = optional(any_of(text(), integer(ge=0)))
 #: Poles or zeros: a number or a 1-D array of finite complex numbers.
@@ -454,30 +428,3 @@ ROOTS_RULE = Rule("a 1-D array of finite complex numbers (poles or zeros)",
 TIMES_RULE = array(ndim=1, ge=0, increasing=True)
 
 
-#: One phasor: a finite real or complex number (returned as ``complex``).
-PHASOR_RULE = _rule("a finite real or complex number (a phasor)", lambda v: isinstance(
-    v, numbers.Number) and not isinstance(v, (bool, np.bool_)) and cmath.isfinite(complex(v)), complex)
-
-
-def _extended_real(words: str) -> Rule:
-    return _rule(words, lambda v: isinstance(v, numbers.Real) and not isinstance(v, (bool, np.bool_))
-                 and not math.isnan(v), float)
-
-
-#: A computed real number, ``+-inf`` allowed, NaN refused.
-EXTENDED_REAL_RULE = _extended_real("a real number (+-inf allowed, not NaN)")
-#: A level or a reduction in dB, ``+-inf`` allowed, NaN refused.
-DECIBELS_RULE = _extended_real("a real number of dB (+-inf allowed, not NaN)")
-
-
-def _truth_values(value) -> np.ndarray:
-    a = np.asarray(None if isinstance(value, (str, bytes)) else value)
-    if a.dtype.kind in "iu" and np.all((a == 0) | (a == 1)):
-        return a.astype(bool)
-    if a.dtype.kind != "b":
-        raise TypeError
-    return a
-
-
-#: A mask: ``True``/``False`` or ``1``/``0`` values (returned as bool).
-TRUTH_VALUES_RULE = Rule("an array of True/False (or 1/0) values", _truth_values)
