@@ -16,12 +16,13 @@ import math
 import matplotlib.pyplot as plt
 import numpy as np
 import pytest
+from notebook_explorers import load_explorers   # tools/: the explorers of notebook 09
 
 from lg_avc import assumptions
 from lg_avc.audit import case_cells, errata, hypotheses, printed
 from lg_avc.core import avc, frequency as fr, modal, parameters, resolved as rs
 from lg_avc.core.validation import ParameterError, UnknownNameError
-from lg_avc.presentation import explorer_models as em, style as lp, tables as tb
+from lg_avc.presentation import style as lp, tables as tb
 from lg_avc.studies import absorber as ab, actuator, cancellation as cn, design as ds
 from lg_avc.studies import feedback as fb, fxlms as fx, impact, methodology as lm
 from lg_avc.studies import quarter_car as qc, road as roads, transients as trn
@@ -40,7 +41,7 @@ def _figure():
 
 
 def _explore(key, **changes):
-    return em.EXPLORERS[key].evaluate(**changes)
+    return load_explorers()[key].evaluate(**changes)
 
 
 #: (call, error type, words the message must contain: what it names, then its valid range)
@@ -221,4 +222,4 @@ def test_an_explorer_shows_a_bad_value_as_its_message(key, changes, words):
 
 def test_an_explorer_refuses_a_control_it_does_not_have():
     with pytest.raises(ParameterError, match="M3"):
-        em.EXPLORERS["avc"].evaluate(M3=1.0)
+        load_explorers()["avc"].evaluate(M3=1.0)

@@ -35,9 +35,9 @@ sys.path.insert(0, str(ROOT / "tools"))
 import bench_explorer as bench  # noqa: E402  (tools/ is not a package)
 from html_export import notebook_title  # noqa: E402
 from helpers import same_python_as_the_notebooks  # noqa: E402
+from notebook_explorers import load_explorers  # noqa: E402
 
-from lg_avc.presentation import explorer_models as em  # noqa: E402
-from lg_avc.presentation import explorers as ex
+from lg_avc.presentation import explorers as ex  # noqa: E402
 
 playwright_api = pytest.importorskip("playwright.sync_api",
                                      reason="Playwright for Python is not installed")
@@ -46,6 +46,7 @@ pytestmark = pytest.mark.skipif(BINARY is None, reason=f"no Chromium: {WHY}")
 
 NOTEBOOKS = sorted((ROOT / "notebooks").glob("[0-9][0-9]_*.ipynb"))
 EXPLORE = "notebooks/09_explore.ipynb"
+EXPLORERS = load_explorers()
 
 
 class BrowserLatency(UserWarning):
@@ -159,9 +160,9 @@ def test_explorers_in_jupyterlab(session):
         "opening the notebook marked it modified"
     assert page.locator(".jp-FileBrowser").first.is_visible(), "the file browser is not open"
     bench.run_all_cells(page)
-    assert page.locator(".lg-avc-explorer").count() == len(em.EXPLORERS)
+    assert page.locator(".lg-avc-explorer").count() == len(EXPLORERS)
     latencies = []
-    for key, spec in em.EXPLORERS.items():
+    for key, spec in EXPLORERS.items():
         root = bench.explorer_root(page, key)
         root.scroll_into_view_if_needed()
         boxes = ex.Explorer(spec).renderer.panel_boxes()
@@ -289,7 +290,7 @@ def test_html_reports_work_offline(session, reports):
     assert "need a running kernel" in text and "HBox(" not in text
     loaded = page.eval_on_selector_all("img[src*='ext9_0']", "i => i.filter(e => e.complete && "
                                        "e.naturalWidth > 0).length")
-    assert loaded == len(em.EXPLORERS), "the explorers' static figures do not show"
+    assert loaded == len(EXPLORERS), "the explorers' static figures do not show"
     external = [u for u in requested if not u.startswith(("file:", "data:", "blob:", "about:"))]
     assert not external, f"the reports asked the network for {external[:3]}"
     context.close()

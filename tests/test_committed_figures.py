@@ -20,13 +20,14 @@ from pathlib import Path
 
 import pytest
 from catalog import CATALOG   # tools/ (on the path from conftest.py)
+from notebook_explorers import load_explorers   # the explorers of notebook 09
 from pictures import TOLERANCE, rms_difference
 
-from lg_avc.presentation import explorer_models as em
 from lg_avc.presentation import explorers as ex
 
 ROOT = Path(__file__).resolve().parents[1]
 FIGURES = ROOT / "figures"
+EXPLORERS = load_explorers()
 SAVED = re.compile(r"^'?figures/([a-z0-9_A-Z]+\.png)'?$")
 
 
@@ -51,8 +52,8 @@ COMMITTED = sorted(p.name for p in FIGURES.glob("*.png"))
 #: The explorers' default pictures: file name -> explorer key (from the catalogue's order).
 EXPLORER_PICTURES = {
     f"{figure}.png": key for key, figure in zip(
-        em.EXPLORERS, sorted(f[:-4] for e in CATALOG if e.notebook == "09_explore.ipynb"
-                             for f in e.files if f.endswith(".png")))}
+        EXPLORERS, sorted(f[:-4] for e in CATALOG if e.notebook == "09_explore.ipynb"
+                          for f in e.files if f.endswith(".png")))}
 
 
 def test_the_notebooks_show_saved_figures():
@@ -84,7 +85,7 @@ def test_no_temporary_file_is_left_in_figures():
 
 @pytest.mark.parametrize("name", sorted(EXPLORER_PICTURES))
 def test_an_explorer_picture_is_its_default_state(name):
-    spec = em.EXPLORERS[EXPLORER_PICTURES[name]]
+    spec = EXPLORERS[EXPLORER_PICTURES[name]]
     fresh = ex.ExplorerView(spec, name[:-4]).save_default_figure().path   # the tests' folder
     assert fresh.resolve() != (FIGURES / name).resolve(), "the tests must not write figures/"
     difference = rms_difference((FIGURES / name).read_bytes(), fresh.read_bytes())

@@ -7,7 +7,8 @@ counter-force off in amplitude and phase; the quarter-car explorer's smart
 suspension with no extra element is the passive car and its LQR presets are
 the printed designs. Mechanism: artists are made once and moved after, the
 layout and limits never change, a blitted picture equals a full redraw, and
-invalid values give the validation message, never a traceback.
+invalid values give the validation message, never a traceback. The explorers are the cells
+of notebook 09 tagged ``explorer`` (``tools/notebook_explorers.py`` runs them).
 """
 
 import json
@@ -18,25 +19,30 @@ import numpy as np
 import pytest
 from catalog import CATALOG   # tools/ (on the path from conftest.py)
 from helpers import FIELDS
+from notebook_explorers import load_explorers   # tools/: the cells of notebook 09
 
+from lg_avc.assumptions import PRA_TRAVEL
 from lg_avc.core import avc
 from lg_avc.core import frequency as fr
 from lg_avc.core import parameters
 from lg_avc.core import validation
-from lg_avc.presentation import explorer_models as em
 from lg_avc.presentation import explorers as ex
 from lg_avc.studies import cancellation as cn
 from lg_avc.studies import absorber as ab
 from lg_avc.studies import design as ds
+from lg_avc.studies import impact
+from lg_avc.studies import methodology as lm
 from lg_avc.studies import quarter_car as qc
 from lg_avc.studies import road as roads
+from lg_avc.studies import transients as trn
 
 ROOT = Path(__file__).resolve().parents[1]
+EXPLORERS = load_explorers()
 
 #: explorer key -> the saved default figure the notebook shows without a kernel
-FIGURES = dict(zip(em.EXPLORERS, sorted(f[:-4] for e in CATALOG if e.notebook == "09_explore.ipynb"
-                                        for f in e.files)))
-AVC, CANCELLATION, QUARTER_CAR, DESIGN = (em.EXPLORERS[k] for k in
+FIGURES = dict(zip(EXPLORERS, sorted(f[:-4] for e in CATALOG if e.notebook == "09_explore.ipynb"
+                                     for f in e.files)))
+AVC, CANCELLATION, QUARTER_CAR, DESIGN = (EXPLORERS[k] for k in
                                           ("avc", "cancellation", "quarter_car", "design"))
 
 
@@ -145,7 +151,10 @@ def test_design_states_are_the_absorber_and_mount_of_notebook_10():
     assert tuned.worst_db["mount"] == np.inf
     # the adaptive absorber of notebook 10's summary: that table evaluates 11 rates of the band,
     # the explorer 201 and the resonances, so it finds the worst case a little higher
-    a1 = em._force_per_omega2("3BM")
+    # (a1: |A_1| / omega^2 of the impact force that moves the PRA its fixed travel, N s^2)
+    q = parameters.TABLE_4_1["3BM"]
+    pulse = trn.consistent_profile(impact.impact_profile(q), lm.pra_mass(q.M2), PRA_TRAVEL.value)
+    a1 = abs(pulse.phasors()[0]) / q.operating_frequency ** 2
     rows = {r.key: r for r in ds.strategy_summary(p, a1, adaptive=ab.tuned_absorber(p))}
     assert rows["adaptive"].worst_ft_db - 1.0 < d.worst_db["adaptive"] <= rows["adaptive"].worst_ft_db + 1.0
     for field, value in (("mount_frequency", 0.0), ("tuning", 0.0), ("drift", 1.0),
@@ -172,9 +181,9 @@ def test_the_canvas_updates_artists_in_place_and_never_lays_out_again():
     assert {k: (ax.get_xlim(), ax.get_ylim()) for k, ax in renderer.canvas.panels.items()} == limits
 
 
-@pytest.mark.parametrize("key", list(em.EXPLORERS))
+@pytest.mark.parametrize("key", list(EXPLORERS))
 def test_a_blitted_picture_is_the_full_figure(key):
-    spec = em.EXPLORERS[key]
+    spec = EXPLORERS[key]
     explorer = ex.Explorer(spec)
     first = spec.controls[1]
     value = explorer.values[first.name]
@@ -220,8 +229,8 @@ def test_the_view_has_a_control_per_parameter_and_loads_presets():
 
 
 def test_without_a_kernel_the_output_shows_the_saved_figure_and_says_why():
-    assert len(FIGURES) == len(em.EXPLORERS) == 4
-    for key, spec in em.EXPLORERS.items():
+    assert len(FIGURES) == len(EXPLORERS) == 4
+    for key, spec in EXPLORERS.items():
         bundle = ex.ExplorerView(spec, FIGURES[key])._repr_mimebundle_()
         assert "application/vnd.jupyter.widget-view+json" in bundle
         assert "need a running kernel" in bundle["text/plain"]
@@ -241,5 +250,5 @@ def test_the_notebook_says_the_ranges_reach_invalid_values_on_purpose():
     prose = " ".join("".join(c["source"]) for c in cells if c["cell_type"] == "markdown")
     assert "invalid values on purpose" in prose and "need a running kernel" in prose
     source = " ".join("".join(c["source"]) for c in cells if c["cell_type"] == "code")
-    for key in em.EXPLORERS:
-        assert f'ExplorerView(em.EXPLORERS["{key}"], "{FIGURES[key]}")' in source, key
+    for key in EXPLORERS:
+        assert f'ExplorerView(EXPLORERS["{key}"], "{FIGURES[key]}")' in source, key

@@ -6,7 +6,8 @@ Usage::
     python tools/bench_explorer.py --kernel   # kernel side only (no browser needed)
 
 The kernel side drives each :class:`~lg_avc.presentation.explorers.Explorer` in
-this process through a fixed sequence of slider values (compute, draw, encode)
+this process (the explorers of the notebook, loaded by ``tools/notebook_explorers.py``)
+through a fixed sequence of slider values (compute, draw, encode)
 and prints the median and range of the total per update. The browser side
 starts JupyterLab on 127.0.0.1 with a token and throwaway settings, runs
 ``notebooks/09_explore.ipynb`` in Debian's Chromium (driven by Playwright),
@@ -327,11 +328,12 @@ BROWSER_STEPS = (
 
 def kernel_benchmark(repeats: int = 3) -> dict[str, list[float]]:
     """Kernel-side seconds per update, per explorer (the steps of :data:`BROWSER_STEPS`)."""
-    from lg_avc.presentation import explorer_models as em
+    from notebook_explorers import load_explorers
+
     from lg_avc.presentation import explorers as ex
 
     out = {}
-    for key, spec in em.EXPLORERS.items():
+    for key, spec in load_explorers().items():
         explorer = ex.Explorer(spec)
         times = []
         for _ in range(repeats):
