@@ -1,4 +1,5 @@
-"""The catalogue (tools/catalog.py), figures/, the notebooks, notebook 00 and the README agree."""
+"""The catalogue (tools/catalog.py), figures/, the notebooks, notebook 00 and the README agree;
+the CSV tables notebook 08 saves are what the package computes."""
 
 from pathlib import Path
 
@@ -6,7 +7,7 @@ import catalog   # tools/ (on the path from conftest.py)
 import nbformat
 import pytest
 
-from lg_avc.audit.ledger import ledger
+from lg_avc.audit import claims, ledger as ldg, reproduction
 
 ROOT = Path(__file__).resolve().parents[1]
 FIGURES = ROOT / "figures"
@@ -58,35 +59,48 @@ def test_figure_names_carry_the_thesis_number():
 
 @pytest.fixture(scope="module")
 def rows():
-    return ledger()
+    return catalog.rows(read(catalog.LEDGER_CSV))
 
 
 def test_the_results_table_has_one_row_per_entry(rows):
     lines = catalog.results_markdown(rows).splitlines()
     assert len(lines) == 2 + len(catalog.CATALOG)
     assert all(line.count(" | ") >= 3 for line in lines[2:])
-    readme = read("README.md")
-    assert all(f"figures/{name}" in readme for name in NAMED)
 
 
-def test_the_readme_markers_are_required():
+def test_the_readme_findings_count_and_list_the_claims(rows):
+    verdicts = catalog.rows(read(catalog.CLAIMS_CSV))
+    summary = catalog.findings_summary(verdicts, rows)
+    assert f"**{len(verdicts)} claim sentences**" in summary and f"**{len(rows)} values" in summary
+    failing = [v for v in verdicts if v["verdict"] == "does not hold"]
+    assert summary.count("\n- **") == len(failing)
     with pytest.raises(ValueError, match="markers"):
-        catalog.readme_with_results("no markers here")
-    with pytest.raises(ValueError, match="markers"):
-        catalog.readme_with_findings("no markers here")
+        catalog.readme_with_findings("no markers here", verdicts, rows)
 
 
-def test_every_committed_derived_file_is_what_the_catalogue_renders():
-    for relative, text in catalog.render(read).items():
+def test_the_counting_order_is_the_package_vocabulary():
+    assert catalog.STATUSES == tuple(reproduction.STATUSES)
+    assert catalog.VERDICTS == tuple(claims.VERDICTS)
+
+
+def test_the_readme_and_notebook_00_are_what_the_catalogue_renders_from_the_tables():
+    out = catalog.render(read)
+    for relative, text in out["files"].items():
         assert read(relative) == text, f"{relative} is stale: run the report command"
-
-
-def test_the_generated_cells_of_notebook_00_are_up_to_date(rows):
     cells = {c.get("id"): c.source for c in nbformat.read(ROOT / catalog.INDEX, 4).cells}
-    for key, source in catalog.index_cells(rows).items():
+    for key, source in out["index"].items():
         assert cells.get(key) == source, f"{catalog.INDEX}: cell {key!r} is stale: run the " \
                                          "report command"
     assert all(c.cell_type == "markdown" for c in nbformat.read(ROOT / catalog.INDEX, 4).cells)
+
+
+def test_the_committed_tables_are_what_the_package_computes():
+    """Notebook 08 writes them; here they are recomputed (the ledger, its hypotheses, the
+    claims) and compared with the committed files."""
+    rows = ldg.ledger()
+    assert read(catalog.LEDGER_CSV) == ldg.ledger_csv(rows), "run the report command"
+    assert read("figures/hypotheses.csv") == ldg.hypotheses_csv(ldg.hypothesis_entries(rows))
+    assert read(catalog.CLAIMS_CSV) == claims.claims_csv()
 
 
 def test_the_presentation_layer_knows_no_notebook_file_and_no_readme_marker():

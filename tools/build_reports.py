@@ -2,17 +2,16 @@
 
 Executes each notebook under ``notebooks/`` in place (nbclient, the
 ``python3`` kernel of the running environment), which refreshes the PNG
-figures under ``figures/``; writes the derived files of ``catalog.py`` (the
-CSVs under ``figures/``, the generated sections of ``README.md``, the generated
-cells of ``notebooks/00_index.ipynb``, set before that notebook runs) and
-an HTML copy of each notebook to ``reports/`` (git-ignored). Prints one line
-per notebook with its wall time.
+figures under ``figures/`` and the CSV tables notebook 08 saves there; then writes
+the derived files of ``catalog.py`` from those tables (the findings section of
+``README.md``, the generated cells of ``notebooks/00_index.ipynb``, set before that
+notebook is stored) and an HTML copy of each notebook to ``reports/`` (git-ignored).
+Prints one line per notebook with its wall time.
 
 * **In parallel**: the notebooks are independent, so they run side by side,
   one kernel per available core and one more (``--jobs``; a kernel waits while it
   starts and while its outputs are written, which the extra one fills), the longest first (the wall
-  times of the last build are kept in ``reports/timings.json``); the derived
-  files are rendered meanwhile in a separate process. The results are
+  times of the last build are kept in ``reports/timings.json``). The results are
   byte-identical to a build one notebook after another (``--jobs 1``).
 * **Checked first**: every notebook is read and validated before anything
   runs; a corrupt one stops the build with one line naming it.
@@ -50,7 +49,6 @@ import copy
 import json
 import os
 import re
-import subprocess
 import sys
 import tempfile
 import threading
@@ -96,10 +94,6 @@ METADATA = {
     },
 }
 RANDOM_MIME = ("application/vnd.jupyter.widget-view+json",)
-
-#: Estimated wall time (s) of rendering the derived files, for the schedule.
-ARTIFACTS_ESTIMATE = 6.0
-
 
 #: Kernel managers of this build (their kernels are killed if the build is interrupted).
 _MANAGERS: list = []
@@ -332,42 +326,6 @@ async def execute(path: Path, nb, reports: Path, figures: dict[Path, bytes],
     return elapsed
 
 
-_RENDER = """
-import json, sys
-from pathlib import Path
-root = Path(sys.argv[1])
-sys.path.insert(0, str(root / "tools"))
-from catalog import index_cells, render
-def read(relative):
-    path = root / relative
-    return path.read_text(encoding="utf-8") if path.exists() else ""
-json.dump({"files": render(read), "index": index_cells()}, sys.stdout)
-"""
-
-
-async def render_artifacts() -> dict[str, dict[str, str]]:
-    """The new text of every derived file (``"files"``: path -> text) and the generated
-    cells of the index notebook (``"index"``: cell id -> source), rendered in a separate
-    process.
-
-    The process has a session of its own (a Ctrl-C reaches the builder only, which stops it).
-    """
-    proc = await asyncio.create_subprocess_exec(
-        sys.executable, "-c", _RENDER, str(ROOT), stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-        start_new_session=True)
-    try:
-        stdout, stderr = await proc.communicate()
-    except asyncio.CancelledError:
-        proc.kill()
-        await proc.wait()
-        raise
-    if proc.returncode:
-        lines = [line for line in stderr.decode("utf-8", "replace").splitlines() if line.strip()]
-        raise NotebookFailed(f"derived files (tools/catalog.py): "
-                             f"{lines[-1] if lines else f'exit status {proc.returncode}'}")
-    return json.loads(stdout.decode("utf-8"))
-
-
 def write_artifacts(texts: dict[str, str]) -> list[str]:
     """Write the rendered derived files (atomically); return their paths."""
     for relative, text in texts.items():
@@ -390,18 +348,19 @@ def _estimates(paths: list[Path], reports: Path | None) -> dict[str, float]:
 
 async def build(notebooks: list[tuple[Path, object]], jobs: int, artifacts: bool,
                 reports: Path, figures: dict[Path, bytes]) -> tuple[dict[str, float], list[str]]:
-    """Run the notebooks (and the derived files) on ``jobs`` slots, longest first."""
+    """Run the notebooks on ``jobs`` slots, longest first; then write the derived files from
+    what they wrote (the README's findings, notebook 00's generated cells), and store the
+    index notebook with them."""
     estimate = _estimates([p for p, _ in notebooks], reports)
     queue = sorted(notebooks, key=lambda item: -estimate[shown(item[0])])
     slots = asyncio.Semaphore(jobs)
     times: dict[str, float] = {}
     written: list[str] = []
-    # the index notebook's generated cells, set before it runs
     index = asyncio.get_running_loop().create_future() if artifacts else None
 
     async def notebook(path, nb):
         if index is not None and path == ROOT / INDEX:
-            cells = await index
+            cells = await index          # rendered once every other notebook has run
             for cell in nb.cells:
                 if cell.get("id") in cells:
                     cell.source = cells[cell.id]
@@ -410,25 +369,38 @@ async def build(notebooks: list[tuple[Path, object]], jobs: int, artifacts: bool
         times[shown(path)] = elapsed
         print(f"{shown(path):<52} {elapsed:6.1f} s", flush=True)
 
-    async def derived():
-        async with slots:
-            texts = await render_artifacts()
-        written.extend(write_artifacts(texts["files"]))
-        index.set_result(texts["index"])
-
-    jobs_in_order = [lambda p=p, nb=nb: notebook(p, nb) for p, nb in queue]
-    if artifacts:
-        # Placed in the schedule by its estimated time, like a notebook.
-        position = sum(estimate[shown(p)] > ARTIFACTS_ESTIMATE for p, _ in queue)
-        jobs_in_order.insert(position, derived)
-    tasks = [asyncio.ensure_future(job()) for job in jobs_in_order]   # the slots go in this order
+    others = [asyncio.ensure_future(notebook(p, nb)) for p, nb in queue if p != ROOT / INDEX]
+    tasks = list(others)
     try:
+        if artifacts:
+            await asyncio.gather(*others)
+            texts = await asyncio.to_thread(render_artifacts)
+            written.extend(write_artifacts(texts["files"]))
+            index.set_result(texts["index"])
+        tasks += [asyncio.ensure_future(notebook(p, nb)) for p, nb in queue if p == ROOT / INDEX]
         await asyncio.gather(*tasks)
     finally:
         for task in tasks:
             task.cancel()
         await asyncio.gather(*tasks, return_exceptions=True)
     return times, written
+
+
+def render_artifacts() -> dict[str, dict[str, str]]:
+    """The new text of every derived file (``"files"``: path -> text) and the generated
+    cells of the index notebook (``"index"``: cell id -> source), from the files as the
+    notebooks left them (:func:`catalog.render`)."""
+    from catalog import render
+
+    def read(relative: str) -> str:
+        path = ROOT / relative
+        return path.read_text(encoding="utf-8") if path.exists() else ""
+
+    try:
+        return render(read)
+    except (OSError, ValueError, KeyError) as exc:
+        raise NotebookFailed(f"derived files (tools/catalog.py): {type(exc).__name__}: "
+                             f"{one_line(exc)}") from None
 
 
 def _run_in_thread(coroutine):
@@ -485,8 +457,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--jobs", "-j", type=int, default=jobs_available() + 1,
                         help="notebooks run at the same time (default: the available cores + 1)")
     parser.add_argument("--no-artifacts", action="store_true",
-                        help="do not rewrite the derived files (the CSVs, the README sections, "
-                             "the generated cells of notebook 00)")
+                        help="do not rewrite the derived files (the README's findings, the "
+                             "generated cells of notebook 00)")
     parser.add_argument("--reports", type=Path, default=REPORTS,
                         help="folder of the HTML copies (default: reports/)")
     parser.add_argument("--no-html", action="store_true", help="do not write the HTML copies")

@@ -1,32 +1,47 @@
-"""The workbook's derived files: the catalogue, the README's generated sections, the CSVs.
+"""The workbook's catalogue and the derived Markdown: the README's findings, notebook 00's tables.
 
 :data:`CATALOG` lists every thesis figure or table (and every workbook figure beyond the
 thesis) with our file under ``figures/`` and the notebook that makes it; :data:`NOTEBOOKS`
-lists the notebooks in reading order. From them and from ``lg_avc`` the report builder
-(``build_reports.py``) writes
+lists the notebooks in reading order. The report builder (``build_reports.py``), once the
+notebooks have run, writes from them and from the CSV tables notebook 08 saves
+(``figures/reproduction_ledger.csv``, ``figures/claims.csv``)
 
-* the results and findings sections of ``README.md`` (between their markers),
-* ``figures/reproduction_ledger.csv``, ``figures/hypotheses.csv`` and ``figures/claims.csv``,
-* the generated Markdown cells of ``notebooks/00_index.ipynb`` (:func:`index_cells`: the
-  list of notebooks and the results table), before it runs that notebook.
+* the findings section of ``README.md`` (between its markers): the verdict and status
+  counts and the claims that do not hold;
+* the generated Markdown cells of ``notebooks/00_index.ipynb`` (:func:`index_cells`): the list
+  of notebooks and the results table.
 
-:func:`render` gives the new text of every derived file from its current text; the tests
-check that the committed files and notebook 00 are what these functions give.
+Nothing here imports ``lg_avc``: the numbers are read from the tables the notebooks wrote.
+:func:`render` gives the new text of every derived file from the current files; the tests
+check that the committed README and notebook 00 are what it gives.
 """
 
 from __future__ import annotations
 
+import csv
 import dataclasses
+import io
+from collections import Counter
 from collections.abc import Callable
 
-from lg_avc.audit.claims import claims_csv
-from lg_avc.audit.ledger import hypotheses_csv, hypothesis_entries, ledger, ledger_csv
-from lg_avc.audit.reproduction import STATUSES
-from lg_avc.presentation.tables import findings_markdown
+__all__ = ["CatalogEntry", "NOTEBOOKS", "CATALOG", "INDEX", "STATUSES", "VERDICTS",
+           "LEDGER_CSV", "CLAIMS_CSV", "rows", "notebooks_markdown", "results_markdown",
+           "findings_summary", "index_cells", "readme_with_findings", "render"]
 
-__all__ = ["CatalogEntry", "NOTEBOOKS", "CATALOG", "INDEX", "notebooks_markdown",
-           "results_markdown", "index_cells", "readme_with_results", "readme_with_findings",
-           "ARTIFACTS", "render"]
+#: The tables notebook 08 writes, relative to the project root.
+LEDGER_CSV = "figures/reproduction_ledger.csv"
+CLAIMS_CSV = "figures/claims.csv"
+
+#: The order in which the ledger's statuses and the claims' verdicts are counted: the
+#: vocabularies of ``lg_avc.audit.reproduction.STATUSES`` and ``lg_avc.audit.claims.VERDICTS``
+#: (``tests/test_catalog.py`` checks that they agree).
+STATUSES = ("reproduced", "consistent", "explained", "not reproducible", "input")
+VERDICTS = ("holds", "holds with a caveat", "does not hold", "cannot be checked")
+
+
+def rows(text: str) -> list[dict[str, str]]:
+    """The rows of a CSV table (its header gives the keys)."""
+    return list(csv.DictReader(io.StringIO(text)))
 
 
 @dataclasses.dataclass(frozen=True)
@@ -321,23 +336,23 @@ def notebooks_markdown(notebooks_prefix: str = "notebooks/") -> str:
                    for name, title, what in NOTEBOOKS)
 
 
-def _ledger_status(entry: CatalogEntry, rows) -> str:
+def _ledger_status(entry: CatalogEntry, ledger: list[dict[str, str]]) -> str:
     """"3 reproduced, 1 explained" for the ledger rows of ``entry`` ("—" if none)."""
     if not entry.ledger_prefix:
         return "—"
-    mine = [r for r in rows if r.key.startswith(entry.ledger_prefix)]
+    mine = [r["status"] for r in ledger if r["key"].startswith(entry.ledger_prefix)]
     if not mine:
         return "no ledger rows"
-    counts = {s: sum(r.status == s for r in mine) for s in STATUSES}
-    return ", ".join(f"{n} {s}" for s, n in counts.items() if n)
+    counts = Counter(mine)
+    return ", ".join(f"{counts[s]} {s}" for s in STATUSES if counts[s])
 
 
-def results_markdown(rows=None, *, figures_prefix: str = "figures/",
+def results_markdown(ledger: list[dict[str, str]], *, figures_prefix: str = "figures/",
                      notebooks_prefix: str = "notebooks/", thumbnail_width: int = 220) -> str:
     """The results table: one row per entry of :data:`CATALOG`, with thumbnails, the
-    notebook and the statuses of its ledger rows (``rows``, default the whole ledger).
-    The prefixes are the paths from the page to ``figures/`` and ``notebooks/``."""
-    rows = ledger() if rows is None else rows
+    notebook and the statuses of its ledger rows (``ledger``: the rows of
+    :data:`LEDGER_CSV`). The prefixes are the paths from the page to ``figures/`` and
+    ``notebooks/``."""
     lines = ["| thesis | our result | notebook | ledger |", "|---|---|---|---|"]
     for e in CATALOG:
         shown = [f'<a href="{figures_prefix}{name}"><img src="{figures_prefix}{name}" '
@@ -345,60 +360,66 @@ def results_markdown(rows=None, *, figures_prefix: str = "figures/",
                  else f"[`{name}`]({figures_prefix}{name})" for name in e.files]
         nb = f"[`{e.notebook}`]({notebooks_prefix}{e.notebook})"
         lines.append(f"| **{e.item}**<br>{e.caption} | {'<br>'.join(shown)} | {nb} | "
-                     f"{_ledger_status(e, rows)} |")
+                     f"{_ledger_status(e, ledger)} |")
+    return "\n".join(lines) + "\n"
+
+
+def _short(text: str, words: int) -> str:
+    split = text.split()
+    return text if len(split) <= words else " ".join(split[:words]) + " …"
+
+
+def findings_summary(claims: list[dict[str, str]], ledger: list[dict[str, str]]) -> str:
+    """The README's findings: the claims' verdicts and the ledger's statuses counted, then
+    every claim that does not hold with the quantity that decides it (``claims``, ``ledger``:
+    the rows of :data:`CLAIMS_CSV` and :data:`LEDGER_CSV`)."""
+    verdicts, statuses = Counter(c["verdict"] for c in claims), Counter(r["status"] for r in ledger)
+    lines = [f"**{len(claims)} claim sentences** of the abstract and of sections 4.5, 6.2 and "
+             "7.3–7.6, each decided by a quantity the model computes: "
+             + ", ".join(f"{verdicts[v]} {v}" for v in VERDICTS if verdicts[v]) + ". "
+             f"**{len(ledger)} values the thesis prints**, each against the model: "
+             + ", ".join(f"{statuses[s]} {s}" for s in STATUSES if statuses[s]) + ".", "",
+             "The claims that do not hold, with the quantity that decides each:", ""]
+    for c in claims:
+        if c["verdict"] == "does not hold":
+            value = f"{c['value']} {c['unit']}".strip() if c["value"] else "—"
+            lines.append(f"- **{c['location']}**: “{_short(c['claim'], 14)}” — {c['quantity']}: "
+                         f"{value}.")
     return "\n".join(lines) + "\n"
 
 
 _GENERATED = "<!-- generated by tools/build_reports.py from tools/catalog.py: edit there -->\n"
 
 
-def index_cells(rows=None) -> dict[str, str]:
+def index_cells(ledger: list[dict[str, str]]) -> dict[str, str]:
     """The generated Markdown cells of notebook 00, by cell id: the list of notebooks and
     the results table (links relative to ``notebooks/``)."""
-    rows = ledger() if rows is None else rows
     return {"notebooks": _GENERATED + notebooks_markdown(notebooks_prefix="").rstrip("\n"),
-            "results": _GENERATED + results_markdown(rows, figures_prefix="../figures/",
+            "results": _GENERATED + results_markdown(ledger, figures_prefix="../figures/",
                                                      notebooks_prefix="",
                                                      thumbnail_width=200).rstrip("\n")}
 
 
-def _between(text: str, start: str, end: str, body: str) -> str:
-    """``text`` with what lies between the markers ``start`` and ``end`` replaced by ``body``."""
-    head, sep, rest = text.partition(start)
-    _, sep2, tail = rest.partition(end)
-    if not (sep and sep2):
-        raise ValueError(f"the text has no markers {start!r} ... {end!r}")
-    return f"{head}{start}\n{body}{end}{tail}"
-
-
-#: Markers around the generated sections of README.md (their text as committed).
-_RESULTS = ("<!-- results:start (generated by tools/build_reports.py from lg_avc.presentation.catalog) -->",
-            "<!-- results:end -->")
-_FINDINGS = ("<!-- findings:start (generated by the report command from lg_avc.audit.claims) -->",
+#: Markers around the generated section of README.md.
+_FINDINGS = ("<!-- findings:start (generated by tools/build_reports.py from figures/claims.csv) -->",
              "<!-- findings:end -->")
 
 
-def readme_with_results(text: str, rows=None) -> str:
-    """``text`` (the README) with its results section regenerated (ValueError without the
-    markers)."""
-    return _between(text, *_RESULTS, results_markdown(rows))
-
-
-def readme_with_findings(text: str, verdicts=None) -> str:
+def readme_with_findings(text: str, claims: list[dict[str, str]],
+                         ledger: list[dict[str, str]]) -> str:
     """``text`` (the README) with its findings section regenerated (ValueError without the
     markers)."""
-    return _between(text, *_FINDINGS, findings_markdown(verdicts))
+    head, sep, rest = text.partition(_FINDINGS[0])
+    _, sep2, tail = rest.partition(_FINDINGS[1])
+    if not (sep and sep2):
+        raise ValueError(f"the text has no markers {_FINDINGS[0]!r} ... {_FINDINGS[1]!r}")
+    return f"{head}{_FINDINGS[0]}\n{findings_summary(claims, ledger)}{_FINDINGS[1]}{tail}"
 
 
-#: Path relative to the project root -> function of the current text giving the new text.
-ARTIFACTS: dict[str, Callable[[str], str]] = {
-    "figures/reproduction_ledger.csv": lambda _current: ledger_csv(ledger()),
-    "figures/hypotheses.csv": lambda _current: hypotheses_csv(hypothesis_entries(ledger())),
-    "figures/claims.csv": lambda _current: claims_csv(),
-    "README.md": lambda current: readme_with_findings(readme_with_results(current)),
-}
-
-
-def render(read: Callable[[str], str]) -> dict[str, str]:
-    """The new text of every artifact; ``read(path)`` gives a file's current text or ``""``."""
-    return {path: make(read(path)) for path, make in ARTIFACTS.items()}
+def render(read: Callable[[str], str]) -> dict[str, dict[str, str]]:
+    """What the builder writes, from the current files (``read(path)`` gives a file's text
+    relative to the project root, ``""`` if it does not exist): ``"files"``, the new text of
+    ``README.md``; ``"index"``, the generated cells of notebook 00 (cell id -> source)."""
+    ledger, claims = rows(read(LEDGER_CSV)), rows(read(CLAIMS_CSV))
+    return {"files": {"README.md": readme_with_findings(read("README.md"), claims, ledger)},
+            "index": index_cells(ledger)}
