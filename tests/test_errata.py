@@ -10,10 +10,12 @@ import sympy as sp
 from helpers import random_avc_parameters
 
 from lg_avc.core import avc
+from lg_avc.core import frequency as fr
 from lg_avc.core import modal
 from lg_avc.core import parameters
 from lg_avc.audit import consequences as cq
 from lg_avc.audit import errata as er
+from lg_avc.audit import symbolic as sy
 from lg_avc.audit.ledger import ledger
 from lg_avc.audit.printed import printed_value
 from lg_avc.audit.printed_forms import printed_form
@@ -160,10 +162,11 @@ def test_printed_modal_model_has_a_rigid_body_pole_pair():
         printed = cq.printed_modal_state_space(case)
         poles = np.sort(np.abs(printed.poles()))
         assert poles[0] == 0.0 and poles[1] == 0.0
-        derived = cq.derived_modal_z22(case)
+        derived = modal.modal_state_space(case, input_scaling="newton")
         assert np.min(np.abs(derived.poles())) > 1.0
-        # mode 2 is the same in both
-        np.testing.assert_allclose(cq.mode_poles(printed.poles())[1], cq.mode_poles(derived.poles())[1])
+        # mode 2 (the upper pole of largest modulus) is the same in both
+        mode_2 = lambda sys: max(sys.poles()[sys.poles().imag > 0], key=abs)  # noqa: E731
+        np.testing.assert_allclose(mode_2(printed), mode_2(derived))
 
 
 def test_printed_modal_model_scales_its_inputs_as_the_derived_one():
@@ -214,9 +217,11 @@ def test_appendix_a_entries(derived):
                                    np.sort_complex(ss.poles()), rtol=1e-12)
         # mass-normalised shape times the modal force = the physical input column
         assert Ap[1, 2] / math.sqrt(p.M2) == pytest.approx(ss.B[1, 0])
-    poles = cq.before_avc_modal_poles("3BM")
-    assert np.all(poles["eq. A.11 as printed"] == 0)
-    assert np.all(np.abs(poles["derived"].imag) > 1.0)
+    # the printed eq. A.11 is a double integrator; the derived modal form (zeta = 0) oscillates
+    assert np.all(np.linalg.eigvals(np.array(printed_form("eq. A.11")[0], dtype=float)) == 0)
+    A = at(sy.modal_state_matrices(before_avc=True)[0],
+           dict(parameter_values(parameters.TABLE_4_1["3BM"]), zeta=0.0))
+    assert np.all(np.abs(np.linalg.eigvals(np.array(A, dtype=float)).imag) > 1.0)
 
 
 def test_air_spring_slope_entry(derived):
@@ -237,13 +242,21 @@ def test_table_4_1_entries(derived):
     assert by_id("table4_1_stiffness_units").printed() == u.kilogram / u.second**2
     # the consequence texts: frequencies and anti-resonance < 0.1 %, decay rates < 0.2 % (3BM);
     # 5BM: decay rates change by a fraction of a percent, frequencies by < 0.01 %
-    c3, c5 = lm.rule_consequences("3BM"), lm.rule_consequences("5BM")
-    rel = lambda a, b: np.abs(np.asarray(a) / np.asarray(b) - 1)
-    assert np.all(rel(c3["printed"]["natural_frequencies"], c3["rule"]["natural_frequencies"]) < 1e-3)
-    assert rel(c3["printed"]["lg_zero"], c3["rule"]["lg_zero"]) < 1e-3
-    assert np.all(rel(c3["printed"]["poles"].real, c3["rule"]["poles"].real) < 2e-3)
-    assert np.all(rel(c5["printed"]["poles"].real, c5["rule"]["poles"].real) < 1e-2)
-    assert np.all(rel(c5["printed"]["poles"].imag, c5["rule"]["poles"].imag) < 1e-4)
+    def z22(case, rule):   # (upper poles of z22, |its zero|, natural frequencies)
+        p = parameters.TABLE_4_1[case]
+        if rule:
+            v = lm.table_4_1_rule(p.cycle_time, p.M2)
+            p = p.replace(k1=v.k1, k2=v.k2, k3=v.k3, c=v.c)
+        G = avc.avc_transfer_matrix(p, "newton")[1, 1]
+        poles = np.sort_complex(G.poles()[G.poles().imag > 0])
+        return poles, np.max(np.abs(G.zeros())), modal.undamped_modes(p).frequencies
+
+    rel = lambda a, b: np.abs(np.asarray(a) / np.asarray(b) - 1)  # noqa: E731
+    (p3, z3, w3), (r3, y3, v3) = z22("3BM", False), z22("3BM", True)
+    assert np.all(rel(w3, v3) < 1e-3) and rel(z3, y3) < 1e-3
+    assert np.all(rel(p3.real, r3.real) < 2e-3)
+    (p5, _, _), (r5, _, _) = z22("5BM", False), z22("5BM", True)
+    assert np.all(rel(p5.real, r5.real) < 1e-2) and np.all(rel(p5.imag, r5.imag) < 1e-4)
 
 
 def test_before_avc_stability_entry(derived):
@@ -254,7 +267,9 @@ def test_before_avc_stability_entry(derived):
         # the dB shift between input units is 20 log10 F2 at any frequency
         p = parameters.TABLE_4_1[case]
         for w in (0.5, 3.0, 40.0):
-            assert cq.input_scaling_shift_db(case, w) == pytest.approx(20 * math.log10(p.F2))
+            thesis, newton = (20 * np.log10(np.abs(fr.frequency_response(
+                avc.before_avc_transfer_function(p, u), [w])[0, 0, 0])) for u in ("thesis", "newton"))
+            assert thesis - newton == pytest.approx(20 * math.log10(p.F2))
 
 
 # ---------------------------------------------------------------- the RHP verdict
@@ -269,14 +284,14 @@ def test_rhp_verdict_for_every_case():
 
 def test_derived_polynomial_has_no_rhp_root_for_random_parameters():
     constant = printed_form("eq. 4.8 coefficients")[-1]
+    s = sy.avc_symbols()["s"]
     for p in random_parameters(n=10, seed=7):
-        roots = cq.pole_comparison(p)
-        assert np.all(roots["derived"].real < 0)
-        np.testing.assert_allclose(np.sort_complex(roots["derived"]),
-                                   np.sort_complex(np.roots(avc.characteristic_polynomial(p))))
+        assert np.all(np.roots(avc.characteristic_polynomial(p)).real < 0)
         if float(at(constant, parameter_values(p))) < 0:
             # one sign change (Descartes): exactly one positive real root
-            printed = roots["eq. 4.8 as printed"]
+            den = sp.expand(at(printed_form("eq. 4.8 second line"), parameter_values(p)))
+            assert den.free_symbols == {s}
+            printed = np.roots([float(a) for a in sp.Poly(den, s).all_coeffs()])
             real = printed[np.abs(printed.imag) <= 1e-9 * np.abs(printed).max()].real
             assert np.count_nonzero(real > 0) == 1
 

@@ -127,7 +127,10 @@ def test_scaling_moves_frequencies_and_levels():
 
 
 def test_cycle_rate_response_resolved_is_k3_z22_on_the_scaled_axis():
-    r = lm.resolved_cycle_rate_response("3BM", 0.02, 5.0)
+    p = parameters.TABLE_4_1["3BM"]
+    w_op = p.operating_frequency
+    r = rs.resolved_response(avc.avc_transfer_matrix(p, "newton"), 0.02 * w_op, 5.0 * w_op,
+                             "z2", "F2").scaled(1.0 / w_op, p.k3, "1")
     assert r.frequency_unit == "1"
     # (the ratio times 2 pi/T rounds back to the grid frequency; near the sharp peak that shows)
     np.testing.assert_allclose(r.response, lm.cycle_rate_response("3BM", r.frequency), rtol=1e-6)
@@ -378,16 +381,9 @@ def test_the_dotted_3bm_line_has_a_solid_underlay_and_peak_markers():
     assert markers and np.allclose(sorted(markers[0].get_ydata()), [-49.48, 23.185], atol=5e-3)
 
 
-def test_plot_with_jumps_breaks_the_line_only_at_jumps():
-    fig, ax = plt.subplots()
-    (line,) = lp.plot_with_jumps(ax, [0, 1, 2, 3, 4], [1.0, 1.05, 3.0, 3.1, 3.2])
-    y = np.asarray(line.get_ydata(), dtype=float)
-    assert np.isnan(y).sum() == 1 and np.isnan(y[2])
-
-
 # --- every Bode figure of notebooks 03-06 is drawn on declared magnitude axes ------------
 
-DECLARING = ("lp.bode_axes(", "lp.transfer_matrix_axes(", "lp.declare_magnitude_axes(", "grid_and_resolved(")
+DECLARING = ("lp.bode_axes(", "transfer_matrix_axes(", "lp.declare_magnitude_axes(", "grid_and_resolved(")
 
 
 @pytest.mark.parametrize("stem", ["03_methodology", "04_modeling_and_simulation",

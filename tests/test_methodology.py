@@ -12,8 +12,8 @@ from lg_avc.core import frequency as fr
 from lg_avc.core import modal
 from lg_avc.core import parameters
 from lg_avc.core.validation import ParameterError
+from lg_avc.audit.printed import PRINTED_VALUES, printed_value, printed_values
 from lg_avc.audit import reproducers as rp
-from lg_avc.audit.printed import PRINTED_VALUES, printed_values
 from lg_avc.audit.ledger import ledger
 from lg_avc.audit import symbolic as sy
 from lg_avc.studies import methodology as lm
@@ -22,27 +22,31 @@ from lg_avc.studies import methodology as lm
 BREAKS = {"table_4_1.3bm.k2", "table_4_1.3bc.k2", "table_4_1.5bm.k2", "table_4_1.5bm.c"}
 
 
+def rule_breaks(values=PRINTED_VALUES):
+    """Keys of the printed Table 4.1 values farther than half a unit of their last digit
+    from the unrounded rule."""
+    out = set()
+    for case, p in parameters.TABLE_4_1.items():
+        rule = lm.table_4_1_rule(p.cycle_time, p.M2)
+        for name in lm.RULE_FIELDS:
+            pv = printed_value(f"table_4_1.{case.lower()}.{name}", values)
+            if abs(pv.value - getattr(rule, name)) > fr.printed_resolution(pv.value):
+                out.add(pv.key)
+    return out
+
+
 def test_rule_reproduces_the_printed_digits_except_the_known_breaks():
-    checks = rp.table_4_1_check()
-    assert len(checks) == 12
-    assert {c.key for c in checks if not c.follows_rule} == BREAKS
-    for c in checks:
-        if c.key not in BREAKS:
-            assert abs(c.printed - c.rule) <= c.resolution, c
-    by_key = {c.key: c for c in checks}
+    assert rule_breaks() == BREAKS
     # 5BM k2 is the sum of the printed (rounded) k1 and k3; 3BM's is not
-    assert by_key["table_4_1.5bm.k2"].rounded_sum == pytest.approx(657.98, abs=1e-9)
-    assert abs(by_key["table_4_1.3bm.k2"].rounded_sum - by_key["table_4_1.3bm.k2"].printed) > 0.1
-    assert by_key["table_4_1.5bm.k2"].follows_rounded_sum
-    assert not by_key["table_4_1.3bm.k2"].follows_rounded_sum
-    assert sum(c.follows_rule for c in checks) == 8
+    k = {case: parameters.TABLE_4_1[case] for case in ("3BM", "5BM")}
+    assert k["5BM"].k1 + k["5BM"].k3 == pytest.approx(k["5BM"].k2, abs=fr.printed_resolution(k["5BM"].k2))
+    assert abs(k["3BM"].k1 + k["3BM"].k3 - k["3BM"].k2) > 0.1
 
 
 def test_a_changed_printed_value_is_detected():
     changed = tuple(dataclasses.replace(v, value=101.27) if v.key == "table_4_1.3bm.k1" else v
                     for v in PRINTED_VALUES)
-    flagged = {c.key for c in rp.table_4_1_check(changed) if not c.follows_rule}
-    assert flagged == BREAKS | {"table_4_1.3bm.k1"}
+    assert rule_breaks(changed) == BREAKS | {"table_4_1.3bm.k1"}
     row = ledger([v for v in changed if v.key == "table_4_1.3bm.k1"])[0]
     assert row.status == "not reproducible"
 
@@ -118,14 +122,16 @@ def test_normalised_response_static_limit():
     assert static.real == pytest.approx(p.k3 * np.linalg.inv(K)[1, 1], rel=1e-6)
 
 
-def test_rule_consequences_are_small():
+def test_the_printed_values_that_break_the_rule_change_little():
     for case in ("3BM", "5BM"):
-        cons = lm.rule_consequences(case)
-        pr, ru = cons["printed"], cons["rule"]
-        np.testing.assert_allclose(pr["natural_frequencies"], ru["natural_frequencies"], rtol=1e-3)
-        assert abs(pr["lg_zero"] / ru["lg_zero"] - 1) < 1e-3
-        assert np.all(np.abs(pr["poles"].real / ru["poles"].real - 1) < 0.01)
-        assert np.all(np.diff(pr["poles"].imag) > 0)
+        pr, ru = parameters.TABLE_4_1[case], rule_case(case)
+        np.testing.assert_allclose(modal.undamped_modes(pr).frequencies,
+                                   modal.undamped_modes(ru).frequencies, rtol=1e-3)
+        z22 = [avc.avc_transfer_matrix(p, "newton")[1, 1] for p in (pr, ru)]
+        zero = [np.max(np.abs(G.zeros())) for G in z22]
+        assert abs(zero[0] / zero[1] - 1) < 1e-3
+        poles = [np.sort_complex(G.poles()[G.poles().imag > 0]) for G in z22]
+        assert np.all(np.abs(poles[0].real / poles[1].real - 1) < 0.01)
 
 
 def test_impact_force_of_eq_3_6():

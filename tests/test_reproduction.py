@@ -222,8 +222,6 @@ def test_status_counts_and_tables_add_up(full_ledger, entries):
     rows = full_ledger
     counts = ldg.status_counts(rows)
     assert sum(sum(c.values()) for c in counts.values()) == len(rows)
-    table = tb.status_table(rows)
-    assert table.cells[-1][0] == "total" and table.cells[-1][-1] == str(len(rows))
     assert len(tb.ledger_table(rows).cells) == len(rows)
     short = tb.ledger_table(rows, reason_width=20)
     assert all(len(row[-1]) <= 20 for row in short.cells)

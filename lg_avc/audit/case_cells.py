@@ -9,7 +9,7 @@ grid (:func:`grid_fit`, :func:`matlab_grid`). The model hypotheses: a
 (a) as the exact frequency from the roots, (b) as the magnitude at the printed
 frequency, (c) as the true extremum, and as the plot on the grid shows it, for the model
 as printed and under each hypothesis. Also Appendix A: the printed modal form of the LG
-before AVC (eq. A.8-A.12) against the forms built properly.
+before AVC (eq. A.8-A.12).
 """
 
 from __future__ import annotations
@@ -23,21 +23,20 @@ import scipy.optimize
 
 from lg_avc.assumptions import DAMPING_RATIO, TABLE_TOLERANCE
 from lg_avc.audit.printed import PRINTED_VALUES, PrintedValue, printed_value, printed_values
-from lg_avc.core.avc import avc_state_space, before_avc_state_space, before_avc_transfer_function, force_matrix
+from lg_avc.core.avc import avc_state_space, before_avc_state_space, force_matrix
 from lg_avc.core.frequency import frequency_response, magnitude_db, round_significant, significant_half_unit
 from lg_avc.core.logspace import LogspaceFit, LogspaceGrid, fit_logspace
 from lg_avc.core.parameters import AVCParameters, CASES, CASE_RULE, get_case
 from lg_avc.core.resolved import Extremum
 from lg_avc.core.validation import ParameterError, ParameterSet, checked, choice, flag, param, reject, text
-from lg_avc.studies.case_study import FEATURES, TABLES, before_avc_modal_state_space, check_feature, check_table, exact_feature, sampled_feature
+from lg_avc.studies.case_study import FEATURES, TABLES, check_feature, check_table, exact_feature, sampled_feature
 from lg_avc.studies.methodology import rule_damping_rate
 
 __all__ = ["table_tolerance", "printed_table_frequencies", "grid_fit", "matlab_grid",
            "TABLE_PREFIX", "ModelHypothesis", "AS_PRINTED", "HYPOTHESES", "lg_system",
            "feature_values", "sibling_frequency", "compare_cell", "comparisons",
-           "paired_comparisons", "printed_points", "grid_points", "grid_consistency",
-           "fit_damping_matrix", "coupling_variant_misses", "thesis_before_avc_modal_state_space",
-           "appendix_a_checks"]
+           "grid_consistency", "fit_damping_matrix", "coupling_variant_misses",
+           "thesis_before_avc_modal_state_space"]
 
 
 #: Significant digits of every cell of Tables 6.1 and 6.2 (2.583, 10.84, -1.144, ...).
@@ -282,58 +281,6 @@ def comparisons(table: str, values=PRINTED_VALUES) -> tuple[_CellComparison, ...
     return tuple(compare_cell(pv) for pv in printed_values(TABLE_PREFIX[table], values))
 
 
-def paired_comparisons(table: str, values=PRINTED_VALUES
-                       ) -> list[tuple[_CellComparison, _CellComparison]]:
-    """``(frequency cell, magnitude cell)`` of every printed pole or zero of a table."""
-    cells = comparisons(table, values)
-    freq = {(c.case, c.feature): c for c in cells if c.quantity == "frequency"}
-    return [(freq[(m.case, m.feature)], m) for m in cells if m.quantity == "magnitude"]
-
-
-def printed_points(table: str, values=PRINTED_VALUES) -> dict[str, list[tuple[str, float, float]]]:
-    """The printed (frequency, magnitude) pairs of a table, per case: ``(feature, rad/s, dB)``."""
-    check_table(table)
-    out: dict[str, list[tuple[str, float, float]]] = {}
-    for feature, (_, words) in FEATURES[table].items():
-        for case in CASES:
-            base = f"{TABLE_PREFIX[table]}{case.lower()}.{feature}"
-            out.setdefault(case, []).append((words, printed_value(f"{base}_frequency", values).value,
-                                             printed_value(f"{base}_magnitude", values).value))
-    return out
-
-
-@dataclasses.dataclass(frozen=True)
-class _GridPoint:
-    """A distinct printed frequency (rad/s), the ``index`` and value of the nearest grid
-    point, and half a unit in the 4th significant digit of the printed value."""
-
-    printed: float
-    index: int
-    grid_value: float
-    tolerance: float
-
-    @property
-    def difference(self) -> float:
-        """Grid point minus printed, rad/s."""
-        return self.grid_value - self.printed
-
-    @property
-    def rounds_to_printed(self) -> bool:
-        """The grid point rounds to the printed four digits."""
-        return bool(abs(self.difference) <= self.tolerance * (1 + 1e-9))
-
-
-def grid_points(grid: LogspaceGrid | None = None, values=PRINTED_VALUES) -> list[_GridPoint]:
-    """Each distinct printed frequency against the nearest point of ``grid`` (default
-    :func:`matlab_grid`)."""
-    grid = matlab_grid() if grid is None else grid
-    out = []
-    for f in np.unique([v.value for v in printed_table_frequencies(values)]):
-        i = grid.nearest_index(f)
-        out.append(_GridPoint(float(f), int(i), float(grid.omega[i]), table_tolerance(f)))
-    return out
-
-
 def grid_consistency(grid: LogspaceGrid, values=PRINTED_VALUES) -> int:
     """How many printed frequency cells equal the model's sampled extremum on ``grid``.
 
@@ -425,40 +372,3 @@ def thesis_before_avc_modal_state_space(p: AVCParameters | str,
     F_p2 = force_matrix(p, input_scaling)[1, 1] / math.sqrt(p.M2)
     return ct.ss([[0.0, 1.0], [0.0, 0.0]], [[0.0], [-F_p2]], [[1.0, 0.0]], [[0.0]],
                  inputs=["F2"], outputs=["y_p"], states=["x_p", "x_p_dot"], name="thesis_eq_a11")
-
-
-@dataclasses.dataclass(frozen=True)
-class _AppendixAForm:
-    """One form of the LG before AVC: its upper (or zero) ``pole`` (1/s), ``static_gain``
-    (m per unit input; ``inf`` with a pole at 0) and the largest ``|H - H_A.3| / |H_A.3|``."""
-
-    name: str
-    pole: complex
-    static_gain: float
-    max_relative_difference: float
-
-
-def appendix_a_checks(p: AVCParameters | str, omega=None,
-                      zeta: float = DAMPING_RATIO.value) -> list[_AppendixAForm]:
-    """Appendix A computed: the transfer function (eq. A.3), the state space (eq. A.6, A.7),
-    the modal form built properly (``zeta = 0`` and ``zeta``) and the printed modal form
-    (eq. A.11, A.12), compared on ``omega`` (default :func:`matlab_grid`)."""
-    p = get_case(p)
-    omega = matlab_grid().omega if omega is None else np.asarray(omega, dtype=float)
-    tf = before_avc_transfer_function(p)
-    ref = frequency_response(tf, omega, 0, 0)
-    forms = [
-        ("eq. A.3 transfer function", tf),
-        ("eq. A.6-A.7 state space", before_avc_state_space(p)),
-        ("modal, built properly, ζ = 0", before_avc_modal_state_space(p, 0.0)),
-        (f"modal, built properly, ζ = {zeta:g}", before_avc_modal_state_space(p, zeta)),
-        ("eq. A.11-A.12 as printed", thesis_before_avc_modal_state_space(p)),
-    ]
-    rows = []
-    for name, sys in forms:
-        poles = sorted(np.asarray(sys.poles()), key=lambda z: (-z.imag, z.real))
-        H = frequency_response(sys, omega, 0, 0)
-        static = float(np.real(sys.dcgain())) if np.all(np.abs(poles) > 0) else math.inf
-        rows.append(_AppendixAForm(name, complex(poles[0]), static,
-                                   float(np.max(np.abs(H - ref) / np.abs(ref)))))
-    return rows

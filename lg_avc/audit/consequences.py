@@ -1,7 +1,6 @@
 """What the errata change in numbers: the printed eq. 4.8 against the derived
 characteristic polynomial and its right-half-plane roots, the printed eq. 4.9d
-numerator, the printed modal models of eq. 4.40-4.44 and A.11, and the shift the
-input scaling puts on every dB value.
+numerator and the printed modal models of eq. 4.40-4.44.
 """
 
 from __future__ import annotations
@@ -14,14 +13,11 @@ import sympy as sp
 from lg_avc.assumptions import DAMPING_RATIO
 from lg_avc.audit import symbolic as sy
 from lg_avc.audit.printed_forms import printed_form
-from lg_avc.core.avc import before_avc_transfer_function, characteristic_polynomial, force_matrix
-from lg_avc.core.frequency import frequency_response, magnitude_db
-from lg_avc.core.modal import modal_state_space, undamped_modes
+from lg_avc.core.avc import characteristic_polynomial, force_matrix
+from lg_avc.core.modal import undamped_modes
 from lg_avc.core.parameters import AVCParameters, CASES, get_case
 
-__all__ = ["pole_comparison", "rhp_verdict", "printed_z22", "printed_modal_state_space",
-           "derived_modal_z22", "before_avc_modal_poles", "eq_4_40_state_eigenvalues",
-           "mode_poles", "input_scaling_shift_db"]
+__all__ = ["rhp_verdict", "printed_z22", "printed_modal_state_space", "eq_4_40_state_eigenvalues"]
 
 
 def _at(expr, values: dict):
@@ -58,12 +54,6 @@ def _rhp_count(coefficients, real_only: bool = False, rel_tol: float = 1e-9) -> 
     if real_only:
         rhp &= np.abs(roots.imag) <= rel_tol * scale
     return int(np.count_nonzero(rhp))
-
-
-def pole_comparison(p: AVCParameters | str) -> dict[str, np.ndarray]:
-    """Roots (1/s) of the derived and the two printed characteristic polynomials (eq. 4.8),
-    largest real part first."""
-    return {name: np.sort_complex(np.roots(a))[::-1] for name, a in _polynomials(p).items()}
 
 
 def rhp_verdict(cases=CASES) -> list[dict]:
@@ -128,20 +118,6 @@ def printed_modal_state_space(p: AVCParameters | str, zeta: float = DAMPING_RATI
                  states=["xp1", "xp1_dot", "xp2", "xp2_dot"], name="printed_modal")
 
 
-def derived_modal_z22(p: AVCParameters | str, zeta: float = DAMPING_RATIO.value) -> ct.StateSpace:
-    """The derived modal model (two elastic modes), as :func:`printed_modal_state_space`."""
-    return modal_state_space(get_case(p), zeta, "newton")
-
-
-def before_avc_modal_poles(p: AVCParameters | str, zeta: float = 0.0) -> dict[str, np.ndarray]:
-    """Eigenvalues of the printed eq. A.11 and of the derived before-AVC modal model."""
-    printed = np.array(printed_form("eq. A.11")[0], dtype=float)
-    A_sym = sy.modal_state_matrices(before_avc=True)[0]
-    derived = np.array(_at(A_sym, dict(_values(get_case(p)), zeta=zeta)), dtype=float)
-    return {"eq. A.11 as printed": np.sort_complex(np.linalg.eigvals(printed)),
-            "derived": np.sort_complex(np.linalg.eigvals(derived))}
-
-
 def eq_4_40_state_eigenvalues(m: float = 1.0, k: float = 1.0) -> np.ndarray:
     """Eigenvalues (1/s) of the undamped state matrix of the printed eq. 4.40.
 
@@ -151,25 +127,3 @@ def eq_4_40_state_eigenvalues(m: float = 1.0, k: float = 1.0) -> np.ndarray:
     M, K = (np.array(_at(x, {"m": m, "k": k}), dtype=float) for x in printed_form("eq. 4.40"))
     A = np.block([[np.zeros((2, 2)), np.eye(2)], [-np.linalg.solve(M, K), np.zeros((2, 2))]])
     return np.sort_complex(np.linalg.eigvals(A))
-
-
-def mode_poles(poles) -> np.ndarray:
-    """One pole per mode: the upper-half-plane member of each pair, by ascending ``|p|``.
-
-    A real or zero pole stands for itself (a double pole at 0, as in the printed eq. 4.44,
-    appears once as the first mode).
-    """
-    poles = np.asarray(poles, dtype=complex).ravel()
-    order = np.lexsort((-poles.imag, np.round(np.abs(poles), 9)))
-    return poles[order][::2]
-
-
-def input_scaling_shift_db(p: AVCParameters | str, omega: float = 1.0) -> float:
-    """dB of the before-AVC ``z2/F2`` in the thesis input scaling minus in newtons, at
-    ``omega`` (rad/s): ``20 log10 |F2|`` at every frequency, so the sign of a dB value depends
-    on the unit of the input."""
-    p = get_case(p)
-    w = np.array([float(omega)])
-    thesis, newton = (magnitude_db(frequency_response(before_avc_transfer_function(p, u), w)[0, 0])
-                      for u in ("thesis", "newton"))
-    return float(thesis[0] - newton[0])

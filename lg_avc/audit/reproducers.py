@@ -1,4 +1,4 @@
-"""The reproducers of every printed value, in one registry, and the Table 4.1 rule check.
+"""The reproducers of every printed value, in one registry.
 
 A reproducer ``f(printed) -> Reproduction`` recomputes one printed value from the model
 (:mod:`lg_avc.audit.reproduction`). :data:`REPRODUCERS` maps every key of
@@ -9,7 +9,6 @@ reproduction (the thesis gives no formula): its rows rest on ``table_4_1_rule``.
 
 from __future__ import annotations
 
-import dataclasses
 import math
 from collections.abc import Callable, Mapping, Sequence
 from types import MappingProxyType
@@ -26,52 +25,14 @@ from lg_avc.core.frequency import frequency_response, log_grid, printed_resoluti
 from lg_avc.core.parameters import CASES, TABLE_4_1
 from lg_avc.core.resolved import antiresonance_frequencies, resonance_frequencies
 from lg_avc.studies.case_study import exact_feature, sampled_feature
-from lg_avc.studies.methodology import RULE_FIELDS, THESIS_RULE, ParameterRule, harmonic_impact_force, table_4_1_rule
+from lg_avc.studies.methodology import RULE_FIELDS, harmonic_impact_force, table_4_1_rule
 from lg_avc.studies.quarter_car import DEFAULT_H2_WEIGHTS, TABLE_5_1, TABLE_5_3, closed_loop_46, h2_design_46, passive_44, passive_46, semi_active_44, smart_44
 from lg_avc.studies.road import CLAIM_GRID, CLAIM_T, resonance_45, resonance_peaks, road_frequency_response, settling_ratio_44, step_range_45
 
-__all__ = ["table_4_1_check", "REPRODUCERS"]
+__all__ = ["REPRODUCERS"]
 
 
 # --- Chapter III and Table 4.1 ----------------------------------------------------------
-
-@dataclasses.dataclass(frozen=True)
-class _RuleCheck:
-    """One printed Table 4.1 value against the rule (unrounded); ``resolution`` is half a
-    unit of its last printed digit; ``rounded_sum`` (k2 only) printed k1 + printed k3."""
-
-    key: str
-    case: str
-    name: str
-    printed: float
-    rule: float
-    resolution: float
-    follows_rule: bool
-    rounded_sum: float | None = None
-
-    @property
-    def relative_deviation(self) -> float:
-        return (self.printed - self.rule) / self.rule
-
-    @property
-    def follows_rounded_sum(self) -> bool:
-        return self.rounded_sum is not None and abs(self.printed - self.rounded_sum) <= self.resolution
-
-
-def table_4_1_check(values=PRINTED_VALUES, rule: ParameterRule = THESIS_RULE) -> list[_RuleCheck]:
-    """Every printed Table 4.1 stiffness and damping rate against ``rule`` (pass modified
-    ``values`` to see a changed printed value detected)."""
-    by_key = {v.key: v for v in values}
-    out = []
-    for case, p in TABLE_4_1.items():
-        printed = {name: by_key[f"table_4_1.{case.lower()}.{name}"] for name in RULE_FIELDS}
-        v = table_4_1_rule(p.cycle_time, p.M2, rule)
-        for name, pv in printed.items():
-            res = printed_resolution(pv.value)
-            rounded = (printed["k1"].value + printed["k3"].value) if name == "k2" else None
-            out.append(_RuleCheck(pv.key, case, name, pv.value, getattr(v, name), res,
-                                  abs(pv.value - getattr(v, name)) <= res, rounded))
-    return out
 
 
 def _table_4_1(pv: PrintedValue) -> Reproduction:

@@ -37,8 +37,7 @@ from lg_avc.core.resolved import ResolvedResponse
 from lg_avc.core.validation import checked, choice, pattern
 
 __all__ = ["use_style", "case_style", "bode_axes", "declare_magnitude_axes", "exact_peak_handle",
-           "plot_magnitude", "plot_bode", "set_magnitude_limits", "annotate_peak",
-           "plot_with_jumps", "plot_pole_zero", "transfer_matrix_axes", "plot_transfer_matrix",
+           "plot_magnitude", "plot_bode", "set_magnitude_limits", "plot_transfer_matrix",
            "save_figure"]
 
 #: rcParams applied by :func:`use_style`.
@@ -216,58 +215,6 @@ def set_magnitude_limits(ax, bottom: float | None = None, top: float | None = No
                                xytext=(-3.5, -7 - 10 * level), textcoords="offset points",
                                fontsize=8, color=line.get_color(), ha="left", va="center")
             mark.lg_avc_peak_mark = x
-
-
-def annotate_peak(ax, response: ResolvedResponse, peak=None, color=None, offset=(6, 0),
-                  unit: str = "dB", **text_kwargs):
-    """Write the exact value of one peak (default the highest) ``offset`` points from it."""
-    e = response.highest_peak() if peak is None else peak
-    value = "∞" if math.isinf(e.magnitude) else f"{e.magnitude_db:.1f} {unit}"
-    kwargs = dict(fontsize=7.5, color=color, va="center", ha="left" if offset[0] >= 0 else "right")
-    kwargs.update(text_kwargs)
-    return ax.annotate(value, (e.frequency, e.magnitude_db), xytext=offset,
-                       textcoords="offset points", **kwargs)
-
-
-def plot_with_jumps(ax, x, y, ratio: float = 1.15, **line_kwargs):
-    """Draw ``y(x) > 0`` as markers joined by lines, broken where ``y`` jumps by more than
-    the factor ``ratio`` between neighbours (a jump is not drawn as a transition)."""
-    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
-    cut = np.flatnonzero(np.abs(np.log(y[1:] / y[:-1])) > math.log(ratio)) + 1
-    kwargs = {"marker": ".", "markersize": 3, **line_kwargs}
-    return ax.plot(np.insert(x, cut, np.nan), np.insert(y, cut, np.nan), **kwargs)
-
-
-def plot_pole_zero(ax, poles, zeros=(), *, label: str = "", color=None, pole_marker: str = "*"):
-    """Poles as asterisks (``pole_marker``) and zeros as open circles (section 4.2.3)."""
-    poles, zeros = np.asarray(poles), np.asarray(zeros)
-    ax.plot(poles.real, poles.imag, linestyle="none", marker=pole_marker, markersize=10,
-            color=color, label=f"poles {label}".strip())
-    if zeros.size:
-        ax.plot(zeros.real, zeros.imag, linestyle="none", marker="o", markersize=8,
-                markerfacecolor="none", color=color, label=f"zeros {label}".strip())
-    ax.axhline(0.0, color="0.5", linewidth=0.8)
-    ax.axvline(0.0, color="0.5", linewidth=0.8)
-    ax.set_xlabel("Real axis (1/s)")
-    ax.set_ylabel("Imaginary axis (rad/s)")
-
-
-def transfer_matrix_axes(quantity: str = "magnitude", figsize=(9.0, 6.5),
-                         magnitude_unit: str = "dB re 1 m per unit input"):
-    """A 2x2 grid of axes, one per entry ``z_ij`` of the transfer matrix, for its
-    ``"magnitude"`` (dB; magnitude axes) or its ``"phase"`` (deg)."""
-    fig, axes = plt.subplots(2, 2, sharex=True, figsize=figsize)
-    for (i, j), ax in np.ndenumerate(axes):
-        ax.set_xscale("log")
-        ax.set_title(f"$z_{{{i + 1}{j + 1}}}$: $z_{i + 1}$ per unit $F_{j + 1}$")
-        if i == 1:
-            ax.set_xlabel("Frequency (rad/s)")
-        if quantity == "magnitude":
-            ax.set_ylabel(f"Magnitude ({magnitude_unit})")
-            declare_magnitude_axes(ax)
-        else:
-            ax.set_ylabel("Phase (deg)")
-    return fig, axes
 
 
 def plot_transfer_matrix(axes, responses, quantity: str = "magnitude", phase: str = "lag",

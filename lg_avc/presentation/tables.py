@@ -18,13 +18,11 @@ from collections.abc import Iterable, Sequence
 from lg_avc import assumptions
 from lg_avc.audit.claims import VERDICTS, claim_verdicts
 from lg_avc.audit.errata import Confirmation, Erratum, differs, latex, plain_text, shown_latex, shown_text
-from lg_avc.audit.ledger import HypothesisEntry, LEDGER_CATEGORIES, LedgerRow, STRENGTH_MEANINGS, category_counts, status_counts
-from lg_avc.audit.reproduction import STATUSES
+from lg_avc.audit.ledger import HypothesisEntry, LEDGER_CATEGORIES, LedgerRow, category_counts
 from lg_avc.core.validation import checked, choice
 
-__all__ = ["Table", "choices_table", "ledger_table", "status_table", "strength_table",
-           "hypotheses_table", "strength_meanings_table", "ErratumReport", "Formulas",
-           "findings_markdown"]
+__all__ = ["Table", "choices_table", "ledger_table", "strength_table", "hypotheses_table",
+           "ErratumReport", "Formulas", "findings_markdown"]
 
 
 def _format_value(value, spec: str = ".4g") -> str:
@@ -128,17 +126,6 @@ def ledger_table(rows: Iterable[LedgerRow], title: str | None = None,
     )
 
 
-def status_table(rows: Iterable[LedgerRow], by: str = "chapter", title: str | None = None) -> Table:
-    """The ledger's rows per status and group (:func:`lg_avc.audit.ledger.status_counts`),
-    with a total row."""
-    counts = status_counts(rows, by)
-    body = [[group] + [c[s] for s in STATUSES] + [sum(c.values())] for group, c in counts.items()]
-    total = ["total"] + [sum(c[s] for c in counts.values()) for s in STATUSES]
-    body.append(total + [sum(total[1:])])
-    return Table([by] + list(STATUSES) + ["rows"], body,
-                 formats=["s"] + ["d"] * (len(STATUSES) + 1), title=title)
-
-
 #: The thesis order of the ledger's chapters (others follow in order of appearance).
 _CHAPTER_ORDER = ("Abstract", "III", "IV", "V", "VI", "VII", "Appendix A")
 
@@ -178,12 +165,6 @@ def hypotheses_table(entries: Sequence[HypothesisEntry], title: str | None = Non
         formats=["s", "s", "s", "d", "d", "d", "d", "d", ".2g", ".2g", "s", "s"],
         title=title,
     )
-
-
-def strength_meanings_table(title: str | None = None) -> Table:
-    """What each strength word means (the rule that computes it)."""
-    return Table(["strength", "meaning"], [[k, v] for k, v in STRENGTH_MEANINGS.items()],
-                 formats=["s", "s"], title=title)
 
 
 def _lhs(lhs: str) -> str:

@@ -23,12 +23,12 @@ import numpy as np
 from lg_avc.assumptions import DAMPING_RATIO, MASS_SPLIT, POLYTROPIC_INDEX, PRA_TRAVEL, TABLE_4_1_RULE, TRAPPED_LENGTH, TRAPPED_PRESSURE
 from lg_avc.core.avc import avc_transfer_matrix
 from lg_avc.core.frequency import frequency_response
-from lg_avc.core.modal import undamped_modes
 from lg_avc.core.parameters import AVCParameters, get_case
-from lg_avc.core.resolved import ResolvedResponse, oscillatory_roots, resolved_response
 from lg_avc.core.validation import POSITIVE, ParameterError, ParameterSet, checked, instance, param, real, reject
 
-__all__ = ["RULE_FIELDS", "ParameterRule", "THESIS_RULE", "rule_damping_rate", "table_4_1_rule", "rule_consequences", "pra_mass", "OperatingStroke", "harmonic_impact_force", "cycle_rate_response", "resolved_cycle_rate_response", "AirSpring", "TABLE_A_1_AIR_SPRING", "air_spring_force", "air_spring_stiffness"]
+__all__ = ["RULE_FIELDS", "ParameterRule", "THESIS_RULE", "rule_damping_rate", "table_4_1_rule",
+           "pra_mass", "OperatingStroke", "harmonic_impact_force", "cycle_rate_response",
+           "AirSpring", "TABLE_A_1_AIR_SPRING", "air_spring_force", "air_spring_stiffness"]
 
 
 #: The Table 4.1 entries the rule gives.
@@ -90,33 +90,6 @@ def table_4_1_rule(cycle_time: float, M2: float = 25.0,
     return _RuleValues(cycle_time, k1, k2, k3, rule_damping_rate(k2, M2, rule.zeta))
 
 
-def _rule_parameters(case: str | AVCParameters, rule: ParameterRule = THESIS_RULE) -> AVCParameters:
-    """A Table 4.1 case with ``k1, k2, k3, c`` replaced by the unrounded rule values."""
-    p = get_case(case)
-    v = table_4_1_rule(p.cycle_time, p.M2, rule)
-    return p.replace(k1=v.k1, k2=v.k2, k3=v.k3, c=v.c)
-
-
-def rule_consequences(case: str | AVCParameters) -> dict[str, dict[str, np.ndarray]]:
-    """What the printed values that break the rule change in the model.
-
-    Returns
-    -------
-    dict
-        ``{"printed": {...}, "rule": {...}}``, each with ``poles`` (the upper
-        pole of each mode of ``z22``, lowest first, 1/s), ``natural_frequencies``
-        (rad/s) and ``lg_zero`` (``|zero|`` of ``z22``, ``sqrt((k1 + k2)/M1)``
-        undamped, rad/s).
-    """
-    out = {}
-    for label, p in (("printed", get_case(case)), ("rule", _rule_parameters(case))):
-        G = avc_transfer_matrix(p, "newton")
-        out[label] = {"poles": oscillatory_roots(G[1, 1].poles()),
-                      "natural_frequencies": undamped_modes(p).frequencies,
-                      "lg_zero": float(np.max(np.abs(G[1, 1].zeros())))}
-    return out
-
-
 def pra_mass(M2: float = 25.0, lg_block_over_pra: float = THESIS_RULE.lg_block_over_pra) -> float:
     """PRA mass, kg, if ``M2`` (kg) is PRA plus block with block/PRA = ``lg_block_over_pra``.
 
@@ -161,19 +134,6 @@ def cycle_rate_response(case: str | AVCParameters, ratio: np.ndarray) -> np.ndar
     p = get_case(case)
     omega = np.asarray(ratio, dtype=float) * p.operating_frequency
     return p.k3 * frequency_response(avc_transfer_matrix(p, "newton"), omega, "z2", "F2")
-
-
-def resolved_cycle_rate_response(case: str | AVCParameters, ratio_min: float,
-                                 ratio_max: float) -> ResolvedResponse:
-    """:func:`cycle_rate_response` on a resolving grid with its exact peaks and dips.
-
-    Frequency: the ratio ``omega / (2 pi / T)`` (unit "1"); response ``k3 z22``.
-    """
-    p = get_case(case)
-    w_op = p.operating_frequency
-    r = resolved_response(avc_transfer_matrix(p, "newton"), ratio_min * w_op, ratio_max * w_op,
-                          "z2", "F2")
-    return r.scaled(1.0 / w_op, p.k3, "1")
 
 
 @dataclasses.dataclass(frozen=True)
