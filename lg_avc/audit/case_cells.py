@@ -28,7 +28,7 @@ from lg_avc.core.frequency import frequency_response, magnitude_db, round_signif
 from lg_avc.core.logspace import LogspaceFit, LogspaceGrid, fit_logspace
 from lg_avc.core.parameters import AVCParameters, CASES, CASE_RULE, get_case
 from lg_avc.core.resolved import Extremum
-from lg_avc.core.validation import ParameterError, ParameterSet, checked, choice, flag, param, reject, text
+from lg_avc.core.validation import ParameterError, ParameterSet, Rule, checked, choice, param, reject, text
 from lg_avc.studies.case_study import FEATURES, TABLES, check_feature, check_table, exact_feature, sampled_feature
 from lg_avc.studies.methodology import rule_damping_rate
 
@@ -81,6 +81,15 @@ def matlab_grid() -> LogspaceGrid:
     return fit.best
 
 
+def _flag(value) -> bool:
+    if not isinstance(value, (bool, np.bool_)):
+        raise ValueError
+    return bool(value)
+
+
+_FLAG = Rule("True or False", _flag)
+
+
 @dataclasses.dataclass(frozen=True)
 class ModelHypothesis(ParameterSet):
     """A stated guess at what the author simulated, applied to Table 4.1.
@@ -102,9 +111,9 @@ class ModelHypothesis(ParameterSet):
 
     name: str = param(text())
     description: str = param(text())
-    k2_parallel: bool = param(flag(), False)
+    k2_parallel: bool = param(_FLAG, False)
     dropped_coupling: str | None = param(choice((None, "lg", "lm")), None)
-    c_rule: bool = param(flag(), False)
+    c_rule: bool = param(_FLAG, False)
 
     def parameters(self, p: AVCParameters | str) -> AVCParameters:
         """Table 4.1 parameters as the hypothesis reads them."""

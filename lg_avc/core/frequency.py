@@ -9,12 +9,25 @@ import control as ct
 import decimal
 import numpy as np
 
-from lg_avc.core.validation import FREQUENCIES_RULE, POSITIVE, SIGNAL_RULE, SYSTEM_RULE, UnknownNameError, checked, integer, reject
+from lg_avc.core.validation import POSITIVE, Rule, SIGNAL_RULE, SYSTEM_RULE, UnknownNameError, array, checked, integer, reject
 
 __all__ = ["log_grid", "frequency_response", "magnitude_db", "phase_deg", "lag_phase_deg", "db_ratio", "round_significant", "significant_half_unit", "printed_resolution", "chop"]
 
 # Most points of a log_grid: more is a typing error, not a finer plot (160 MB per channel).
 _MAX_GRID_POINTS = 10_000_000
+
+_NONNEGATIVE_ARRAY = array(ge=0)
+
+
+def _frequencies(value) -> np.ndarray:
+    a = _NONNEGATIVE_ARRAY.test(value)
+    if a.ndim > 1:
+        raise ValueError
+    return np.atleast_1d(a)
+
+
+#: Frequencies of a response: a number or a 1-D array, rad/s, >= 0.
+_FREQUENCIES_RULE = Rule("a frequency or a 1-D array of finite frequencies >= 0 (rad/s)", _frequencies)
 
 
 @checked(w_min=POSITIVE, w_max=POSITIVE, points_per_decade=integer(ge=1))
@@ -44,7 +57,7 @@ def _signal_index(labels_index: dict, key, kind: str, sys, owner: str) -> int:
     return int(key)
 
 
-@checked(sys=SYSTEM_RULE, omega=FREQUENCIES_RULE, output=SIGNAL_RULE, input=SIGNAL_RULE)
+@checked(sys=SYSTEM_RULE, omega=_FREQUENCIES_RULE, output=SIGNAL_RULE, input=SIGNAL_RULE)
 def frequency_response(sys: ct.LTI, omega, output=None, input=None) -> np.ndarray:
     """Complex frequency response ``G(j omega)``, vectorised over ``omega`` (rad/s).
 

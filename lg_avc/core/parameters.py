@@ -10,7 +10,7 @@ import numpy as np
 from collections.abc import Iterator, Mapping
 from typing import Any
 
-from lg_avc.core.validation import FINITE, NONNEGATIVE, POSITIVE, ParameterError, ParameterSet, Rule, checked, entry, optional, param
+from lg_avc.core.validation import FINITE, NONNEGATIVE, POSITIVE, ParameterError, ParameterSet, Rule, checked, choice, optional, param
 
 __all__ = ["AVCParameters", "ParameterTable", "CASES", "TABLE_4_1", "get_case", "CASE_RULE", "OPERATING_CASE_RULE"]
 
@@ -125,9 +125,19 @@ TABLE_4_1 = ParameterTable(
     },
 )
 
+_CASE_NAME = choice(tuple(TABLE_4_1))
+
+
+def _case(value: Any) -> AVCParameters:
+    if isinstance(value, AVCParameters):
+        return value
+    if isinstance(value, str):
+        return TABLE_4_1[_CASE_NAME.test(value)]
+    raise TypeError
+
+
 #: A Table 4.1 case name or an :class:`AVCParameters` (the argument arrives as the parameters).
-CASE_RULE = entry(TABLE_4_1, AVCParameters,
-                  "a Table 4.1 case name ('3BM', '5BM', '3BC') or an AVCParameters")
+CASE_RULE = Rule("a Table 4.1 case name ('3BM', '5BM', '3BC') or an AVCParameters", _case)
 
 
 def _operating(value: Any) -> AVCParameters:

@@ -13,14 +13,41 @@ import control as ct
 import dataclasses
 import math
 import numpy as np
+from collections.abc import Mapping
 
 from lg_avc.assumptions import RESOLVED_GRID
 from lg_avc.core.frequency import _signal_index, frequency_response, lag_phase_deg, log_grid, magnitude_db
-from lg_avc.core.validation import BAND_RULE, POSITIVE, ROOTS_RULE, ParameterError, Rule, SIGNAL_RULE, SYSTEM_RULE, array, checked, choice, integer, reject, text
+from lg_avc.core.validation import POSITIVE, ParameterError, Rule, SIGNAL_RULE, SYSTEM_RULE, array, checked, choice, integer, reject, text
 
 __all__ = ["oscillatory_roots", "natural_frequencies", "damping_ratios", "resonance_frequencies", "antiresonance_frequencies", "Extremum", "sampled_extremum", "peak_search", "resolving_grid", "refine_extrema", "ResolvedResponse", "resolved_response", "sampled_response", "resolved_matrix", "refine_gains"]
 
 _KIND = choice(("max", "min"))
+
+
+def _band(value) -> tuple[float, float]:
+    if isinstance(value, (str, bytes, Mapping)):
+        raise TypeError
+    lo, hi = value
+    lo, hi = POSITIVE.test(lo), POSITIVE.test(hi)
+    if not lo < hi:
+        raise ValueError
+    return lo, hi
+
+
+#: A band ``(w_lo, w_hi)``, rad/s, ``0 < w_lo < w_hi``.
+_BAND_RULE = Rule("a pair (low, high) of finite real numbers > 0 with low < high", _band)
+_COMPLEX_ARRAY = array(dtype=complex, nonempty=False)
+
+
+def _roots(value) -> np.ndarray:
+    a = _COMPLEX_ARRAY.test(value)
+    if a.ndim > 1:
+        raise ValueError
+    return np.atleast_1d(a)
+
+
+#: Poles or zeros: a number or a 1-D array of finite complex numbers.
+_ROOTS_RULE = Rule("a 1-D array of finite complex numbers (poles or zeros)", _roots)
 # Relative size of Re r below which a root counts as undamped.
 _UNDAMPED = 1e-13
 
@@ -82,7 +109,7 @@ def sampled_extremum(omega, H, band=None, kind: str = "max") -> Extremum:
     the grid shows."""
     kind = _KIND("sampled_extremum", "kind", kind)
     omega, mag = np.asarray(omega, dtype=float), np.abs(np.asarray(H))
-    lo, hi = (omega[0], omega[-1]) if band is None else BAND_RULE("sampled_extremum", "band", band)
+    lo, hi = (omega[0], omega[-1]) if band is None else _BAND_RULE("sampled_extremum", "band", band)
     inside = np.flatnonzero((omega >= lo) & (omega <= hi))
     if inside.size == 0:
         reject("sampled_extremum", "band", f"a band holding a point of omega "
@@ -99,7 +126,7 @@ def peak_search(sys: ct.LTI, band, kind: str = "max", output=None, input=None,
     then a zoom on the best point; an undamped pole gives ``inf``, an undamped zero 0.
     """
     kind = _KIND("peak_search", "kind", kind)
-    lo, hi = BAND_RULE("peak_search", "band", band)
+    lo, hi = _BAND_RULE("peak_search", "band", band)
     siso = _siso(sys, output, input, "peak_search")
     roots = oscillatory_roots(siso.poles() if kind == "max" else siso.zeros())
     in_band = roots[(roots.imag >= lo) & (roots.imag <= hi)]
@@ -146,7 +173,7 @@ def _upper_roots(roots) -> np.ndarray:
     return roots[roots.imag > 0]
 
 
-@checked(roots=ROOTS_RULE, w_min=POSITIVE, w_max=_W_MAX, points_per_decade=integer(ge=1),
+@checked(roots=_ROOTS_RULE, w_min=POSITIVE, w_max=_W_MAX, points_per_decade=integer(ge=1),
          finest=POSITIVE, points_per_octave=integer(ge=1), reach=POSITIVE)
 def resolving_grid(roots, w_min: float, w_max: float,
                    points_per_decade: int = RESOLVED_GRID["points_per_decade"],

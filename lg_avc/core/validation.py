@@ -17,14 +17,16 @@ import math
 import numbers
 import operator
 import numpy as np
-import re
 import reprlib
 from collections.abc import Callable, Iterable, Mapping
 from types import MappingProxyType
 from typing import Any
 
 
-__all__ = ["ParameterError", "UnknownNameError", "Rule", "real", "integer", "integers", "choice", "instance", "array", "text", "flag", "optional", "sequence", "entry", "pattern", "mapping", "any_of", "POSITIVE", "NONNEGATIVE", "FINITE", "param", "ParameterSet", "reject", "checked", "SYSTEM_RULE", "STATE_SPACE_RULE", "FREQUENCIES_RULE", "BAND_RULE", "SIGNAL_RULE", "ROOTS_RULE", "TIMES_RULE"]
+__all__ = ["ParameterError", "UnknownNameError", "Rule", "real", "integer", "integers", "choice",
+           "instance", "array", "text", "optional", "any_of", "POSITIVE", "NONNEGATIVE", "FINITE",
+           "param", "ParameterSet", "reject", "checked", "SYSTEM_RULE", "STATE_SPACE_RULE",
+           "SIGNAL_RULE"]
 
 
 class ParameterError(ValueError):
@@ -203,86 +205,9 @@ def text(nonempty: bool = True) -> Rule:
                  lambda v: isinstance(v, str) and (bool(v) or not nonempty))
 
 
-def flag() -> Rule:
-    """``True`` or ``False`` (NumPy booleans accepted, numbers refused)."""
-    return _rule("True or False", lambda v: isinstance(v, (bool, np.bool_)), bool)
-
-
 def optional(rule: Rule) -> Rule:
     """``None`` or a value that passes ``rule``."""
     return Rule(f"None or {rule.wanted}", lambda v: None if v is None else rule.test(v))
-
-
-def _plural(wanted: str) -> str:
-    """``"a finite real number > 0"`` -> ``"finite real numbers > 0"``."""
-    for one, many in (("a finite real number", "finite real numbers"), ("an integer", "integers"),
-                      ("a non-empty string", "non-empty strings"), ("a string", "strings")):
-        if wanted.startswith(one):
-            return many + wanted[len(one):]
-    return f"values that are {wanted}"
-
-
-def _pair(rule: Rule, increasing: bool = True) -> Rule:
-    """Two values ``(low, high)`` passing ``rule``, ``low < high`` (returned as a tuple)."""
-    wanted = f"a pair (low, high) of {_plural(rule.wanted)}" + \
-        (" with low < high" if increasing else "")
-
-    def test(value):
-        if isinstance(value, (str, bytes, Mapping)):
-            raise TypeError
-        lo, hi = value
-        lo, hi = rule.test(lo), rule.test(hi)
-        if increasing and not lo < hi:
-            raise ValueError
-        return lo, hi
-
-    return Rule(wanted, test)
-
-
-def sequence(rule: Rule, nonempty: bool = True, unique: bool = False) -> Rule:
-    """A sequence (not a string) of values passing ``rule``, returned as a tuple."""
-    wanted = ("a non-empty " if nonempty else "a ") + f"sequence of {_plural(rule.wanted)}" + \
-        (" without repeats" if unique else "")
-
-    def test(value):
-        if isinstance(value, (str, bytes, Mapping)) or not isinstance(value, Iterable):
-            raise TypeError
-        items = tuple(rule.test(v) for v in value)
-        if (nonempty and not items) or (unique and len(set(items)) != len(items)):
-            raise ValueError
-        return items
-
-    return Rule(wanted, test)
-
-
-def entry(table: Mapping, cls: type, words: str | None = None) -> Rule:
-    """An instance of ``cls``, or the key of a row of ``table`` (returned as the row)."""
-    wanted = words or f"one of {', '.join(repr(k) for k in table)} or an instance of {cls.__name__}"
-
-    def test(value):
-        if isinstance(value, cls):
-            return value
-        if isinstance(value, str):
-            if value in tuple(table):
-                return table[value]
-            raise _Unknown
-        raise TypeError
-
-    return Rule(wanted, test)
-
-
-def pattern(regex: str, words: str) -> Rule:
-    """A string matching ``regex`` in full (``words`` describes it)."""
-    compiled = re.compile(regex)
-    return _rule(words, lambda v: isinstance(v, str) and compiled.fullmatch(v) is not None)
-
-
-def mapping(keys: Rule | None = None, values: Rule | None = None) -> Rule:
-    """A mapping (returned as a ``dict``) whose keys and values pass the rules given."""
-    return _rule("a mapping" + (f" from {keys.wanted}" if keys else "")
-                 + (f" to {values.wanted}" if values else ""), lambda v: isinstance(v, Mapping),
-                 lambda v: {(keys.test(k) if keys else k): (values.test(x) if values else x)
-                            for k, x in v.items()})
 
 
 def any_of(*rules: Rule) -> Rule:
@@ -403,28 +328,5 @@ def _checking(fn: Callable, rules: Mapping[str, Rule], owner: str) -> Callable:
 SYSTEM_RULE = instance((ct.StateSpace, ct.TransferFunction),
                        "a python-control system (StateSpace or TransferFunction)")
 STATE_SPACE_RULE = instance(ct.StateSpace, "a python-control StateSpace")
-
-
-def _one_dimensional(rule: Rule) -> Callable:
-    def test(value):
-        a = rule.test(value)
-        if a.ndim > 1:
-            raise ValueError
-        return np.atleast_1d(a)
-    return test
-
-
-#: Frequencies of a response: a number or a 1-D array, rad/s, >= 0.
-FREQUENCIES_RULE = Rule("a frequency or a 1-D array of finite frequencies >= 0 (rad/s)",
-                        _one_dimensional(array(ge=0)))
-#: A band ``(w_lo, w_hi)``, rad/s, ``0 < w_lo < w_hi``.
-BAND_RULE = _pair(POSITIVE)
 #: One input or output of a system: its name or index.
 SIGNAL_RULE = optional(any_of(text(), integer(ge=0)))
-#: Poles or zeros: a number or a 1-D array of finite complex numbers.
-ROOTS_RULE = Rule("a 1-D array of finite complex numbers (poles or zeros)",
-                  _one_dimensional(array(dtype=complex, nonempty=False)))
-#: Sample times: 1-D, strictly increasing, from t >= 0 (s).
-TIMES_RULE = array(ndim=1, ge=0, increasing=True)
-
-

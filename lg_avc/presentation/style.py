@@ -24,6 +24,7 @@ from __future__ import annotations
 import io
 import math
 import os
+import re
 import sys
 import tempfile
 from pathlib import Path
@@ -34,7 +35,7 @@ import numpy as np
 
 from lg_avc.core.frequency import lag_phase_deg, magnitude_db, phase_deg
 from lg_avc.core.resolved import ResolvedResponse
-from lg_avc.core.validation import checked, choice, pattern
+from lg_avc.core.validation import Rule, checked, choice
 
 __all__ = ["use_style", "case_style", "bode_axes", "declare_magnitude_axes", "exact_peak_handle",
            "plot_magnitude", "plot_bode", "set_magnitude_limits", "plot_transfer_matrix",
@@ -239,9 +240,17 @@ def plot_transfer_matrix(axes, responses, quantity: str = "magnitude", phase: st
 
 
 #: A figure's name: the thesis figure number or ``ext`` and the chapter, and a slug.
-_FIGURE_NAME = pattern(r"(fig|ext)[0-9A-Z]+_[0-9]{2}[a-z]?_[a-z0-9_]+",
-                       "a figure name like 'fig4_05_root_locus' or 'ext7_01_operating_point' "
-                       "(lower-case slug)")
+_FIGURE_NAME_PATTERN = re.compile(r"(fig|ext)[0-9A-Z]+_[0-9]{2}[a-z]?_[a-z0-9_]+")
+
+
+def _figure_name(value: str) -> str:
+    if not (isinstance(value, str) and _FIGURE_NAME_PATTERN.fullmatch(value)):
+        raise ValueError
+    return value
+
+
+_FIGURE_NAME = Rule("a figure name like 'fig4_05_root_locus' or 'ext7_01_operating_point' "
+                    "(lower-case slug)", _figure_name)
 
 
 def _figures_folder() -> Path:

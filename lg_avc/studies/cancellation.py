@@ -22,7 +22,7 @@ from lg_avc.core.avc import AVC_INPUTS, AVC_STATES, avc_state_space, damping_mat
 from lg_avc.core.frequency import db_ratio, frequency_response
 from lg_avc.core.lti import mechanical_state_space
 from lg_avc.core.parameters import AVCParameters, CASE_RULE, get_case
-from lg_avc.core.validation import POSITIVE, STATE_SPACE_RULE, UnknownNameError, any_of, array, checked, choice, instance, integer, integers, mapping, optional, reject, text
+from lg_avc.core.validation import POSITIVE, Rule, STATE_SPACE_RULE, UnknownNameError, any_of, array, checked, choice, instance, integer, integers, optional, reject, text
 from lg_avc.studies.impact import ImpactProfile, harmonic_signal
 
 __all__ = ["LOOP_OUTPUTS", "avc_plant", "collocated_plant", "transmitted_force", "HarmonicResponse", "harmonic_response", "closed_loop_harmonic_response", "cancelling_counter_force", "STRATEGY_LABELS", "operating_point", "PeriodicSimulation", "simulate_periodic", "tracking_residual_db", "PERTURBED_FIELDS"]
@@ -287,8 +287,22 @@ def _exosystem(omega: float, orders: np.ndarray, phasors: Mapping) -> ct.StateSp
                  states=[f"{f}{h}" for h in orders for f in ("cos", "sin")], name="exosystem")
 
 
+_PHASORS = array(dtype=complex, ndim=1)
+_NAME = text()
+
+
+def _input_phasors(value) -> dict:
+    if not isinstance(value, Mapping):
+        raise ValueError
+    return {_NAME.test(k): _PHASORS.test(x) for k, x in value.items()}
+
+
+_INPUT_PHASORS = Rule("a mapping from a non-empty string to a 1-D array of finite complex numbers",
+                      _input_phasors)
+
+
 @checked(plant=STATE_SPACE_RULE, omega=POSITIVE, orders=integers(ge=1),
-         input_phasors=mapping(keys=text(), values=array(dtype=complex, ndim=1)),
+         input_phasors=_INPUT_PHASORS,
          samples_per_cycle=integer(ge=4), cycles=integer(ge=1))
 def simulate_periodic(plant: ct.StateSpace, omega: float, orders, input_phasors: Mapping,
                       *, samples_per_cycle: int = 64, cycles: int = 2) -> PeriodicSimulation:

@@ -23,11 +23,12 @@ import math
 import numpy as np
 import scipy.linalg
 import scipy.signal
+from collections.abc import Iterable, Mapping
 
 from lg_avc.assumptions import FXLMS_SETTINGS
 from lg_avc.core.frequency import db_ratio, frequency_response
 from lg_avc.core.parameters import AVCParameters, OPERATING_CASE_RULE, get_case
-from lg_avc.core.validation import FINITE, NONNEGATIVE, POSITIVE, ParameterSet, Rule, checked, choice, instance, integer, integers, optional, param, real, reject, sequence
+from lg_avc.core.validation import FINITE, NONNEGATIVE, POSITIVE, ParameterSet, Rule, checked, choice, instance, integer, integers, optional, param, real, reject
 from lg_avc.studies.cancellation import HarmonicResponse, LOOP_OUTPUTS, avc_plant, harmonic_response
 from lg_avc.studies.impact import ImpactProfile, harmonic_content
 
@@ -273,7 +274,19 @@ _RUN = Rule("a run (plant, model or None, model_phase_deg, model_gain): Table 4.
             "AVCParameters with a cycle_time, a finite phase (deg) and a gain > 0", _run)
 
 
-@checked(runs=sequence(_RUN), profile=instance(ImpactProfile), settings=instance(FXLMSSettings))
+def _runs(value) -> tuple:
+    if isinstance(value, (str, bytes, Mapping)) or not isinstance(value, Iterable):
+        raise TypeError
+    runs = tuple(_RUN.test(v) for v in value)
+    if not runs:
+        raise ValueError
+    return runs
+
+
+_RUNS = Rule("a non-empty sequence of values that are " + _RUN.wanted, _runs)
+
+
+@checked(runs=_RUNS, profile=instance(ImpactProfile), settings=instance(FXLMSSettings))
 def simulate_fxlms_batch(runs, profile: ImpactProfile,
                          settings: FXLMSSettings = FXLMSSettings()) -> list[FXLMSResult]:
     """Simulate several cancellers side by side, sample by sample (one loop over the samples).

@@ -16,7 +16,7 @@ import numpy as np
 from lg_avc.assumptions import SETTLING_BAND
 from lg_avc.core.frequency import frequency_response, log_grid, magnitude_db
 from lg_avc.core.resolved import ResolvedResponse, resolved_response
-from lg_avc.core.validation import FINITE, POSITIVE, STATE_SPACE_RULE, TIMES_RULE, ParameterError, Rule, UnknownNameError, array, checked, choice, reject, text
+from lg_avc.core.validation import FINITE, POSITIVE, STATE_SPACE_RULE, ParameterError, Rule, UnknownNameError, array, checked, choice, reject, text
 from lg_avc.studies.quarter_car import TABLE_5_1, closed_loop_45, passive_44, passive_45
 
 __all__ = ["ROADS", "CLAIM_GRID", "CLAIM_T", "channel_response", "road_frequency_response", "resolved_road_response", "road_step_response", "settling_time", "resonance_peaks", "steady_state", "highest_peak", "settling_ratio_44", "step_range_45", "resonance_45"]
@@ -24,6 +24,8 @@ __all__ = ["ROADS", "CLAIM_GRID", "CLAIM_T", "channel_response", "road_frequency
 
 #: What a unit road input is: 1 m/s of road velocity or 1 m of road displacement.
 ROADS = ("velocity", "displacement")
+#: Sample times: 1-D, strictly increasing, from t >= 0 (s).
+_TIMES_RULE = array(ndim=1, ge=0, increasing=True)
 
 #: Frequency grid of the claim computations, rad/s (0.01-10^4 rad/s, 2000 per decade).
 CLAIM_GRID = log_grid(1e-2, 1e4, 2000)
@@ -141,7 +143,7 @@ def _step_or_impulse(A, b, c, d, t, kind: str) -> np.ndarray:
     return np.where(t == 0.0, float(c @ b), np.real(E @ gains))
 
 
-@checked(sys=STATE_SPACE_RULE, t=TIMES_RULE, output=text(), road=choice(ROADS), amplitude=FINITE)
+@checked(sys=STATE_SPACE_RULE, t=_TIMES_RULE, output=text(), road=choice(ROADS), amplitude=FINITE)
 def road_step_response(sys: ct.StateSpace, t, output: str, road: str = "velocity",
                        amplitude: float = 1.0) -> _RoadResponse:
     """Response of ``output`` to a step of road velocity (m/s) or displacement (m) of ``amplitude``.
