@@ -265,7 +265,7 @@ def test_hinf_closed_loop_is_stable_and_meets_its_norm_bound(designs):
     assert np.max(sigma) <= h.gamma * (1 + 1e-6)
     # the physical loop is stable on the nominal and on every +/-20 % plant
     assert np.max(np.linalg.eigvals(h.closed_loop().A).real) < 0
-    for field in cn.PERTURBED_FIELDS:
+    for field in ("k1", "k2", "k3", "c"):
         assert np.all(fb.closed_loop_sensitivity(h, field, [0.8, 1.2])[1] < 0)
 
 
@@ -273,7 +273,7 @@ def test_closed_loop_sensitivity_equals_rebuilt_perturbed_loops(designs):
     w = [P.operating_frequency]
     factors = np.array([0.8, 1.0, 1.2])
     for d in (designs[0], designs[2]):
-        for field in cn.PERTURBED_FIELDS:
+        for field in ("k1", "k2", "k3", "c"):
             att, pole = fb.closed_loop_sensitivity(d, field, factors)
             for f, a, re in zip(factors, att, pole):
                 q = P.replace(**{field: getattr(P, field) * f})

@@ -10,7 +10,7 @@ import io
 import pytest
 
 from lg_avc.audit import claims
-from lg_avc.audit.claims import VERDICTS, Evidence, verdict
+from lg_avc.audit.claims import VERDICTS, verdict
 from catalog import readme_with_findings   # tools/ (on the path from conftest.py)
 from lg_avc.presentation.tables import findings_markdown
 
@@ -20,11 +20,9 @@ def verdicts():
     return claims.claim_verdicts()
 
 
-def evidence(holds, caveat=""):
-    return Evidence("q", 1.0, "", "c", holds, caveat, "nb")
-
-
-def test_the_verdict_follows_the_evidence():
+def test_the_verdict_follows_the_evidence(verdicts):
+    evidence = lambda holds, caveat="": dataclasses.replace(  # noqa: E731
+        verdicts[0].evidence, holds=holds, caveat=caveat)
     assert verdict(evidence(None)) == "cannot be checked"
     assert verdict(evidence(False, "some caveat")) == "does not hold"
     assert verdict(evidence(True)) == "holds"
@@ -61,11 +59,6 @@ def test_the_headline_verdicts(verdicts):
     resonance = by["abstract_resonance"].evidence
     assert resonance.value == pytest.approx(60.7, abs=0.05)
     assert "1082 m" in resonance.caveat
-
-
-def test_a_claim_whose_evidence_changes_changes_its_verdict():
-    flipped = dataclasses.replace(claims.CLAIMS[0], evidence=lambda: evidence(False))
-    assert verdict(flipped.evidence()) == "does not hold"
 
 
 def test_mode_1_carries_most_of_the_h2_norm():

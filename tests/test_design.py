@@ -190,7 +190,6 @@ def test_adaptive_absorber_tracks_and_its_emulation_force_vanishes_at_the_tuning
 # --- the actuator -----------------------------------------------------------------
 
 def test_the_forcer_is_the_thesis_split_of_the_lm():
-    assert actuator.forcer_mass() == pytest.approx(2.9)
     assert actuator.InertialActuator().forcer_mass == pytest.approx(2.9)
 
 

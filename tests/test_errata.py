@@ -61,7 +61,7 @@ def test_every_erratum_holds_and_every_confirmation_agrees():
 
 
 def test_ids_unique_and_fields_valid():
-    entries = er.all_errata() + er.all_confirmed()
+    entries = er.ERRATA + er.CONFIRMED
     ids = [e.id for e in entries]
     assert len(ids) == len(set(ids))
     for e in er.ERRATA + er.CONFIRMED:
@@ -77,8 +77,8 @@ def test_audit_covers_the_required_equations():
         assert required in located, required
 
 
-def test_all_errata_collects_chapter_v():
-    chapters = {e.chapter for e in er.all_errata()}
+def test_the_errata_collect_chapter_v():
+    chapters = {e.chapter for e in er.ERRATA}
     assert {"IV", "V"} <= chapters
 
 

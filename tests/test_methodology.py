@@ -28,7 +28,7 @@ def rule_breaks(values=PRINTED_VALUES):
     out = set()
     for case, p in parameters.TABLE_4_1.items():
         rule = lm.table_4_1_rule(p.cycle_time, p.M2)
-        for name in lm.RULE_FIELDS:
+        for name in ("k1", "k2", "k3", "c"):
             pv = printed_value(f"table_4_1.{case.lower()}.{name}", values)
             if abs(pv.value - getattr(rule, name)) > fr.printed_resolution(pv.value):
                 out.add(pv.key)

@@ -6,6 +6,7 @@ from types import SimpleNamespace
 import control as ct
 import numpy as np
 import pytest
+import sympy as sp
 
 from lg_avc.core import frequency as fr
 from lg_avc.core import lti
@@ -18,7 +19,6 @@ from lg_avc.audit.printed import printed_values
 from lg_avc.audit import errata as er
 from lg_avc.audit import claims
 from lg_avc.audit.errata import differs
-from lg_avc.audit.errata import all_errata
 from lg_avc.audit import reproducers as rp
 from lg_avc.audit import symbolic as sy
 from lg_avc.studies import quarter_car as qc
@@ -121,6 +121,13 @@ def _smart_force_columns(p):
     return ct.ss(A0, np.column_stack([np.zeros(4), B1, B2]), np.eye(4), np.zeros((4, 3)))
 
 
+def numeric(matrix, p):
+    """A sympy matrix of the quarter-car symbols (``m_s``, ``c_st``, ...) at a parameter table."""
+    m = sp.Matrix(matrix)
+    return np.array(m.subs({x: getattr(p, x.name.replace("_", "")) for x in m.free_symbols}).tolist(),
+                    dtype=float)
+
+
 @pytest.mark.parametrize("model, sys_fn, names", [
     ("[44] passive", lambda: qc.passive_44(P44), {"A0": "A", "L": ("B", [0])}),
     ("[44] smart", lambda: _smart_force_columns(P44), {"B": ("B", [1, 2])}),
@@ -132,7 +139,7 @@ def test_numeric_model_equals_sympy_derivation(model, sys_fn, names):
     derived = sy.derived_matrices(model)
     p = {"[45]": P45, "[46]": P46}.get(model, P44)
     for sym_name, target in names.items():
-        expected = sy.numeric_matrix(derived[sym_name], p)
+        expected = numeric(derived[sym_name], p)
         actual = sys.A if target == "A" else sys.B[:, target[1]]
         np.testing.assert_allclose(actual, expected, rtol=1e-10, atol=1e-12)
 
@@ -140,8 +147,8 @@ def test_numeric_model_equals_sympy_derivation(model, sys_fn, names):
 def test_46_output_matrices_equal_sympy_derivation():
     derived = sy.derived_matrices("[46]")
     sys = qc.plant_46(P46)
-    np.testing.assert_allclose(sys.C[:2], sy.numeric_matrix(derived["C"], P46), rtol=1e-12)
-    np.testing.assert_allclose(sys.D[:2, [1]], sy.numeric_matrix(derived["D"], P46), rtol=1e-12)
+    np.testing.assert_allclose(sys.C[:2], numeric(derived["C"], P46), rtol=1e-12)
+    np.testing.assert_allclose(sys.D[:2, [1]], numeric(derived["D"], P46), rtol=1e-12)
 
 
 # ------------------------------------------------------------------------- LQR
@@ -412,13 +419,11 @@ def test_bad_choices_raise():
 
 # ------------------------------------------------------------------- the audit
 
-def test_every_erratum_holds_and_is_collected():
+def test_every_erratum_holds():
     ids = [e.id for e in er.ERRATA]
     assert len(ids) == len(set(ids))
-    collected = {e.id for e in all_errata()}
     for e in er.ERRATA:
         assert e.holds(), e.id
-        assert e.id in collected
 
 
 def test_printed_matrices_differ_exactly_where_an_erratum_says_so():

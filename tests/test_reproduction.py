@@ -218,9 +218,9 @@ def test_csv_is_parseable_deterministic_and_complete():
     assert parsed[0]["explained"] == "nan" and parsed[0]["admits"] == ""
 
 
-def test_status_counts_and_tables_add_up(full_ledger, entries):
+def test_category_counts_and_tables_add_up(full_ledger, entries):
     rows = full_ledger
-    counts = ldg.status_counts(rows)
+    counts = ldg.category_counts(rows, entries=entries)
     assert sum(sum(c.values()) for c in counts.values()) == len(rows)
     assert len(tb.ledger_table(rows).cells) == len(rows)
     short = tb.ledger_table(rows, reason_width=20)

@@ -90,11 +90,13 @@ def test_state_matrices_match_numeric(derived):
 
 def test_state_derivative_equals_eom_right_hand_side(derived):
     A, B, _, _ = derived["ss_newton"]
-    eom = sy.avc_eom()
     q = sp.symbols("z1 z2", real=True)
     v = sp.symbols("zdot1 zdot2", real=True)
     a = sp.symbols("zddot1 zddot2", real=True)
     S = sy.avc_symbols()
+    M1, M2, k1, k2, k3, c, F1, F2 = (S[n] for n in ("M1", "M2", "k1", "k2", "k3", "c", "F1", "F2"))
+    eom = [sp.Eq(-F1 - k1 * q[0] + k2 * (q[1] - q[0]) + c * (v[1] - v[0]), M1 * a[0]),  # eq. 4.1
+           sp.Eq(F2 - k3 * q[1] - k2 * (q[1] - q[0]) - c * (v[1] - v[0]), M2 * a[1])]  # eq. 4.2
     for p in random_parameters(n=3):
         x = RNG.normal(size=4)
         u = RNG.normal(size=2)

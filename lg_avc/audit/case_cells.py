@@ -25,18 +25,17 @@ from lg_avc.assumptions import DAMPING_RATIO, TABLE_TOLERANCE
 from lg_avc.audit.printed import PRINTED_VALUES, PrintedValue, printed_value, printed_values
 from lg_avc.core.avc import avc_state_space, before_avc_state_space, force_matrix
 from lg_avc.core.frequency import frequency_response, magnitude_db, round_significant, significant_half_unit
-from lg_avc.core.logspace import LogspaceFit, LogspaceGrid, fit_logspace
+from lg_avc.core.logspace import LogspaceGrid, fit_logspace
 from lg_avc.core.parameters import AVCParameters, CASES, CASE_RULE, get_case
 from lg_avc.core.resolved import Extremum
 from lg_avc.core.validation import ParameterError, ParameterSet, Rule, checked, choice, param, reject, text
-from lg_avc.studies.case_study import FEATURES, TABLES, check_feature, check_table, exact_feature, sampled_feature
+from lg_avc.studies.case_study import FEATURES, check_feature, check_table, exact_feature, sampled_feature
 from lg_avc.studies.methodology import rule_damping_rate
 
 __all__ = ["table_tolerance", "printed_table_frequencies", "grid_fit", "matlab_grid",
-           "TABLE_PREFIX", "ModelHypothesis", "AS_PRINTED", "HYPOTHESES", "lg_system",
-           "feature_values", "sibling_frequency", "compare_cell", "comparisons",
-           "grid_consistency", "fit_damping_matrix", "coupling_variant_misses",
-           "thesis_before_avc_modal_state_space"]
+           "ModelHypothesis", "AS_PRINTED", "HYPOTHESES", "lg_system", "feature_values",
+           "sibling_frequency", "compare_cell", "comparisons", "grid_consistency",
+           "fit_damping_matrix", "coupling_variant_misses", "thesis_before_avc_modal_state_space"]
 
 
 #: Significant digits of every cell of Tables 6.1 and 6.2 (2.583, 10.84, -1.144, ...).
@@ -47,7 +46,7 @@ _TABLE_DIGITS = TABLE_TOLERANCE.value
 _GRID_SEARCH = {"a_values": range(-3, 2), "b_values": range(0, 5), "n_values": range(2, 2001)}
 
 #: Ledger-key prefix of each table's printed cells.
-TABLE_PREFIX = {"6.1": "table_6_1.", "6.2": "table_6_2."}
+_TABLE_PREFIX = {"6.1": "table_6_1.", "6.2": "table_6_2."}
 
 
 def table_tolerance(printed: float) -> float:
@@ -58,12 +57,12 @@ def table_tolerance(printed: float) -> float:
 
 def printed_table_frequencies(values=PRINTED_VALUES) -> tuple[PrintedValue, ...]:
     """Every frequency cell (rad/s) of Tables 6.1 and 6.2."""
-    return tuple(v for prefix in TABLE_PREFIX.values() for v in printed_values(prefix, values)
+    return tuple(v for prefix in _TABLE_PREFIX.values() for v in printed_values(prefix, values)
                  if v.unit == "rad/s")
 
 
 @functools.lru_cache(maxsize=None)
-def grid_fit() -> LogspaceFit:
+def grid_fit():
     """Search whole-decade ``logspace`` grids of up to 2000 points for one that holds every
     printed frequency of Tables 6.1 and 6.2 to its four digits."""
     return fit_logspace([v.value for v in printed_table_frequencies()], _TABLE_DIGITS,
@@ -205,7 +204,7 @@ def _exact(table: str, case: AVCParameters, feature: str, hypothesis: ModelHypot
     return exact_feature(lg_system(table, case, hypothesis), table, feature)
 
 
-@checked(table=choice(TABLES), case=CASE_RULE)
+@checked(table=choice(tuple(FEATURES)), case=CASE_RULE)
 def feature_values(table: str, case: AVCParameters | str, feature: str,
                    hypothesis: ModelHypothesis = AS_PRINTED,
                    grid: LogspaceGrid | None = None) -> _FeatureValues:
@@ -287,7 +286,7 @@ def compare_cell(pv: PrintedValue) -> _CellComparison:
 def comparisons(table: str, values=PRINTED_VALUES) -> tuple[_CellComparison, ...]:
     """:func:`compare_cell` for every printed cell of one table, in printed order."""
     check_table(table)
-    return tuple(compare_cell(pv) for pv in printed_values(TABLE_PREFIX[table], values))
+    return tuple(compare_cell(pv) for pv in printed_values(_TABLE_PREFIX[table], values))
 
 
 def grid_consistency(grid: LogspaceGrid, values=PRINTED_VALUES) -> int:

@@ -2,7 +2,7 @@
 
 :data:`CLAIMS` quotes every claim sentence of the abstract, of sections 7.3 to 7.6 and of the
 summaries they rest on (sections 4.5, 6.2), each with the function computing its
-:class:`Evidence`; :func:`verdict` is the rule from evidence to verdict, never typed.
+evidence; :func:`verdict` is the rule from evidence to verdict, never typed.
 :func:`claim_checks` tests the comparative claims of Chapter V that are not ledger numbers.
 """
 
@@ -38,8 +38,8 @@ from lg_avc.studies.quarter_car import DEFAULT_H2_WEIGHTS, LQR_WEIGHTS, SUSPENSI
 from lg_avc.studies.road import CLAIM_GRID, CLAIM_T, ROADS, channel_response, highest_peak, road_frequency_response, road_step_response, settling_time, steady_state
 from lg_avc.studies.transients import consistent_profile
 
-__all__ = ["VERDICTS", "Evidence", "Claim", "ClaimVerdict", "verdict", "claim_checks",
-           "mode_1_h2_share", "design_summary", "CLAIMS", "claim_verdicts", "claims_csv"]
+__all__ = ["VERDICTS", "verdict", "claim_checks", "mode_1_h2_share", "design_summary", "CLAIMS",
+           "claim_verdicts", "claims_csv"]
 
 
 #: The verdict vocabulary, strongest agreement first.
@@ -47,7 +47,7 @@ VERDICTS = ("holds", "holds with a caveat", "does not hold", "cannot be checked"
 
 
 @dataclasses.dataclass(frozen=True)
-class Evidence:
+class _Evidence:
     """What the model says about one claim: a quantity and its value (``None``: nothing to
     compute), the criterion and whether it ``holds`` (``None``: the model cannot decide), a
     ``caveat`` quoting a second computed fact, and ``where`` the notebooks show it."""
@@ -62,16 +62,16 @@ class Evidence:
 
 
 @dataclasses.dataclass(frozen=True)
-class Claim:
+class _Claim:
     """One claim sentence of the thesis, where it is, and the function computing its evidence."""
 
     key: str
     location: str
     text: str
-    evidence: Callable[[], Evidence]
+    evidence: Callable[[], _Evidence]
 
 
-def verdict(evidence: Evidence) -> str:
+def verdict(evidence: _Evidence) -> str:
     """``cannot be checked``, ``does not hold``, ``holds with a caveat`` or ``holds``."""
     if evidence.holds is None:
         return "cannot be checked"
@@ -81,11 +81,11 @@ def verdict(evidence: Evidence) -> str:
 
 
 @dataclasses.dataclass(frozen=True)
-class ClaimVerdict:
+class _ClaimVerdict:
     """A claim with its evidence and computed verdict."""
 
-    claim: Claim
-    evidence: Evidence
+    claim: _Claim
+    evidence: _Evidence
     verdict: str
 
 
@@ -285,28 +285,28 @@ def design_summary(case: str = "3BM") -> dict:
     return {r.key: r for r in rows}
 
 
-def _stable_evidence() -> Evidence:
+def _stable_evidence() -> _Evidence:
     worst = _max_real_part()
-    return Evidence("largest real part of the poles and z22 zeros, every case (the forces enter no "
-                    "pole: the model is linear)", worst, "1/s", "every pole has Re < 0", worst < 0.0,
-                    "", f"{_NB04}, section 4.2.3")
+    return _Evidence("largest real part of the poles and z22 zeros, every case (the forces enter no "
+                     "pole: the model is linear)", worst, "1/s", "every pole has Re < 0", worst < 0.0,
+                     "", f"{_NB04}, section 4.2.3")
 
 
-def _no_rhp_evidence() -> Evidence:
+def _no_rhp_evidence() -> _Evidence:
     worst = _max_real_part()
     tau, zeta = _slowest_decay("3BM")
-    return Evidence("largest real part of the poles and z22 zeros, every case", worst, "1/s",
-                    "every pole and zero has Re < 0", worst < 0.0,
-                    f"the in-phase pair lies only {abs(worst):.1e} 1/s left of the imaginary axis "
-                    f"(damping ratio {zeta:.1e})" if zeta < 1e-3 else "", f"{_NB04}, section 4.2.3")
+    return _Evidence("largest real part of the poles and z22 zeros, every case", worst, "1/s",
+                     "every pole and zero has Re < 0", worst < 0.0,
+                     f"the in-phase pair lies only {abs(worst):.1e} 1/s left of the imaginary axis "
+                     f"(damping ratio {zeta:.1e})" if zeta < 1e-3 else "", f"{_NB04}, section 4.2.3")
 
 
-def _rhp_evidence() -> Evidence:
+def _rhp_evidence() -> _Evidence:
     rows = rhp_verdict()
     derived = sum(r["derived_real_rhp"] + r["derived_rhp"] for r in rows)
     printed = sum(r["printed_real_rhp"] for r in rows)
     eig = eq_4_40_state_eigenvalues()
-    return Evidence(
+    return _Evidence(
         "poles with Re > 0 of det(M s^2 + C s + K) derived from eq. 4.5, summed over 3BM, 5BM, 3BC",
         float(derived), "", "at least one real pole in the right half plane", derived > 0, "",
         f"{_NB08}, stability claims: the abstract's pole comes from a misprint, the printed eq. 4.8 "
@@ -315,24 +315,24 @@ def _rhp_evidence() -> Evidence:
         f"m = k = 1)")
 
 
-def _instability_evidence() -> Evidence:
+def _instability_evidence() -> _Evidence:
     worst = _max_real_part()
-    return Evidence("largest real part of the poles and z22 zeros, every case", worst, "1/s",
-                    "some pole has Re >= 0 (instability)", worst >= 0.0, "",
-                    f"{_NB04}, section 4.2.3")
+    return _Evidence("largest real part of the poles and z22 zeros, every case", worst, "1/s",
+                     "some pole has Re >= 0 (instability)", worst >= 0.0, "",
+                     f"{_NB04}, section 4.2.3")
 
 
-def _decay_evidence() -> Evidence:
+def _decay_evidence() -> _Evidence:
     tau, zeta = _slowest_decay("3BM")
     cycles = tau / TABLE_4_1["3BM"].cycle_time
     caveat = (f"the in-phase mode (damping ratio {zeta:.2e}) decays with a time constant of "
               f"{tau:.0f} s, {cycles:.0f} engine cycles" if cycles > 100 else "")
-    return Evidence("time constant of the slowest mode of the AVC model, 3BM", tau, "s",
-                    "every mode decays (finite time constant)", math.isfinite(tau) and tau > 0,
-                    caveat, f"{_NB04}, section 4.3.4 (Figures 4.9, 4.10)")
+    return _Evidence("time constant of the slowest mode of the AVC model, 3BM", tau, "s",
+                     "every mode decays (finite time constant)", math.isfinite(tau) and tau > 0,
+                     caveat, f"{_NB04}, section 4.3.4 (Figures 4.9, 4.10)")
 
 
-def _resonance_evidence() -> Evidence:
+def _resonance_evidence() -> _Evidence:
     before = before_avc_state_space("3BM")
     w_before = float(resonance_frequencies(before)[0])
     peak_before = peak_search(before, (w_before / 2, 2 * w_before)).magnitude_db
@@ -343,42 +343,42 @@ def _resonance_evidence() -> Evidence:
               f"is still {r.lm_peak_db:.1f} dB re 1 m per unit input at {r.lm_resonance:.3f} "
               f"rad/s, a linear-model amplitude of {amplitude:.0f} m for {TABLE_4_1['3BM'].F2:g} N"
               if amplitude > 1.0 else "")
-    return Evidence("highest LG peak before AVC (undamped) and after AVC, 3BM, unit input = Table 4.1 "
-                    "force; first resonance before and after", r.lm_peak_db, "dB",
-                    f"the peak falls from unbounded and the first resonance moves up "
-                    f"({w_before:.3f} -> {r.lm_resonance:.3f} rad/s)",
-                    reduced and r.lm_resonance > w_before, caveat,
-                    f"{_NB06}, section 6.6; {_NB04}, section 4.2.5")
+    return _Evidence("highest LG peak before AVC (undamped) and after AVC, 3BM, unit input = Table 4.1 "
+                     "force; first resonance before and after", r.lm_peak_db, "dB",
+                     f"the peak falls from unbounded and the first resonance moves up "
+                     f"({w_before:.3f} -> {r.lm_resonance:.3f} rad/s)",
+                     reduced and r.lm_resonance > w_before, caveat,
+                     f"{_NB06}, section 6.6; {_NB04}, section 4.2.5")
 
 
-def _phase_evidence() -> Evidence:
+def _phase_evidence() -> _Evidence:
     before = _phase_swings(before_avc_state_space("3BM"))
     after = _phase_swings(avc_state_space("3BM")[1, 1])
-    return Evidence("180-degree phase swings of the LG response z22 after AVC (one per lightly damped "
-                    f"pole or zero pair); before AVC: {before}", float(after), "",
-                    "fewer phase swings after AVC than before", after < before, "",
-                    f"{_NB04}, section 4.2.5 (Figures 4.6, 4.8, 4.12)")
+    return _Evidence("180-degree phase swings of the LG response z22 after AVC (one per lightly damped "
+                     f"pole or zero pair); before AVC: {before}", float(after), "",
+                     "fewer phase swings after AVC than before", after < before, "",
+                     f"{_NB04}, section 4.2.5 (Figures 4.6, 4.8, 4.12)")
 
 
-def _same_model_evidence() -> Evidence:
+def _same_model_evidence() -> _Evidence:
     diff = _tf_against_ss()
-    return Evidence("largest relative difference between the transfer-function and the state-space "
-                    "responses at the same input scaling, every case, 0.1-100 rad/s (0: below "
-                    "1e-10, rounding)", diff, "",
-                    "the two approaches give different responses (> 1e-6)", diff > 1e-6, "",
-                    f"{_NB04}, section 4.3.5")
+    return _Evidence("largest relative difference between the transfer-function and the state-space "
+                     "responses at the same input scaling, every case, 0.1-100 rad/s (0: below "
+                     "1e-10, rounding)", diff, "",
+                     "the two approaches give different responses (> 1e-6)", diff > 1e-6, "",
+                     f"{_NB04}, section 4.3.5")
 
 
-def _tf_forces_evidence() -> Evidence:
+def _tf_forces_evidence() -> _Evidence:
     diff = _tf_against_ss()
-    return Evidence("largest relative difference between the force-scaled transfer matrix and the "
-                    "state space, every case (0: below 1e-10, rounding)", diff, "",
-                    "the transfer-function approach cannot carry the force amplitudes "
-                    "(differs from the state space once they are included)", diff > 1e-6, "",
-                    f"{_NB04}, section 4.3.5")
+    return _Evidence("largest relative difference between the force-scaled transfer matrix and the "
+                     "state space, every case (0: below 1e-10, rounding)", diff, "",
+                     "the transfer-function approach cannot carry the force amplitudes "
+                     "(differs from the state space once they are included)", diff > 1e-6, "",
+                     f"{_NB04}, section 4.3.5")
 
 
-def _proportional_evidence() -> Evidence:
+def _proportional_evidence() -> _Evidence:
     ratio = 0.02 / float(modal_damping_ratios("3BM")[0][0])
     eig = eq_4_40_state_eigenvalues()
     rigid = float(np.max(eig.real))
@@ -386,28 +386,28 @@ def _proportional_evidence() -> Evidence:
               f"template of eq. 4.40-4.44 (indefinite stiffness, a real pole at +{rigid:.3f}); built "
               "for this model, the proportional response differs from the exact one by the damping "
               "of the in-phase mode") if rigid > 0 or np.any(np.abs(eig) < 1e-9) else ""
-    return Evidence("assumed 2 % over the damping ratio the damper gives the in-phase mode, 3BM",
-                    ratio, "", "the proportional model misrepresents the damping (ratio > 2)",
-                    ratio > 2.0, caveat, f"{_NB04}, section 4.4.7; {_NB08}")
+    return _Evidence("assumed 2 % over the damping ratio the damper gives the in-phase mode, 3BM",
+                     ratio, "", "the proportional model misrepresents the damping (ratio > 2)",
+                     ratio > 2.0, caveat, f"{_NB04}, section 4.4.7; {_NB08}")
 
 
-def _chapter_5_evidence() -> Evidence:
+def _chapter_5_evidence() -> _Evidence:
     held, total = _chapter_5()
-    return Evidence("comparative claims of Chapter V that the rebuilt models confirm "
-                    f"({held} of {total})", held / total, "",
-                    "most comparisons with the papers agree (share >= 0.5)", held / total >= 0.5, "",
-                    f"{_NB05}, the claim table")
+    return _Evidence("comparative claims of Chapter V that the rebuilt models confirm "
+                     f"({held} of {total})", held / total, "",
+                     "most comparisons with the papers agree (share >= 0.5)", held / total >= 0.5, "",
+                     f"{_NB05}, the claim table")
 
 
-def _validation_evidence() -> Evidence:
+def _validation_evidence() -> _Evidence:
     held, total = _chapter_5()
-    return Evidence("parameters or equations the quarter-car models share with the LG model", 0.0, "",
-                    "the validation model is the LG model or shares its parameters", False, "",
-                    f"{_NB05} ({held} of {total} comparative claims hold; a quarter car checks the "
-                    "simulation method on another system, not the LG model)")
+    return _Evidence("parameters or equations the quarter-car models share with the LG model", 0.0, "",
+                     "the validation model is the LG model or shares its parameters", False, "",
+                     f"{_NB05} ({held} of {total} comparative claims hold; a quarter car checks the "
+                     "simulation method on another system, not the LG model)")
 
 
-def _five_bm_evidence() -> Evidence:
+def _five_bm_evidence() -> _Evidence:
     r = _ranking()
     caveat = (f"the three cases are one system on three time scales (normalised responses within "
               f"{r['spread_db']:.2f} dB), so the ranking measures F T^2; the RMS criterion is the "
@@ -415,22 +415,22 @@ def _five_bm_evidence() -> Evidence:
               f"ratio {r['zeta_1']:.1e}, H2 ~ zeta^-1/2); at one PRA travel "
               f"({1e3 * PRA_TRAVEL.value:.0f} mm) 5BM puts {r['base_ratio']:.2f} times 3BM's "
               f"force on the base ({_NB10})") if r["spread_db"] < 1.0 else ""
-    return Evidence("criteria (of the ranking, force-scaled) that put 5BM first", float(r["firsts"]),
-                    f"of {r['criteria']}", "5BM first by every criterion", r["firsts"] == r["criteria"],
-                    caveat, f"{_NB06}, section 6.6")
+    return _Evidence("criteria (of the ranking, force-scaled) that put 5BM first", float(r["firsts"]),
+                     f"of {r['criteria']}", "5BM first by every criterion", r["firsts"] == r["criteria"],
+                     caveat, f"{_NB06}, section 6.6")
 
 
-def _three_bm_evidence() -> Evidence:
+def _three_bm_evidence() -> _Evidence:
     shift = case_response("3BC").lm_peak_db - case_response("3BM").lm_peak_db
     ratio = 20 * math.log10(TABLE_4_1["3BC"].F2 / TABLE_4_1["3BM"].F2)
-    return Evidence("3BC minus 3BM at the first peak of z22 (force-scaled)", shift, "dB",
-                    "the LG responds less under 3BM", shift > 0,
-                    f"the difference is the force ratio 20 log10(212.5/75) = {ratio:.2f} dB at every "
-                    "frequency; combustion is not in the model" if abs(shift - ratio) < 0.01 else "",
-                    f"{_NB06}, section 6.2")
+    return _Evidence("3BC minus 3BM at the first peak of z22 (force-scaled)", shift, "dB",
+                     "the LG responds less under 3BM", shift > 0,
+                     f"the difference is the force ratio 20 log10(212.5/75) = {ratio:.2f} dB at every "
+                     "frequency; combustion is not in the model" if abs(shift - ratio) < 0.01 else "",
+                     f"{_NB06}, section 6.2")
 
 
-def _desirable_level_evidence() -> Evidence:
+def _desirable_level_evidence() -> _Evidence:
     rows = design_summary("3BM")
     target = DesignTarget()
     ok = [r for key, r in rows.items()
@@ -443,24 +443,24 @@ def _desirable_level_evidence() -> Evidence:
               f"{lqr.stroke:.1f} m of LM stroke; only the {', '.join(r.label for r in ok)} "
               f"meets the level within a {InertialActuator().forcer_mass:g} kg actuator's limits "
               f"({1e3 * best.stroke:.1f} mm, {best.peak_power:.1f} W)") if ok else ""
-    return Evidence(f"reduction of z2 over ±{100 * target.drift:g} % of the cycle rate by the best "
-                    "strategy within the actuator's stroke and power, against the mount alone "
-                    f"(3BM, {1e3 * PRA_TRAVEL.value:.0f} mm of PRA travel)", best.worst_z2_reduction_db,
-                    "dB", f"some control keeps the LG vibration {target.reduction_db:g} dB below the "
-                    "mount alone's over the drift band", bool(ok), caveat,
-                    f"{_NB10}, the summary table; {_NB07}, section 7.3")
+    return _Evidence(f"reduction of z2 over ±{100 * target.drift:g} % of the cycle rate by the best "
+                     "strategy within the actuator's stroke and power, against the mount alone "
+                     f"(3BM, {1e3 * PRA_TRAVEL.value:.0f} mm of PRA travel)", best.worst_z2_reduction_db,
+                     "dB", f"some control keeps the LG vibration {target.reduction_db:g} dB below the "
+                     "mount alone's over the drift band", bool(ok), caveat,
+                     f"{_NB10}, the summary table; {_NB07}, section 7.3")
 
 
-def _detailed_model_evidence() -> Evidence:
+def _detailed_model_evidence() -> _Evidence:
     r = _ranking()
-    return Evidence("largest difference between the three cases' responses on the time scale of "
-                    "their cycle (normalised by F T^2)", r["spread_db"], "dB",
-                    "the model tells the driven forces apart only by time scale and force "
-                    "(difference < 1 dB)", r["spread_db"] < 1.0, "",
-                    f"{_NB06}, section 6.6; {_NB10}, the fair comparison")
+    return _Evidence("largest difference between the three cases' responses on the time scale of "
+                     "their cycle (normalised by F T^2)", r["spread_db"], "dB",
+                     "the model tells the driven forces apart only by time scale and force "
+                     "(difference < 1 dB)", r["spread_db"] < 1.0, "",
+                     f"{_NB06}, section 6.6; {_NB10}, the fair comparison")
 
 
-def _optimal_control_evidence() -> Evidence:
+def _optimal_control_evidence() -> _Evidence:
     p = TABLE_4_1["3BM"]
     w0 = p.operating_frequency
     open_loop = frequency_response(avc_state_space(p, "newton"), [w0], "z2", "F2")[0]
@@ -471,176 +471,176 @@ def _optimal_control_evidence() -> Evidence:
               f"rate: under ±{100 * DesignTarget().drift:g} % drift the LQR keeps "
               f"{lqr.worst_z2_reduction_db:+.1f} dB and needs {lqr.stroke:.1f} m of LM stroke; an "
               "adaptive absorber or the FXLMS canceller tracks the rate")
-    return Evidence("reduction of z2 at the cycle rate by the H-infinity controller, 3BM", hinf_db,
-                    "dB", "an optimal or robust controller reduces z2 at the cycle rate by more "
-                    "than 20 dB", hinf_db > 20.0, caveat if lqr.worst_z2_reduction_db < 20.0 else "",
-                    f"{_NB07}, sections 7.4, 7.6; {_NB10}, the summary table")
+    return _Evidence("reduction of z2 at the cycle rate by the H-infinity controller, 3BM", hinf_db,
+                     "dB", "an optimal or robust controller reduces z2 at the cycle rate by more "
+                     "than 20 dB", hinf_db > 20.0, caveat if lqr.worst_z2_reduction_db < 20.0 else "",
+                     f"{_NB07}, sections 7.4, 7.6; {_NB10}, the summary table")
 
 
-def _investigation_evidence() -> Evidence:
+def _investigation_evidence() -> _Evidence:
     w_max = max(v.value for v in printed_values("table_6_") if v.unit == "rad/s")
     w_op = min(TABLE_4_1[c].operating_frequency for c in CASES)
-    return Evidence("highest frequency at which the thesis evaluates a response (Tables 6.1, 6.2)",
-                    w_max, "rad/s", "the thesis investigates control of the LG vibration", True,
-                    f"every evaluated frequency lies below the engines' cycle rates ({w_op:.1f} rad/s "
-                    "and above): no cancellation at the operating point is computed"
-                    if w_max < w_op else "", f"{_NB07}, section 7.1")
+    return _Evidence("highest frequency at which the thesis evaluates a response (Tables 6.1, 6.2)",
+                     w_max, "rad/s", "the thesis investigates control of the LG vibration", True,
+                     f"every evaluated frequency lies below the engines' cycle rates ({w_op:.1f} rad/s "
+                     "and above): no cancellation at the operating point is computed"
+                     if w_max < w_op else "", f"{_NB07}, section 7.1")
 
 
-def _data_evidence() -> Evidence:
+def _data_evidence() -> _Evidence:
     p = TABLE_4_1["3BM"]
-    return Evidence("k3 T^2 of Table 4.1 (3BM): the mount stiffness as the cycle-time rule gives it",
-                    p.k3 * p.cycle_time ** 2, "kg",
-                    "the model's stiffnesses and damping are not measured", True, "",
-                    "03_methodology, section 4.1.4")
+    return _Evidence("k3 T^2 of Table 4.1 (3BM): the mount stiffness as the cycle-time rule gives it",
+                     p.k3 * p.cycle_time ** 2, "kg",
+                     "the model's stiffnesses and damping are not measured", True, "",
+                     "03_methodology, section 4.1.4")
 
 
-def _proposal_evidence() -> Evidence:
+def _proposal_evidence() -> _Evidence:
     db = _counter_force_db()
-    return Evidence("reduction of z2 at the cycle rate by the thesis's anti-phase counter-force "
-                    "F1 = F2 (Table 4.1), sinusoidal impact force, 3BM", db, "dB",
-                    "the counter-force reduces the LG vibration at the engine's cycle rate",
-                    db > 0.0, "", f"{_NB07}, section 7.3")
+    return _Evidence("reduction of z2 at the cycle rate by the thesis's anti-phase counter-force "
+                     "F1 = F2 (Table 4.1), sinusoidal impact force, 3BM", db, "dB",
+                     "the counter-force reduces the LG vibration at the engine's cycle rate",
+                     db > 0.0, "", f"{_NB07}, section 7.3")
 
 
-def _recomputed(quantity: str, value: float, where: str) -> Callable[[], Evidence]:
+def _recomputed(quantity: str, value: float, where: str) -> Callable[[], _Evidence]:
     """Evidence for a sentence that says what was computed: the workbook computes it too."""
-    return lambda: Evidence(quantity, value, "", "the workbook recomputes it from the model",
-                            value > 0, "", where)
+    return lambda: _Evidence(quantity, value, "", "the workbook recomputes it from the model",
+                             value > 0, "", where)
 
 
-def _not_checkable(reason: str) -> Callable[[], Evidence]:
+def _not_checkable(reason: str) -> Callable[[], _Evidence]:
     """Evidence for a sentence no quantity of the model decides, with the reason why."""
-    return lambda: Evidence(f"no quantity of the model decides it: {reason}", None, "", "—", None,
-                            "", "—")
+    return lambda: _Evidence(f"no quantity of the model decides it: {reason}", None, "", "—", None,
+                             "", "—")
 
 
 #: Every claim, in thesis order.
-CLAIMS: tuple[Claim, ...] = (
-    Claim("abstract_vibration_source", "Abstract", "The unbalanced forces provide an undesirable "
-          "impact force acting on the engine block, causing the engine to vibrate.",
-          _not_checkable("it is the model's premise (the impact force is its input, section 3.3)")),
-    Claim("abstract_importance", "Abstract", "The control of vibration for the LG becomes "
-          "crucial, because proper vibration controls maintain a consistent electricity output "
-          "and maximize the efficiency of the engine.",
-          _not_checkable("there is no electrical or efficiency model (Appendix B is qualitative)")),
-    Claim("abstract_proposal", "Abstract", "Current work proposed using a linear motor (LM) to "
-          "create an anti-phase momentum into the system to counter the impact forces created by "
-          "PRA.", _proposal_evidence),
-    Claim("abstract_instability", "Abstract", "Simulation shows the system instability "
-          "characteristics, the time and frequency responses for LG.", _instability_evidence),
-    Claim("abstract_rhp_pole", "Abstract", "The results showed the existence of a real pole at "
-          "the right hand side of complex plane which contribute to the system instability.",
-          _rhp_evidence),
-    Claim("abstract_time_response", "Abstract", "The non-proportional damped time response "
-          "obtained using state-space approach shows the overall interaction between mass forcer "
-          "and PRA decreased with respect to time.", _decay_evidence),
-    Claim("abstract_resonance", "Abstract", "The frequency responses showed that with the "
-          "application of active vibration cancellation, the resonance can be delayed and the "
-          "magnitude of the resonance can be reduced.", _resonance_evidence),
-    Claim("abstract_validation", "Abstract", "A lumped-mass quarter car suspension model is used "
-          "for validation.", _validation_evidence),
-    Claim("abstract_case_study", "Abstract", "Case study is carried out to decide the best "
-          "available driven forces that drive the LG.",
-          _recomputed("driven forces ranked by the case study (section 6.6)", float(len(CASES)),
-                      f"{_NB06}, section 6.6")),
-    Claim("abstract_conclusion", "Abstract", "The conclusion of current study showed that with "
-          "proper vibration control for the LG, the vibration level of LG can be reduced to a "
-          "desirable level while maintaining the optimum operating conditions.",
-          _desirable_level_evidence),
-    Claim("sec4_5_tf_forces", "Section 4.5", "Frequency response obtained using transfer "
-          "function approach is not considered, because the method does not consider the amount "
-          "and direction of applied force.", _tf_forces_evidence),
-    Claim("sec4_5_state_space", "Section 4.5", "State-space is more suitable approach because it "
-          "meets objective of present study without idealization of the model.",
-          _same_model_evidence),
-    Claim("sec6_2_3bm", "Section 6.2", "LG operates better on 3BM rather than 3BC because the "
-          "combustion process is very hard to control.", _three_bm_evidence),
-    Claim("sec6_2_5bm", "Section 6.2", "Among the driven forces, 5BM is the more suitable. The "
-          "resonance for 5BM happens after 3BM and 3BC, with much more negative magnitudes are "
-          "obtained.", _five_bm_evidence),
-    Claim("sec7_3_methods", "Section 7.3", "The pole-zero plots and root locus plots are "
-          "obtained using transfer function approach.",
-          _recomputed("pole-zero maps and root loci recomputed from the transfer matrix (Figures "
-                      "4.3-4.5)", 3.0, f"{_NB04}, sections 4.2.3, 4.2.4")),
-    Claim("sec7_3_stable", "Section 7.3", "Transfer function approach does not consider the "
-          "magnitude and direction of available forces, the system is stable initially.",
-          _stable_evidence),
-    Claim("sec7_3_no_rhp", "Section 7.3", "No presence of RHP, with all the 'poles' and 'zeros' "
-          "are on the left hand side of the complex plane.", _no_rhp_evidence),
-    Claim("sec7_3_two_responses", "Section 7.3", "Two types of time responses are obtained; "
-          "proportional and non-proportional damped time response.",
-          _recomputed("time responses recomputed (complex modes, Figures 4.9, 4.10; proportional, "
-                      "Figures 4.13, 4.14)", 2.0, f"{_NB04}, sections 4.3.4, 4.4.7")),
-    Claim("sec7_3_time_response", "Section 7.3", "The non-proportional damped time response "
-          "showed the interactions of masses LM and LG, with the overall amplitude of the "
-          "interactions reduced after the application of AVC.", _decay_evidence),
-    Claim("sec7_3_proportional", "Section 7.3", "As for the proportional damped time responses, "
-          "some contradictions to the mathematical modeling are appealing. Thus, the "
-          "non-proportional damped time response is a more relevant approach.",
-          _proportional_evidence),
-    Claim("sec7_3_four_functions", "Section 7.3", "Frequency responses are obtained using all "
-          "approaches derived in four distinct transfer functions.",
-          _recomputed("entries of the 2x2 transfer matrix recomputed for the three approaches "
-                      "(Figures 4.7, 4.11, 4.15)", 4.0, f"{_NB04}, sections 4.2.5, 4.3.5, 4.4.8")),
-    Claim("sec7_3_lg_focus", "Section 7.3", "However, only the function that represents the LG "
-          "is focused.",
-          _recomputed("features of z22 recomputed (Tables 6.1, 6.2)", 24.0, _NB06)),
-    Claim("sec7_3_phase", "Section 7.3", "The frequency responses showed that with the "
-          "application of AVC more consistent of phase is achieved", _phase_evidence),
-    Claim("sec7_3_magnitude", "Section 7.3", "and the magnitude of resonance is reduced with "
-          "delay.", _resonance_evidence),
-    Claim("sec7_3_state_space", "Section 7.3", "State-space approach is selected as a more "
-          "suitable and relevant approach compare to other two methods.", _same_model_evidence),
-    Claim("sec7_3_validation", "Section 7.3", "Lumped-mass quarter car suspension model is "
-          "selected for validation purpose.", _validation_evidence),
-    Claim("sec7_3_three_models", "Section 7.3", "Three literatures using different methods are "
-          "evaluated for validation.",
-          _recomputed("quarter-car models rebuilt from their equations of motion ([44], [45], "
-                      "[46])", 3.0, _NB05)),
-    Claim("sec7_3_similar_results", "Section 7.3", "By using the parameters highlighted in the "
-          "literatures, similar results are achieved with minor differences due to different "
-          "approaches.", _chapter_5_evidence),
-    Claim("sec7_3_limited_stroke", "Section 7.3", "The case studies examined the LG under "
-          "motoring limited stroke.",
-          _recomputed("driven forces of the case study (3BM, 5BM, 3BC)", float(len(CASES)), _NB06)),
-    Claim("sec7_3_case_study", "Section 7.3", "The results showed that with the appropriate AVC "
-          "applied to the LG, the resonance can be delayed and the magnitude of the resonance "
-          "also can be reduced.", _resonance_evidence),
-    Claim("sec7_3_5bm", "Section 7.3", "The drive force, 5BM offers the optimum operating "
-          "conditions for LG under motoring limited stroke.", _five_bm_evidence),
-    Claim("sec7_4_detailed_model", "Section 7.4", "A more detailed and specific mathematical "
-          "modeling should be used.", _detailed_model_evidence),
-    Claim("sec7_4_optimal_control", "Section 7.4", "For enhancement, instead of state-space "
-          "approach, optimal control law or robust control theory can be applied.",
-          _optimal_control_evidence),
-    Claim("sec7_4_experiments", "Section 7.4", "If possible, experimental works should be "
-          "carried out to test the effectiveness of AVC for LG.",
-          _not_checkable("there is no experiment to compare with (section 7.5)")),
-    Claim("sec7_5_data", "Section 7.5", "The lack of real experimental data and related "
-          "literatures to prove the AVC for LG cause the difficulty to validate the simulation "
-          "results.", _data_evidence),
-    Claim("sec7_6_review", "Section 7.6", "The review of literature highlighted the importance "
-          "of active vibration control in structure and machinery.",
-          _not_checkable("a statement about the literature (Chapter II)")),
-    Claim("sec7_6_literature", "Section 7.6", "However the literature does not show any related "
-          "vibration control for free-piston linear generator engine.",
-          _not_checkable("a statement about the literature (Chapter II)")),
-    Claim("sec7_6_investigation", "Section 7.6", "Present study makes use of some fundamental "
-          "control approach to investigate the active vibration control for a free-piston linear "
-          "generator engine.", _investigation_evidence),
-    Claim("sec7_6_documented", "Section 7.6", "The works conducted still has not been documented "
-          "yet.", _not_checkable("a statement about publication")),
+CLAIMS: tuple[_Claim, ...] = (
+    _Claim("abstract_vibration_source", "Abstract", "The unbalanced forces provide an undesirable "
+           "impact force acting on the engine block, causing the engine to vibrate.",
+           _not_checkable("it is the model's premise (the impact force is its input, section 3.3)")),
+    _Claim("abstract_importance", "Abstract", "The control of vibration for the LG becomes "
+           "crucial, because proper vibration controls maintain a consistent electricity output "
+           "and maximize the efficiency of the engine.",
+           _not_checkable("there is no electrical or efficiency model (Appendix B is qualitative)")),
+    _Claim("abstract_proposal", "Abstract", "Current work proposed using a linear motor (LM) to "
+           "create an anti-phase momentum into the system to counter the impact forces created by "
+           "PRA.", _proposal_evidence),
+    _Claim("abstract_instability", "Abstract", "Simulation shows the system instability "
+           "characteristics, the time and frequency responses for LG.", _instability_evidence),
+    _Claim("abstract_rhp_pole", "Abstract", "The results showed the existence of a real pole at "
+           "the right hand side of complex plane which contribute to the system instability.",
+           _rhp_evidence),
+    _Claim("abstract_time_response", "Abstract", "The non-proportional damped time response "
+           "obtained using state-space approach shows the overall interaction between mass forcer "
+           "and PRA decreased with respect to time.", _decay_evidence),
+    _Claim("abstract_resonance", "Abstract", "The frequency responses showed that with the "
+           "application of active vibration cancellation, the resonance can be delayed and the "
+           "magnitude of the resonance can be reduced.", _resonance_evidence),
+    _Claim("abstract_validation", "Abstract", "A lumped-mass quarter car suspension model is used "
+           "for validation.", _validation_evidence),
+    _Claim("abstract_case_study", "Abstract", "Case study is carried out to decide the best "
+           "available driven forces that drive the LG.",
+           _recomputed("driven forces ranked by the case study (section 6.6)", float(len(CASES)),
+                       f"{_NB06}, section 6.6")),
+    _Claim("abstract_conclusion", "Abstract", "The conclusion of current study showed that with "
+           "proper vibration control for the LG, the vibration level of LG can be reduced to a "
+           "desirable level while maintaining the optimum operating conditions.",
+           _desirable_level_evidence),
+    _Claim("sec4_5_tf_forces", "Section 4.5", "Frequency response obtained using transfer "
+           "function approach is not considered, because the method does not consider the amount "
+           "and direction of applied force.", _tf_forces_evidence),
+    _Claim("sec4_5_state_space", "Section 4.5", "State-space is more suitable approach because it "
+           "meets objective of present study without idealization of the model.",
+           _same_model_evidence),
+    _Claim("sec6_2_3bm", "Section 6.2", "LG operates better on 3BM rather than 3BC because the "
+           "combustion process is very hard to control.", _three_bm_evidence),
+    _Claim("sec6_2_5bm", "Section 6.2", "Among the driven forces, 5BM is the more suitable. The "
+           "resonance for 5BM happens after 3BM and 3BC, with much more negative magnitudes are "
+           "obtained.", _five_bm_evidence),
+    _Claim("sec7_3_methods", "Section 7.3", "The pole-zero plots and root locus plots are "
+           "obtained using transfer function approach.",
+           _recomputed("pole-zero maps and root loci recomputed from the transfer matrix (Figures "
+                       "4.3-4.5)", 3.0, f"{_NB04}, sections 4.2.3, 4.2.4")),
+    _Claim("sec7_3_stable", "Section 7.3", "Transfer function approach does not consider the "
+           "magnitude and direction of available forces, the system is stable initially.",
+           _stable_evidence),
+    _Claim("sec7_3_no_rhp", "Section 7.3", "No presence of RHP, with all the 'poles' and 'zeros' "
+           "are on the left hand side of the complex plane.", _no_rhp_evidence),
+    _Claim("sec7_3_two_responses", "Section 7.3", "Two types of time responses are obtained; "
+           "proportional and non-proportional damped time response.",
+           _recomputed("time responses recomputed (complex modes, Figures 4.9, 4.10; proportional, "
+                       "Figures 4.13, 4.14)", 2.0, f"{_NB04}, sections 4.3.4, 4.4.7")),
+    _Claim("sec7_3_time_response", "Section 7.3", "The non-proportional damped time response "
+           "showed the interactions of masses LM and LG, with the overall amplitude of the "
+           "interactions reduced after the application of AVC.", _decay_evidence),
+    _Claim("sec7_3_proportional", "Section 7.3", "As for the proportional damped time responses, "
+           "some contradictions to the mathematical modeling are appealing. Thus, the "
+           "non-proportional damped time response is a more relevant approach.",
+           _proportional_evidence),
+    _Claim("sec7_3_four_functions", "Section 7.3", "Frequency responses are obtained using all "
+           "approaches derived in four distinct transfer functions.",
+           _recomputed("entries of the 2x2 transfer matrix recomputed for the three approaches "
+                       "(Figures 4.7, 4.11, 4.15)", 4.0, f"{_NB04}, sections 4.2.5, 4.3.5, 4.4.8")),
+    _Claim("sec7_3_lg_focus", "Section 7.3", "However, only the function that represents the LG "
+           "is focused.",
+           _recomputed("features of z22 recomputed (Tables 6.1, 6.2)", 24.0, _NB06)),
+    _Claim("sec7_3_phase", "Section 7.3", "The frequency responses showed that with the "
+           "application of AVC more consistent of phase is achieved", _phase_evidence),
+    _Claim("sec7_3_magnitude", "Section 7.3", "and the magnitude of resonance is reduced with "
+           "delay.", _resonance_evidence),
+    _Claim("sec7_3_state_space", "Section 7.3", "State-space approach is selected as a more "
+           "suitable and relevant approach compare to other two methods.", _same_model_evidence),
+    _Claim("sec7_3_validation", "Section 7.3", "Lumped-mass quarter car suspension model is "
+           "selected for validation purpose.", _validation_evidence),
+    _Claim("sec7_3_three_models", "Section 7.3", "Three literatures using different methods are "
+           "evaluated for validation.",
+           _recomputed("quarter-car models rebuilt from their equations of motion ([44], [45], "
+                       "[46])", 3.0, _NB05)),
+    _Claim("sec7_3_similar_results", "Section 7.3", "By using the parameters highlighted in the "
+           "literatures, similar results are achieved with minor differences due to different "
+           "approaches.", _chapter_5_evidence),
+    _Claim("sec7_3_limited_stroke", "Section 7.3", "The case studies examined the LG under "
+           "motoring limited stroke.",
+           _recomputed("driven forces of the case study (3BM, 5BM, 3BC)", float(len(CASES)), _NB06)),
+    _Claim("sec7_3_case_study", "Section 7.3", "The results showed that with the appropriate AVC "
+           "applied to the LG, the resonance can be delayed and the magnitude of the resonance "
+           "also can be reduced.", _resonance_evidence),
+    _Claim("sec7_3_5bm", "Section 7.3", "The drive force, 5BM offers the optimum operating "
+           "conditions for LG under motoring limited stroke.", _five_bm_evidence),
+    _Claim("sec7_4_detailed_model", "Section 7.4", "A more detailed and specific mathematical "
+           "modeling should be used.", _detailed_model_evidence),
+    _Claim("sec7_4_optimal_control", "Section 7.4", "For enhancement, instead of state-space "
+           "approach, optimal control law or robust control theory can be applied.",
+           _optimal_control_evidence),
+    _Claim("sec7_4_experiments", "Section 7.4", "If possible, experimental works should be "
+           "carried out to test the effectiveness of AVC for LG.",
+           _not_checkable("there is no experiment to compare with (section 7.5)")),
+    _Claim("sec7_5_data", "Section 7.5", "The lack of real experimental data and related "
+           "literatures to prove the AVC for LG cause the difficulty to validate the simulation "
+           "results.", _data_evidence),
+    _Claim("sec7_6_review", "Section 7.6", "The review of literature highlighted the importance "
+           "of active vibration control in structure and machinery.",
+           _not_checkable("a statement about the literature (Chapter II)")),
+    _Claim("sec7_6_literature", "Section 7.6", "However the literature does not show any related "
+           "vibration control for free-piston linear generator engine.",
+           _not_checkable("a statement about the literature (Chapter II)")),
+    _Claim("sec7_6_investigation", "Section 7.6", "Present study makes use of some fundamental "
+           "control approach to investigate the active vibration control for a free-piston linear "
+           "generator engine.", _investigation_evidence),
+    _Claim("sec7_6_documented", "Section 7.6", "The works conducted still has not been documented "
+           "yet.", _not_checkable("a statement about publication")),
 )
 
 
 @functools.lru_cache(maxsize=None)
-def claim_verdicts() -> tuple[ClaimVerdict, ...]:
+def claim_verdicts() -> tuple[_ClaimVerdict, ...]:
     """Every claim of :data:`CLAIMS` with its evidence and verdict (computed once per process)."""
     out = []
     for claim in CLAIMS:
         evidence = claim.evidence()
-        out.append(ClaimVerdict(claim, evidence, verdict(evidence)))
+        out.append(_ClaimVerdict(claim, evidence, verdict(evidence)))
     return tuple(out)
 
 

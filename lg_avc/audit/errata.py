@@ -27,9 +27,8 @@ from lg_avc.core.parameters import TABLE_4_1
 from lg_avc.core.validation import UnknownNameError, reject
 from lg_avc.studies.methodology import THESIS_RULE, table_4_1_rule
 
-__all__ = ["IMPACTS", "Erratum", "Confirmation", "differs", "latex", "shown_latex", "shown_text",
-           "plain_text", "MATRIX_AUDIT", "ERRATA", "CONFIRMED", "all_errata", "all_confirmed",
-           "erratum"]
+__all__ = ["IMPACTS", "Erratum", "Confirmation", "differs", "latex", "plain_text", "MATRIX_AUDIT",
+           "ERRATA", "CONFIRMED", "erratum"]
 
 
 #: What an erratum does to the thesis's results, mildest first: ``"none"`` (a misprint no
@@ -165,20 +164,6 @@ def latex(value) -> str:
 def plain_text(value) -> str:
     """Plain text of a sympy object or number (floats to 6 digits)."""
     return _shown(value, sp.sstr)
-
-
-def shown_latex(value) -> str:
-    """:func:`latex`, or a note of its length when longer than 2500 characters."""
-    out = latex(value)
-    if len(out) > 2500:
-        return rf"\text{{(an expression of {len(out)} characters; evaluate the entry to see it)}}"
-    return out
-
-
-def shown_text(value) -> str:
-    """:func:`plain_text`, cut at 1200 characters."""
-    out = plain_text(value)
-    return out if len(out) <= 1200 else out[:1200] + f" ... ({len(out)} characters)"
 
 
 # ------------------------------------------------------- derived forms that need a few lines
@@ -673,16 +658,6 @@ MATRIX_AUDIT: tuple[_PrintedMatrix, ...] = tuple(
 
 #: Every erratum, in thesis order: the AVC model, then Chapter V and Appendix E.
 ERRATA = _ERRATA_AVC_MODEL + _ERRATA_QUARTER_CAR
-
-
-def all_errata() -> tuple[Erratum, ...]:
-    """Every erratum, in thesis order (:data:`ERRATA`)."""
-    return ERRATA
-
-
-def all_confirmed() -> tuple[Confirmation, ...]:
-    """Every confirmation (:data:`CONFIRMED`)."""
-    return CONFIRMED
 
 
 def erratum(id: str) -> Erratum:

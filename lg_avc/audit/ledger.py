@@ -1,7 +1,7 @@
 """The reproduction ledger: every printed value against the model, and how strong each
 hypothesis its rows rest on is.
 
-One :class:`LedgerRow` per printed value, its status computed by
+One row per printed value, its status computed by
 :func:`lg_avc.audit.reproduction.judge`. Values printed as one statement (a ``group``) are
 read one way: a hypothesis explains them only if it explains all of them.
 :func:`hypothesis_entries` rates every registered hypothesis (:data:`STRENGTH_MEANINGS`).
@@ -21,15 +21,14 @@ from lg_avc.audit.printed import PRINTED_VALUES, PrintedValue
 from lg_avc.audit.reproducers import REPRODUCERS
 from lg_avc.audit.reproduction import STATUSES, judge
 
-__all__ = ["LedgerRow", "ledger", "ledger_csv", "status_counts", "STRENGTH_MEANINGS",
-           "HypothesisEntry", "hypothesis_entries", "hypotheses_csv", "LEDGER_CATEGORIES",
-           "category_counts"]
+__all__ = ["ledger", "ledger_csv", "STRENGTH_MEANINGS", "hypothesis_entries", "hypotheses_csv",
+           "LEDGER_CATEGORIES", "category_counts"]
 
 _KNOWN = tuple(h.id for h in HYPOTHESIS_REGISTER)
 
 
 @dataclasses.dataclass(frozen=True)
-class LedgerRow:
+class _LedgerRow:
     """One printed value against the model: ``explained`` is the value under the hypothesis
     that explains the row (NaN unless explained), ``rivals`` other hypotheses that land as
     well, ``tried`` every named hypothesis tried with its value."""
@@ -56,8 +55,8 @@ class LedgerRow:
 
 def ledger(values: Iterable[PrintedValue] = PRINTED_VALUES,
            registry: Mapping[str, Callable] | None = None,
-           known: Collection[str] = _KNOWN) -> list[LedgerRow]:
-    """One :class:`LedgerRow` per printed value (pass modified copies to see how a status
+           known: Collection[str] = _KNOWN) -> list[_LedgerRow]:
+    """One row per printed value (pass modified copies to see how a status
     follows the printed value), with the reproducers of ``registry`` (default
     :data:`lg_avc.audit.reproducers.REPRODUCERS`), naming only hypotheses in ``known``."""
     if values is PRINTED_VALUES and registry is None and known is _KNOWN:
@@ -66,11 +65,11 @@ def ledger(values: Iterable[PrintedValue] = PRINTED_VALUES,
 
 
 @functools.lru_cache(maxsize=1)
-def _default_ledger() -> tuple[LedgerRow, ...]:
+def _default_ledger() -> tuple[_LedgerRow, ...]:
     return tuple(_ledger(list(PRINTED_VALUES), REPRODUCERS, _KNOWN))
 
 
-def _ledger(values, registry, known) -> list[LedgerRow]:
+def _ledger(values, registry, known) -> list[_LedgerRow]:
     reps = []
     for pv in values:
         if pv.key not in registry:
@@ -95,10 +94,10 @@ def _ledger(values, registry, known) -> list[LedgerRow]:
         for i in members:
             verdicts[i] = (judge(values[i], reps[i], allowed=shared[:1], independent=False)
                            if shared else judge(values[i], reps[i], allowed=()))
-    return [LedgerRow(pv.key, pv.location, pv.chapter, pv.quantity, pv.case, pv.value,
-                      float(rep.value), pv.unit, float(rep.tolerance), v.status, v.reason,
-                      v.explained, v.hypothesis, v.rivals, rep.admits, pv.form, pv.last_digit,
-                      v.tried)
+    return [_LedgerRow(pv.key, pv.location, pv.chapter, pv.quantity, pv.case, pv.value,
+                       float(rep.value), pv.unit, float(rep.tolerance), v.status, v.reason,
+                       v.explained, v.hypothesis, v.rivals, rep.admits, pv.form, pv.last_digit,
+                       v.tried)
             for pv, rep, v in zip(values, reps, verdicts)]
 
 
@@ -122,18 +121,10 @@ def _fmt(x) -> str:
     return f"{x:.6g}" if isinstance(x, float) else str(x)
 
 
-def ledger_csv(rows: Iterable[LedgerRow] | None = None) -> str:
+def ledger_csv(rows: Iterable[_LedgerRow] | None = None) -> str:
     """The ledger (default the whole) as CSV text, numbers to 6 significant digits."""
     rows = ledger() if rows is None else rows
     return _csv(_COLUMNS, ([_fmt(getattr(row, c)) for c in _COLUMNS] for row in rows))
-
-
-def status_counts(rows: Iterable[LedgerRow], by: str = "chapter") -> dict[str, dict[str, int]]:
-    """Rows per status, grouped by a row attribute (default the chapter)."""
-    counts: dict[str, dict[str, int]] = {}
-    for row in rows:
-        counts.setdefault(getattr(row, by), {s: 0 for s in STATUSES})[row.status] += 1
-    return counts
 
 
 #: How strong a hypothesis is, strongest first, and what each strength means.
@@ -165,7 +156,7 @@ def _strength(how_found: str, explains: int, predictions: int, choices: int, riv
 
 
 @dataclasses.dataclass(frozen=True)
-class HypothesisEntry:
+class _HypothesisEntry:
     """A registered hypothesis with what the ledger says of it.
 
     ``explains`` and ``tried_on`` are ledger keys (rows it explains, named first or as a
@@ -207,9 +198,9 @@ class HypothesisEntry:
         return "; ".join(parts)
 
 
-def hypothesis_entries(rows: Sequence[LedgerRow] | None = None,
+def hypothesis_entries(rows: Sequence[_LedgerRow] | None = None,
                        register: Iterable[Hypothesis] = HYPOTHESIS_REGISTER
-                       ) -> tuple[HypothesisEntry, ...]:
+                       ) -> tuple[_HypothesisEntry, ...]:
     """Every registered hypothesis with what ``rows`` (default the whole ledger) say of it."""
     rows = ledger() if rows is None else rows
     out = []
@@ -225,9 +216,9 @@ def hypothesis_entries(rows: Sequence[LedgerRow] | None = None,
         predictions = tuple(r.key for r in mine if r.key not in h.fitted_to)
         strength = _strength(h.how_found, len(mine), len(predictions),
                              h.discrete_choices + h.continuous_choices, len(rivals), chance)
-        out.append(HypothesisEntry(h, tuple(r.key for r in mine), tried, predictions,
-                                   max(residuals) if residuals else math.nan, rivals,
-                                   tuple(h.alternatives()), chance, strength))
+        out.append(_HypothesisEntry(h, tuple(r.key for r in mine), tried, predictions,
+                                    max(residuals) if residuals else math.nan, rivals,
+                                    tuple(h.alternatives()), chance, strength))
     return tuple(out)
 
 
@@ -237,7 +228,7 @@ _HYPOTHESIS_COLUMNS = (
     "statement", "evidence", "alternatives", "script", "explained_rows", "summary")
 
 
-def hypotheses_csv(entries: Sequence[HypothesisEntry] | None = None) -> str:
+def hypotheses_csv(entries: Sequence[_HypothesisEntry] | None = None) -> str:
     """The hypotheses (default every entry of the whole ledger) as CSV text."""
     entries = hypothesis_entries() if entries is None else entries
     return _csv(_HYPOTHESIS_COLUMNS, ([f"{x:.4g}" if isinstance(x, float) else str(x) for x in (
@@ -256,8 +247,8 @@ LEDGER_CATEGORIES = tuple(c for s in STATUSES for c in (
     [f"explained ({w})" for w in _EXPLAINED] if s == "explained" else [s]))
 
 
-def category_counts(rows: Sequence[LedgerRow] | None = None, by: str = "chapter",
-                    entries: Sequence[HypothesisEntry] | None = None
+def category_counts(rows: Sequence[_LedgerRow] | None = None, by: str = "chapter",
+                    entries: Sequence[_HypothesisEntry] | None = None
                     ) -> dict[str, dict[str, int]]:
     """Rows per :data:`LEDGER_CATEGORIES` entry, grouped by a row attribute."""
     rows = ledger() if rows is None else rows

@@ -16,7 +16,7 @@ from types import MappingProxyType
 import numpy as np
 
 from lg_avc.assumptions import CHAPTER_4_AXIS, DAMPING_RATIO, SS_INPUT_SCALING, TF_INPUT_SCALING
-from lg_avc.audit.case_cells import HYPOTHESES, TABLE_PREFIX, compare_cell, matlab_grid, sibling_frequency
+from lg_avc.audit.case_cells import HYPOTHESES, compare_cell, matlab_grid, sibling_frequency
 from lg_avc.audit.consequences import eq_4_40_state_eigenvalues, rhp_verdict
 from lg_avc.audit.printed import PRINTED_VALUES, PrintedValue, printed_value, printed_values
 from lg_avc.audit.reproduction import Explanation, Reproduction
@@ -25,9 +25,9 @@ from lg_avc.core.frequency import frequency_response, log_grid, printed_resoluti
 from lg_avc.core.parameters import CASES, TABLE_4_1
 from lg_avc.core.resolved import antiresonance_frequencies, resonance_frequencies
 from lg_avc.studies.case_study import exact_feature, sampled_feature
-from lg_avc.studies.methodology import RULE_FIELDS, harmonic_impact_force, table_4_1_rule
+from lg_avc.studies.methodology import harmonic_impact_force, table_4_1_rule
 from lg_avc.studies.quarter_car import DEFAULT_H2_WEIGHTS, TABLE_5_1, TABLE_5_3, closed_loop_46, h2_design_46, passive_44, passive_46, semi_active_44, smart_44
-from lg_avc.studies.road import CLAIM_GRID, CLAIM_T, resonance_45, resonance_peaks, road_frequency_response, settling_ratio_44, step_range_45
+from lg_avc.studies.road import CLAIM_GRID, CLAIM_T, resonance_45, resonance_peaks, road_frequency_response, road_step_response, settling_time, step_range_45
 
 __all__ = ["REPRODUCERS"]
 
@@ -285,8 +285,13 @@ _46_PAPER_HYPOTHESES = (
 _46_NOTE = "peaks of |suspension travel / road velocity|, Table 5.3 as printed"
 
 
+def _settling_time_44(road: str) -> float:
+    """2 % settling time (s) of the [44] passive suspension deflection, unit road step."""
+    return settling_time(road_step_response(passive_44(), CLAIM_T, "travel", road))
+
+
 def _settling(pv) -> Reproduction:
-    value = settling_ratio_44({"road": "displacement"}, {"road": "velocity"})
+    value = _settling_time_44("displacement") / _settling_time_44("velocity")
     return Reproduction(value, math.nan, (),
                         "computed for comparison: passive suspension under a road-displacement "
                         "step over a road-velocity step (settling time is set by the slowest "
@@ -383,10 +388,11 @@ def _registry() -> Mapping[str, Callable]:
     tables = (
         {"abstract.all.rhp_real_poles": _rhp_real_poles, "section_4_2_3.all.rhp_poles": _rhp_poles,
          "section_7_3.all.rhp_poles": _rhp_poles},
-        {f"table_4_1.{case.lower()}.{name}": _table_4_1 for case in TABLE_4_1 for name in RULE_FIELDS},
+        {f"table_4_1.{case.lower()}.{name}": _table_4_1 for case in TABLE_4_1
+         for name in ("k1", "k2", "k3", "c")},
         {f"section_3_3.{case.lower()}.impact_force": _impact_force for case in TABLE_4_1},
         _BODE, _CHAPTER_5,
-        {pv.key: _table_cell for prefix in TABLE_PREFIX.values() for pv in printed_values(prefix)},
+        {pv.key: _table_cell for pv in printed_values("table_6_")},
     )
     merged = {k: fn for table in tables for k, fn in table.items()}
     keys = [v.key for v in PRINTED_VALUES]

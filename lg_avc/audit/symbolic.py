@@ -19,11 +19,11 @@ import sympy as sp
 from lg_avc.core.validation import choice, reject
 from lg_avc.studies.quarter_car import STATES_44, STATES_45, TABLE_5_1, TABLE_5_2
 
-__all__ = ["avc_symbols", "avc_eom", "avc_matrices", "dynamic_stiffness",
+__all__ = ["avc_symbols", "avc_matrices", "dynamic_stiffness",
            "symbolic_characteristic_polynomial", "transfer_numerators", "avc_state_matrices",
            "modal_state_matrices", "hurwitz_determinants", "routh_sign_changes",
            "air_spring_symbols", "symbolic_air_spring_force", "derived_matrices",
-           "printed_matrices", "numeric_matrix", "printed_state_space"]
+           "printed_matrices", "printed_state_space"]
 
 
 def avc_symbols() -> dict[str, sp.Symbol]:
@@ -42,7 +42,7 @@ def _coordinates(n: int) -> tuple[list, list, list]:
                  for kind in ("z", "zdot", "zddot"))
 
 
-def avc_eom(before_avc: bool = False) -> list[sp.Eq]:
+def _avc_eom(before_avc: bool = False) -> list[sp.Eq]:
     """Eq. 4.1-4.2, or eq. A.1 (the LG alone, its coordinate ``z1`` standing for ``z2``)::
 
         -F1 - k1 z1 + k2 (z2 - z1) + c (z2' - z1') = M1 z1''     (4.1)
@@ -62,10 +62,10 @@ def avc_eom(before_avc: bool = False) -> list[sp.Eq]:
 def avc_matrices(before_avc: bool = False) -> tuple[sp.Matrix, ...]:
     """``M, C, K`` (eq. 4.5) and ``Bf`` (``diag(-1, 1)``; ``[1]`` before AVC).
 
-    Jacobians of the residual ``rhs - lhs = M q'' + C q' + K q - Bf F`` of :func:`avc_eom`.
+    Jacobians of the residual ``rhs - lhs = M q'' + C q' + K q - Bf F`` of eq. 4.1-4.2 (A.1).
     """
     S = avc_symbols()
-    eom = avc_eom(before_avc)
+    eom = _avc_eom(before_avc)
     q, v, a = _coordinates(len(eom))
     forces = [S["F2"]] if before_avc else [S["F1"], S["F2"]]
     residual = sp.Matrix([eq.rhs - eq.lhs for eq in eom])
@@ -344,7 +344,7 @@ def printed_matrices(model: str) -> dict:
             "D": M([-1 / ms, 0])}                                                   # 5.23
 
 
-def numeric_matrix(matrix, p, **extra) -> np.ndarray:
+def _numeric_matrix(matrix, p, **extra) -> np.ndarray:
     """A matrix of :func:`derived_matrices` or :func:`printed_matrices` at the values of a
     quarter-car parameter table; ``extra`` gives the other symbols (``v``, ``x1``, ...)."""
     s = _sym()
@@ -362,14 +362,14 @@ def printed_state_space(model: str, p=None) -> ct.StateSpace:
     printed = printed_matrices(model)
     if model == "[44] passive":
         p = TABLE_5_1 if p is None else p
-        return ct.ss(numeric_matrix(printed["A0"], p), numeric_matrix(printed["L"], p),
+        return ct.ss(_numeric_matrix(printed["A0"], p), _numeric_matrix(printed["L"], p),
                      np.eye(4), np.zeros((4, 1)), inputs=["zr_dot"],
                      outputs=list(STATES_44), states=list(STATES_44), name="printed44")
     if model != "[45]":
         reject("printed_state_space", "model", "'[44] passive' or '[45]'", model)
     p = TABLE_5_2 if p is None else p
-    B = np.hstack([numeric_matrix(printed["B1"], p), numeric_matrix(printed["B2"], p)])
+    B = np.hstack([_numeric_matrix(printed["B1"], p), _numeric_matrix(printed["B2"], p)])
     C = np.vstack([np.eye(4), [0.0, 1.0, 0.0, -1.0]])
-    return ct.ss(numeric_matrix(printed["A"], p), B, C, np.zeros((5, 2)),
+    return ct.ss(_numeric_matrix(printed["A"], p), B, C, np.zeros((5, 2)),
                  inputs=["Fu", "zt"], outputs=list(STATES_45) + ["travel"],
                  states=list(STATES_45), name="printed45")

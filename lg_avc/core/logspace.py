@@ -11,7 +11,7 @@ from collections.abc import Iterable, Sequence
 from lg_avc.core.frequency import significant_half_unit
 from lg_avc.core.validation import FINITE, ParameterSet, integer, param, reject
 
-__all__ = ["LogspaceGrid", "LogspaceFit", "fit_logspace"]
+__all__ = ["LogspaceGrid", "fit_logspace"]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -56,7 +56,7 @@ class LogspaceGrid(ParameterSet):
 
 
 @dataclasses.dataclass(frozen=True)
-class LogspaceFit:
+class _LogspaceFit:
     """Result of :func:`fit_logspace`.
 
     Attributes
@@ -88,7 +88,7 @@ class LogspaceFit:
 def fit_logspace(frequencies: Iterable[float], digits: int = 4,
                  a_values: Sequence[float] = range(-3, 2),
                  b_values: Sequence[float] = range(0, 5),
-                 n_values: Sequence[int] = range(2, 2001)) -> LogspaceFit:
+                 n_values: Sequence[int] = range(2, 2001)) -> _LogspaceFit:
     """Test whether printed frequencies (rad/s) all lie on one ``logspace(a, b, n)`` grid.
 
     A frequency printed with ``digits`` significant digits is explained by a grid if a grid
@@ -114,10 +114,10 @@ def fit_logspace(frequencies: Iterable[float], digits: int = 4,
     chance = float(np.sum(np.prod(np.minimum(1.0, window[None, :] / step[:, None]), axis=1)))
     candidates = np.column_stack([a, b, n])
     if explained.max() == 0:
-        return LogspaceFit(freqs, candidates, explained, None, np.full(freqs.size, -1), (), chance)
+        return _LogspaceFit(freqs, candidates, explained, None, np.full(freqs.size, -1), (), chance)
     top = np.flatnonzero(explained == explained.max())
     k = top[np.lexsort((b[top] - a[top], n[top]))[0]]
     full = tuple(LogspaceGrid(float(a[j]), float(b[j]), int(n[j]))
                  for j in np.flatnonzero(explained == freqs.size))
-    return LogspaceFit(freqs, candidates, explained, LogspaceGrid(float(a[k]), float(b[k]), int(n[k])),
-                       np.where(ok[k], idx[k], -1), full, chance)
+    return _LogspaceFit(freqs, candidates, explained, LogspaceGrid(float(a[k]), float(b[k]), int(n[k])),
+                        np.where(ok[k], idx[k], -1), full, chance)

@@ -6,7 +6,7 @@ importing does nothing). Line conventions (sections 4.3.5, 4.4.8, 6.1, 6.2): 3BM
 one solid line, :func:`case_style` with ``merged=True``.
 
 Magnitude curves are drawn from a :class:`lg_avc.core.resolved.ResolvedResponse`
-(:func:`plot_magnitude`, :func:`plot_bode`, :func:`plot_transfer_matrix`), which records
+(:func:`plot_magnitude`, :func:`plot_bode`), which records
 the exact peaks on each curve (``line.lg_avc_peaks``), so that the figure lint of the
 test suite (``tools/figure_lint.py``) can check every drawn peak against the exact one.
 A dotted curve is drawn over a thin solid one of its colour, so that a spike narrower
@@ -38,8 +38,7 @@ from lg_avc.core.resolved import ResolvedResponse
 from lg_avc.core.validation import Rule, checked, choice
 
 __all__ = ["use_style", "case_style", "bode_axes", "declare_magnitude_axes", "exact_peak_handle",
-           "plot_magnitude", "plot_bode", "set_magnitude_limits", "plot_transfer_matrix",
-           "save_figure"]
+           "plot_magnitude", "plot_bode", "set_magnitude_limits", "save_figure"]
 
 #: rcParams applied by :func:`use_style`.
 _STYLE = {
@@ -216,27 +215,6 @@ def set_magnitude_limits(ax, bottom: float | None = None, top: float | None = No
                                xytext=(-3.5, -7 - 10 * level), textcoords="offset points",
                                fontsize=8, color=line.get_color(), ha="left", va="center")
             mark.lg_avc_peak_mark = x
-
-
-def plot_transfer_matrix(axes, responses, quantity: str = "magnitude", phase: str = "lag",
-                         peaks: bool = True, **line_kwargs) -> None:
-    """Draw the magnitude (dB) or the phase (deg) of each entry of a resolved transfer matrix.
-
-    ``responses[i][j]`` is the response of ``z_{i+1}`` per ``F_{j+1}``
-    (:func:`lg_avc.core.resolved.resolved_matrix`); only the first panel's curve is labelled.
-    """
-    for (i, j), ax in np.ndenumerate(axes):
-        kwargs = dict(line_kwargs) if (i, j) == (0, 0) else dict(line_kwargs, label=None)
-        r = responses[i][j]
-        if quantity == "magnitude":
-            plot_magnitude(ax, r, peaks, **kwargs)
-        else:
-            ax.set_xscale("log")
-            values = _phase(r.response, phase)
-            (line,) = ax.plot(r.frequency, values, **kwargs)
-            if line.get_linestyle() == ":":
-                ax.semilogx(r.frequency, values, color=line.get_color(), linestyle="-",
-                            linewidth=0.5, alpha=0.7, zorder=line.get_zorder() - 0.1)
 
 
 #: A figure's name: the thesis figure number or ``ext`` and the chapter, and a slug.

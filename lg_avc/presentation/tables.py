@@ -17,8 +17,8 @@ from collections.abc import Iterable, Sequence
 
 from lg_avc import assumptions
 from lg_avc.audit.claims import VERDICTS, claim_verdicts
-from lg_avc.audit.errata import Confirmation, Erratum, differs, latex, plain_text, shown_latex, shown_text
-from lg_avc.audit.ledger import HypothesisEntry, LEDGER_CATEGORIES, LedgerRow, category_counts
+from lg_avc.audit.errata import Confirmation, Erratum, differs, latex, plain_text
+from lg_avc.audit.ledger import LEDGER_CATEGORIES, category_counts
 from lg_avc.core.validation import checked, choice
 
 __all__ = ["Table", "choices_table", "ledger_table", "strength_table", "hypotheses_table",
@@ -110,7 +110,7 @@ def _nan_as_none(x: float):
     return None if math.isnan(x) else x
 
 
-def ledger_table(rows: Iterable[LedgerRow], title: str | None = None,
+def ledger_table(rows: Iterable, title: str | None = None,
                  reason_width: int | None = None) -> Table:
     """The ledger rows as a table; reasons cut to ``reason_width`` characters (the CSV
     holds them in full)."""
@@ -130,7 +130,7 @@ def ledger_table(rows: Iterable[LedgerRow], title: str | None = None,
 _CHAPTER_ORDER = ("Abstract", "III", "IV", "V", "VI", "VII", "Appendix A")
 
 
-def strength_table(rows: Sequence[LedgerRow], entries: Sequence[HypothesisEntry],
+def strength_table(rows: Sequence, entries: Sequence,
                    by: str = "chapter", order: Sequence[str] | None = None,
                    title: str | None = None) -> Table:
     """Rows per status, "explained" split by the strength of its hypothesis, with a total row.
@@ -151,7 +151,7 @@ def strength_table(rows: Sequence[LedgerRow], entries: Sequence[HypothesisEntry]
                  title=title)
 
 
-def hypotheses_table(entries: Sequence[HypothesisEntry], title: str | None = None,
+def hypotheses_table(entries: Sequence, title: str | None = None,
                      statement_width: int | None = None) -> Table:
     """One row per hypothesis: id, strength, how found, choices, what it explains."""
     return Table(
@@ -172,6 +172,21 @@ def _lhs(lhs: str) -> str:
     if not lhs:
         return ""
     return f"{lhs} " if lhs.rstrip().endswith(("=", r"\iff", ":")) else f"{lhs} = "
+
+
+def _shown_latex(value) -> str:
+    """:func:`~lg_avc.audit.errata.latex`, or a note of its length when longer than 2500
+    characters."""
+    out = latex(value)
+    if len(out) > 2500:
+        return rf"\text{{(an expression of {len(out)} characters; evaluate the entry to see it)}}"
+    return out
+
+
+def _shown_text(value) -> str:
+    """:func:`~lg_avc.audit.errata.plain_text`, cut at 1200 characters."""
+    out = plain_text(value)
+    return out if len(out) <= 1200 else out[:1200] + f" ... ({len(out)} characters)"
 
 
 class ErratumReport:
@@ -195,9 +210,9 @@ class ErratumReport:
             f"**{e.location}** ({e.chapter}) — {e.title} &nbsp; `{e.id}`",
             "",
             "Printed:",
-            f"$$ {lhs}{shown_latex(self.printed)} $$",
+            f"$$ {lhs}{_shown_latex(self.printed)} $$",
             "Derived:",
-            f"$$ {lhs}{shown_latex(self.derived)} $$",
+            f"$$ {lhs}{_shown_latex(self.derived)} $$",
             f"*Re-derived now:* printed {self._verdict()}. *How checked:* {e.check}",
             "",
             f"*Consequence* (impact: **{e.impact}**): {e.consequence}",
@@ -207,8 +222,8 @@ class ErratumReport:
         e = self.entry
         return "\n".join([
             f"{e.id}: {e.location} ({e.chapter}) - {e.title}",
-            f"  printed: {shown_text(self.printed)}",
-            f"  derived: {shown_text(self.derived)}",
+            f"  printed: {_shown_text(self.printed)}",
+            f"  derived: {_shown_text(self.derived)}",
             f"  re-derived now: printed {self._verdict()}",
             f"  impact: {e.impact}",
         ])

@@ -29,7 +29,7 @@ from scipy.constants import g as _STANDARD_GRAVITY
 from lg_avc.core.avc import stiffness_matrix
 from lg_avc.core.parameters import AVCParameters, get_case
 from lg_avc.core.validation import NONNEGATIVE, POSITIVE, ParameterSet, array, checked, optional, param
-from lg_avc.studies.actuator import ActuatorSizing, InertialActuator, strategy_sizing
+from lg_avc.studies.actuator import InertialActuator, strategy_sizing
 from lg_avc.studies.cancellation import operating_point
 from lg_avc.studies.impact import ImpactProfile, impact_profile
 from lg_avc.studies.transients import consistent_profile
@@ -257,15 +257,15 @@ class _FairCase:
     the consistent ``profile``, its ``fundamental`` ``|A_1|`` (N), ``|FT|`` on the mount
     alone and with Table 4.1's LM branch (``ft_mount_alone``, ``ft_none``, N), the
     ``collocated`` canceller of every harmonic and the LM cancelling ``z2``
-    (``lm_cancel_z2``, strategy (c)) as :class:`~lg_avc.studies.actuator.ActuatorSizing`,
+    (``lm_cancel_z2``, strategy (c)) sized by :func:`~lg_avc.studies.actuator.strategy_sizing`,
     and the stroke of the LM retuned as an absorber (``absorber_stroke``, m)."""
 
     profile: ImpactProfile
     fundamental: float
     ft_mount_alone: float
     ft_none: float
-    collocated: ActuatorSizing
-    lm_cancel_z2: ActuatorSizing
+    collocated: object
+    lm_cancel_z2: object
     absorber_stroke: float
 
 

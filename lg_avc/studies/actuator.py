@@ -19,11 +19,11 @@ from lg_avc.assumptions import ACTUATOR_LIMITS, MASS_SPLIT
 from lg_avc.core.validation import POSITIVE, ParameterSet, array, checked, instance, integer, param, reject
 from lg_avc.studies.cancellation import HarmonicResponse
 
-__all__ = ["forcer_mass", "InertialActuator", "ActuatorSizing", "size_actuator", "strategy_sizing", "HarmonicSizing", "harmonic_sizing"]
+__all__ = ["InertialActuator", "size_actuator", "strategy_sizing", "harmonic_sizing"]
 
 
-def forcer_mass(M1: float = 10.0,
-                lm_block_over_forcer: float = MASS_SPLIT["lm_block_over_forcer"]) -> float:
+def _forcer_mass(M1: float = 10.0,
+                 lm_block_over_forcer: float = MASS_SPLIT["lm_block_over_forcer"]) -> float:
     """Mass of the LM's moving forcer, kg: ``M1 / (1 + LM block/forcer)``.
 
     ``10 / (1 + 7.1/2.9) = 2.9 kg`` for Table 4.1's ``M1`` (section 4.1.4).
@@ -38,7 +38,8 @@ class InertialActuator(ParameterSet):
     Parameters
     ----------
     forcer_mass : float
-        Moving (reaction) mass, kg (> 0); default :func:`forcer_mass`.
+        Moving (reaction) mass, kg (> 0); default the LM's forcer, ``M1 / (1 + LM block/forcer)``
+        (section 4.1.4).
     stroke_limit : float
         Largest forcer travel from its centre, m (> 0).
     power_limit : float
@@ -46,13 +47,13 @@ class InertialActuator(ParameterSet):
         generator (Table A.1).
     """
 
-    forcer_mass: float = param(POSITIVE, forcer_mass())
+    forcer_mass: float = param(POSITIVE, _forcer_mass())
     stroke_limit: float = param(POSITIVE, ACTUATOR_LIMITS["stroke_limit"])
     power_limit: float = param(POSITIVE, ACTUATOR_LIMITS["power_limit"])
 
 
 @dataclasses.dataclass(frozen=True)
-class ActuatorSizing:
+class _ActuatorSizing:
     """What an inertial actuator must deliver for a periodic counter-force.
 
     Attributes
@@ -94,7 +95,7 @@ class ActuatorSizing:
          omega=POSITIVE, actuator=instance(InertialActuator), points_per_cycle=integer(ge=8))
 def size_actuator(force, body_displacement, orders, omega: float,
                   actuator: InertialActuator = InertialActuator(),
-                  points_per_cycle: int = 2048) -> ActuatorSizing:
+                  points_per_cycle: int = 2048) -> _ActuatorSizing:
     """Stroke, velocity and power of an inertial actuator for harmonic force phasors.
 
     Parameters
@@ -118,20 +119,20 @@ def size_actuator(force, body_displacement, orders, omega: float,
             reject("size_actuator", name, f"an array of the shape of force {F.shape} (one per "
                    "harmonic)", value)
     if not np.any(F):
-        return ActuatorSizing(0.0, 0.0, 0.0, 0.0, 0.0, actuator)
+        return _ActuatorSizing(0.0, 0.0, 0.0, 0.0, 0.0, actuator)
     w = h * omega
     rel = F / (actuator.forcer_mass * w ** 2) - Xb          # x_f - x_body
     t = np.arange(points_per_cycle) * (2.0 * math.pi / omega) / points_per_cycle
     E = np.exp(1j * np.outer(w, t))
     f_t, x_t, v_t = (np.real(X @ E) for X in (F, rel, 1j * w * rel))
     mean = float(np.sum(0.5 * np.real(F * np.conj(1j * w * Xb))))
-    return ActuatorSizing(float(np.max(np.abs(f_t))), float(np.max(np.abs(x_t))),
-                          float(np.max(np.abs(v_t))), mean, float(np.max(np.abs(-f_t * v_t))),
-                          actuator)
+    return _ActuatorSizing(float(np.max(np.abs(f_t))), float(np.max(np.abs(x_t))),
+                           float(np.max(np.abs(v_t))), mean, float(np.max(np.abs(-f_t * v_t))),
+                           actuator)
 
 
 def strategy_sizing(response: HarmonicResponse,
-                    actuator: InertialActuator = InertialActuator()) -> ActuatorSizing:
+                    actuator: InertialActuator = InertialActuator()) -> _ActuatorSizing:
     """:func:`size_actuator` for a steady state: a collocated ``Fc`` pushes the engine
     block (body ``z2``), otherwise the LM input pushes the LM with ``-F1`` (body ``z1``)."""
     s = response.signals
@@ -141,8 +142,8 @@ def strategy_sizing(response: HarmonicResponse,
 
 
 @dataclasses.dataclass(frozen=True)
-class HarmonicSizing:
-    """:class:`ActuatorSizing` for one harmonic, as arrays (N, m, m/s, W, W)."""
+class _HarmonicSizing:
+    """The sizing of :func:`size_actuator` for one harmonic, as arrays (N, m, m/s, W, W)."""
 
     peak_force: np.ndarray
     stroke: np.ndarray
@@ -155,7 +156,7 @@ class HarmonicSizing:
         return (self.stroke <= actuator.stroke_limit) & (self.peak_power <= actuator.power_limit)
 
 
-def harmonic_sizing(force, body_displacement, omega, forcer_mass: float) -> HarmonicSizing:
+def harmonic_sizing(force, body_displacement, omega, forcer_mass: float) -> _HarmonicSizing:
     """Closed-form sizing for one harmonic, broadcast over arrays.
 
     With ``x_rel = F/(m_f w^2) - X_body`` and ``V = j w x_rel``, ``p(t) = -F(t) v(t)``
@@ -167,5 +168,5 @@ def harmonic_sizing(force, body_displacement, omega, forcer_mass: float) -> Harm
     FV = np.abs(F) * np.abs(V)
     with np.errstate(invalid="ignore", divide="ignore"):
         cos = np.where(FV > 0, np.real(F * np.conj(V)) / np.where(FV > 0, FV, 1.0), 0.0)
-    return HarmonicSizing(np.abs(F), np.abs(rel), np.abs(V), -0.5 * np.real(F * np.conj(V)),
-                          0.5 * FV * (1.0 + np.abs(cos)))
+    return _HarmonicSizing(np.abs(F), np.abs(rel), np.abs(V), -0.5 * np.real(F * np.conj(V)),
+                           0.5 * FV * (1.0 + np.abs(cos)))

@@ -25,14 +25,15 @@ from lg_avc.core.parameters import AVCParameters, CASE_RULE, get_case
 from lg_avc.core.validation import POSITIVE, Rule, STATE_SPACE_RULE, UnknownNameError, any_of, array, checked, choice, instance, integer, integers, optional, reject, text
 from lg_avc.studies.impact import ImpactProfile, harmonic_signal
 
-__all__ = ["LOOP_OUTPUTS", "avc_plant", "collocated_plant", "transmitted_force", "HarmonicResponse", "harmonic_response", "closed_loop_harmonic_response", "cancelling_counter_force", "STRATEGY_LABELS", "operating_point", "PeriodicSimulation", "simulate_periodic", "tracking_residual_db", "PERTURBED_FIELDS"]
+__all__ = ["LOOP_OUTPUTS", "avc_plant", "collocated_plant", "transmitted_force",
+           "HarmonicResponse", "harmonic_response", "closed_loop_harmonic_response",
+           "cancelling_counter_force", "STRATEGY_LABELS", "operating_point", "simulate_periodic",
+           "tracking_residual_db"]
 
 
 #: Outputs of every closed loop driven by the impact force: displacements, base force, LM force.
 LOOP_OUTPUTS = ("z1", "z2", "FT", "F1")
 
-#: Parameters varied in the robustness studies (Table 4.1's stiffnesses and damping).
-PERTURBED_FIELDS: tuple[str, ...] = ("k1", "k2", "k3", "c")
 
 _PLANT_OUTPUTS = ("z1", "z2", "FT", "z1_dot", "z2_dot")
 
@@ -259,7 +260,7 @@ def operating_point(p: AVCParameters | str, profile: ImpactProfile) -> dict[str,
 
 
 @dataclasses.dataclass(frozen=True)
-class PeriodicSimulation:
+class _PeriodicSimulation:
     """Result of :func:`simulate_periodic`.
 
     Attributes
@@ -305,7 +306,7 @@ _INPUT_PHASORS = Rule("a mapping from a non-empty string to a 1-D array of finit
          input_phasors=_INPUT_PHASORS,
          samples_per_cycle=integer(ge=4), cycles=integer(ge=1))
 def simulate_periodic(plant: ct.StateSpace, omega: float, orders, input_phasors: Mapping,
-                      *, samples_per_cycle: int = 64, cycles: int = 2) -> PeriodicSimulation:
+                      *, samples_per_cycle: int = 64, cycles: int = 2) -> _PeriodicSimulation:
     """Simulate the periodic steady state of a stable ``plant`` under harmonic inputs.
 
     An exosystem of undamped oscillators (one pair of states per order) generates
@@ -354,8 +355,8 @@ def simulate_periodic(plant: ct.StateSpace, omega: float, orders, input_phasors:
     periodicity = float(np.max(np.abs(np.asarray(response.states)[:n, samples_per_cycle] - xp0)))
     y = np.asarray(response.outputs)
     names = list(plant.output_labels) + list(phasors)
-    return PeriodicSimulation(t[:-1], {name: y[i, :-1] for i, name in enumerate(names)},
-                              samples_per_cycle, periodicity)
+    return _PeriodicSimulation(t[:-1], {name: y[i, :-1] for i, name in enumerate(names)},
+                               samples_per_cycle, periodicity)
 
 
 def tracking_residual_db(amplitude_error, phase_error_deg) -> np.ndarray:

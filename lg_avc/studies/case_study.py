@@ -23,7 +23,9 @@ from lg_avc.core.parameters import AVCParameters, CASES, get_case
 from lg_avc.core.resolved import Extremum, antiresonance_frequencies, damping_ratios, natural_frequencies, peak_search, resonance_frequencies, sampled_extremum
 from lg_avc.core.validation import choice, reject
 
-__all__ = ["FEATURES", "TABLES", "check_table", "check_feature", "exact_feature", "sampled_feature", "time_scaled_response", "case_response", "RANKING_METRICS", "rank_driven_forces", "before_avc_modal_state_space"]
+__all__ = ["FEATURES", "check_table", "check_feature", "exact_feature", "sampled_feature",
+           "time_scaled_response", "case_response", "RANKING_METRICS", "rank_driven_forces",
+           "before_avc_modal_state_space"]
 
 
 #: Features of each table: name -> (kind of extremum, words).
@@ -37,12 +39,12 @@ FEATURES = {
 }
 
 #: The two tables.
-TABLES = tuple(FEATURES)
+_TABLES = tuple(FEATURES)
 
 
 def check_table(table: str) -> str:
     """``table`` if it is "6.1" or "6.2", else :class:`ParameterError`."""
-    return choice(TABLES)("case_study", "table", table)
+    return choice(_TABLES)("case_study", "table", table)
 
 
 def check_feature(table: str, feature: str) -> str:

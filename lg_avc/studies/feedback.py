@@ -20,7 +20,8 @@ from lg_avc.core.parameters import AVCParameters, CASE_RULE, get_case
 from lg_avc.core.validation import POSITIVE, ParameterSet, checked, instance, integers, optional, param, real
 from lg_avc.studies.cancellation import LOOP_OUTPUTS, avc_plant
 
-__all__ = ["CancellationLQRWeights", "CancellationLQRDesign", "lqr_design", "HinfWeights", "HinfDesign", "hinf_design", "closed_loop_sensitivity"]
+__all__ = ["CancellationLQRWeights", "lqr_design", "HinfWeights", "hinf_design",
+           "closed_loop_sensitivity"]
 
 
 _STATE_OUTPUTS = list(AVC_STATES)
@@ -60,7 +61,7 @@ class CancellationLQRWeights(ParameterSet):
 
 
 @dataclasses.dataclass(frozen=True)
-class CancellationLQRDesign:
+class _CancellationLQRDesign:
     """An LQR state-feedback design ``F1 = -K [x; xi]`` (``control.lqr``).
 
     Attributes
@@ -114,7 +115,7 @@ class CancellationLQRDesign:
 
 @checked(p=CASE_RULE, weights=instance(CancellationLQRWeights), omega=optional(POSITIVE))
 def lqr_design(p: AVCParameters | str, weights: CancellationLQRWeights = CancellationLQRWeights(),
-               omega: float | None = None) -> CancellationLQRDesign:
+               omega: float | None = None) -> _CancellationLQRDesign:
     """LQR with the LM force as control input (section 7.4, "optimal control law").
 
     ``control.lqr(..., method="scipy")``: for the augmented model SLICOT's
@@ -138,8 +139,8 @@ def lqr_design(p: AVCParameters | str, weights: CancellationLQRWeights = Cancell
         q[len(_STATE_OUTPUTS):] = 1.0 / weights.internal_model_scale ** 2
     Q, R = np.diag(q), np.array([[1.0 / weights.force_scale ** 2]])
     K, S, E = ct.lqr(model.A, model.B, Q, R, method="scipy")
-    return CancellationLQRDesign(p, omega, weights, model.A, model.B, Q, R, np.asarray(K),
-                                 np.asarray(S), np.asarray(E), list(model.output_labels))
+    return _CancellationLQRDesign(p, omega, weights, model.A, model.B, Q, R, np.asarray(K),
+                                  np.asarray(S), np.asarray(E), list(model.output_labels))
 
 
 @dataclasses.dataclass(frozen=True)
@@ -175,7 +176,7 @@ class HinfWeights(ParameterSet):
 
 
 @dataclasses.dataclass(frozen=True)
-class HinfDesign:
+class _HinfDesign:
     """An H-infinity output-feedback design ``F1 = K(s) z2``.
 
     Attributes
@@ -229,7 +230,7 @@ class HinfDesign:
 
 @checked(p=CASE_RULE, weights=instance(HinfWeights), omega=optional(POSITIVE))
 def hinf_design(p: AVCParameters | str, weights: HinfWeights = HinfWeights(),
-                omega: float | None = None) -> HinfDesign:
+                omega: float | None = None) -> _HinfDesign:
     """H-infinity design with the LM force as control and the PRA force as disturbance.
 
     The generalised plant (:class:`HinfWeights`) is assembled with
@@ -285,7 +286,7 @@ def hinf_design(p: AVCParameters | str, weights: HinfWeights = HinfWeights(),
                name="hinf_controller_normalised")
     Kp = ct.ss(K.A, K.B * (1.0 / z_ref), K.C * F_ref, K.D * (F_ref / z_ref), inputs=["z2"],
                outputs=["F1"], states=states, name="hinf_controller")
-    return HinfDesign(p, omega, weights, P, Kn, Kp, float(gamma_opt), gamma, z_ref, F_ref)
+    return _HinfDesign(p, omega, weights, P, Kn, Kp, float(gamma_opt), gamma, z_ref, F_ref)
 
 
 def _affine_family(builder, p: AVCParameters, field: str, nominal: ct.StateSpace):
@@ -307,8 +308,8 @@ def _affine_response(family, f: np.ndarray, omega) -> np.ndarray:
 
 
 def closed_loop_sensitivity(design, field: str, factors) -> tuple[np.ndarray, np.ndarray]:
-    """The nominal controller of ``design`` on plants with ``field`` (one of
-    :data:`lg_avc.studies.cancellation.PERTURBED_FIELDS`) scaled by each factor.
+    """The nominal controller of ``design`` on plants with ``field`` (a stiffness or the
+    damping of Table 4.1: ``"k1"``, ``"k2"``, ``"k3"``, ``"c"``) scaled by each factor.
 
     The closed loop is affine in the field, so all factors are evaluated at once.
 

@@ -32,7 +32,9 @@ from lg_avc.core.validation import FINITE, NONNEGATIVE, POSITIVE, ParameterSet, 
 from lg_avc.studies.cancellation import HarmonicResponse, LOOP_OUTPUTS, avc_plant, harmonic_response
 from lg_avc.studies.impact import ImpactProfile, harmonic_content
 
-__all__ = ["FXLMSSettings", "damped_plant", "discrete_paths", "model_response", "error_path", "equivalent_controller", "equivalent_loop", "fxlms_step_bound", "FXLMSResult", "simulate_fxlms_batch", "simulate_fxlms"]
+__all__ = ["FXLMSSettings", "damped_plant", "discrete_paths", "model_response", "error_path",
+           "equivalent_controller", "equivalent_loop", "fxlms_step_bound", "simulate_fxlms_batch",
+           "simulate_fxlms"]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -216,7 +218,7 @@ def fxlms_step_bound(p: AVCParameters | str, settings: FXLMSSettings = FXLMSSett
 
 
 @dataclasses.dataclass(frozen=True)
-class FXLMSResult:
+class _FXLMSResult:
     """A simulated run of the canceller.
 
     Attributes
@@ -288,7 +290,7 @@ _RUNS = Rule("a non-empty sequence of values that are " + _RUN.wanted, _runs)
 
 @checked(runs=_RUNS, profile=instance(ImpactProfile), settings=instance(FXLMSSettings))
 def simulate_fxlms_batch(runs, profile: ImpactProfile,
-                         settings: FXLMSSettings = FXLMSSettings()) -> list[FXLMSResult]:
+                         settings: FXLMSSettings = FXLMSSettings()) -> list[_FXLMSResult]:
     """Simulate several cancellers side by side, sample by sample (one loop over the samples).
 
     Parameters
@@ -391,8 +393,8 @@ def _simulate(runs, profile: ImpactProfile, settings: FXLMSSettings, owner: str)
         last = {name: per_cycle[name][-1] for name in per_cycle}
         steady = HarmonicResponse(profile.orders, w0, {"F2": F2, "Fc": np.zeros_like(F2), **last})
         run_settings = settings.replace(model_phase_deg=runs[r][2], model_gain=runs[r][3])
-        results.append(FXLMSResult(run_settings, w0, k * dt, signals, weights[:, r], per_cycle,
-                                   harmonic_response(p, profile), steady, exact, Sh))
+        results.append(_FXLMSResult(run_settings, w0, k * dt, signals, weights[:, r], per_cycle,
+                                    harmonic_response(p, profile), steady, exact, Sh))
     return results
 
 
@@ -400,7 +402,7 @@ def _simulate(runs, profile: ImpactProfile, settings: FXLMSSettings, owner: str)
          model=optional(OPERATING_CASE_RULE))
 def simulate_fxlms(p: AVCParameters | str, profile: ImpactProfile,
                    settings: FXLMSSettings = FXLMSSettings(),
-                   model: AVCParameters | str | None = None) -> FXLMSResult:
+                   model: AVCParameters | str | None = None) -> _FXLMSResult:
     """Simulate the canceller on plant ``p`` sample by sample (see :func:`simulate_fxlms_batch`).
 
     ``model`` gives the parameters of the secondary-path model (default the true

@@ -26,13 +26,9 @@ from lg_avc.core.frequency import frequency_response
 from lg_avc.core.parameters import AVCParameters, get_case
 from lg_avc.core.validation import POSITIVE, ParameterError, ParameterSet, checked, instance, param, real, reject
 
-__all__ = ["RULE_FIELDS", "ParameterRule", "THESIS_RULE", "rule_damping_rate", "table_4_1_rule",
-           "pra_mass", "OperatingStroke", "harmonic_impact_force", "cycle_rate_response",
-           "AirSpring", "TABLE_A_1_AIR_SPRING", "air_spring_force", "air_spring_stiffness"]
-
-
-#: The Table 4.1 entries the rule gives.
-RULE_FIELDS = ("k1", "k2", "k3", "c")
+__all__ = ["ParameterRule", "THESIS_RULE", "rule_damping_rate", "table_4_1_rule", "pra_mass",
+           "OperatingStroke", "harmonic_impact_force", "cycle_rate_response", "AirSpring",
+           "TABLE_A_1_AIR_SPRING", "air_spring_force", "air_spring_stiffness"]
 
 
 @dataclasses.dataclass(frozen=True)

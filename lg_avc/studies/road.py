@@ -17,9 +17,11 @@ from lg_avc.assumptions import SETTLING_BAND
 from lg_avc.core.frequency import frequency_response, log_grid, magnitude_db
 from lg_avc.core.resolved import ResolvedResponse, resolved_response
 from lg_avc.core.validation import FINITE, POSITIVE, STATE_SPACE_RULE, ParameterError, Rule, UnknownNameError, array, checked, choice, reject, text
-from lg_avc.studies.quarter_car import TABLE_5_1, closed_loop_45, passive_44, passive_45
+from lg_avc.studies.quarter_car import closed_loop_45, passive_45
 
-__all__ = ["ROADS", "CLAIM_GRID", "CLAIM_T", "channel_response", "road_frequency_response", "resolved_road_response", "road_step_response", "settling_time", "resonance_peaks", "steady_state", "highest_peak", "settling_ratio_44", "step_range_45", "resonance_45"]
+__all__ = ["ROADS", "CLAIM_GRID", "CLAIM_T", "channel_response", "road_frequency_response",
+           "resolved_road_response", "road_step_response", "settling_time", "resonance_peaks",
+           "steady_state", "highest_peak", "step_range_45", "resonance_45"]
 
 
 #: What a unit road input is: 1 m/s of road velocity or 1 m of road displacement.
@@ -206,20 +208,6 @@ def highest_peak(sys: ct.StateSpace, output: str, road: str = "velocity",
         return (math.nan, math.nan)
     k = int(np.argmax(mag))
     return float(w[k]), float(mag[k])
-
-
-def settling_ratio_44(numerator: dict, denominator: dict) -> float:
-    """Ratio of 2 % settling times of the [44] passive suspension deflection.
-
-    Each argument is ``{"road": "velocity" | "displacement", **Table 5.1 changes}``,
-    a unit road step of that kind.
-    """
-    def t_s(spec):
-        spec = dict(spec)
-        road = spec.pop("road")
-        sys = passive_44(TABLE_5_1.replace(**spec))
-        return settling_time(road_step_response(sys, CLAIM_T, "travel", road))
-    return t_s(numerator) / t_s(denominator)
 
 
 def step_range_45(design: str | None = None, output: str = "travel",
