@@ -118,7 +118,8 @@ def test_undamped_peaks_are_unbounded_and_table_6_1_is_the_grid_value(rows):
 def test_force_scaling_shifts_every_3bc_cell_by_the_force_ratio():
     shift = 20 * math.log10(parameters.TABLE_4_1["3BC"].F2 / parameters.TABLE_4_1["3BM"].F2)
     for table in ("6.1", "6.2"):
-        by = {(c.case, c.feature): c for c in acs.comparisons(table) if c.quantity == "magnitude"}
+        cells = map(acs.compare_cell, printed_values(f"table_{table.replace('.', '_')}."))
+        by = {(c.case, c.feature): c for c in cells if c.quantity == "magnitude"}
         for (case, feature), c in by.items():
             if case == "3BC":
                 other = by[("3BM", feature)]
@@ -183,8 +184,6 @@ def test_damping_fit_finds_half_the_coupling():
 def test_bad_keys_tables_and_features_fail_clearly():
     with pytest.raises(validation.ParameterError, match="Table 6.1/6.2 cell"):
         acs.compare_cell(dataclasses.replace(PRINTED_VALUES[0]))
-    with pytest.raises(validation.ParameterError, match="table must be"):
-        acs.comparisons("6.3")
     with pytest.raises(validation.ParameterError, match="Table 6.2.feature must be one of"):
         acs.feature_values("6.2", "3BM", "pole")
     with pytest.raises(validation.ParameterError, match="feature_values.case must be a Table 4.1 case name"):

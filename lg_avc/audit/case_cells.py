@@ -34,8 +34,8 @@ from lg_avc.studies.methodology import rule_damping_rate
 
 __all__ = ["table_tolerance", "printed_table_frequencies", "grid_fit", "matlab_grid",
            "ModelHypothesis", "AS_PRINTED", "HYPOTHESES", "lg_system", "feature_values",
-           "sibling_frequency", "compare_cell", "comparisons", "grid_consistency",
-           "fit_damping_matrix", "coupling_variant_misses", "thesis_before_avc_modal_state_space"]
+           "sibling_frequency", "compare_cell", "grid_consistency", "fit_damping_matrix",
+           "coupling_variant_misses", "thesis_before_avc_modal_state_space"]
 
 
 #: Significant digits of every cell of Tables 6.1 and 6.2 (2.583, 10.84, -1.144, ...).
@@ -44,9 +44,6 @@ _TABLE_DIGITS = TABLE_TOLERANCE.value
 #: The ``logspace(a, b, n)`` candidates searched: whole decades from 1e-3 to 1e4 rad/s,
 #: 2 to 2000 points.
 _GRID_SEARCH = {"a_values": range(-3, 2), "b_values": range(0, 5), "n_values": range(2, 2001)}
-
-#: Ledger-key prefix of each table's printed cells.
-_TABLE_PREFIX = {"6.1": "table_6_1.", "6.2": "table_6_2."}
 
 
 def table_tolerance(printed: float) -> float:
@@ -57,8 +54,7 @@ def table_tolerance(printed: float) -> float:
 
 def printed_table_frequencies(values=PRINTED_VALUES) -> tuple[PrintedValue, ...]:
     """Every frequency cell (rad/s) of Tables 6.1 and 6.2."""
-    return tuple(v for prefix in _TABLE_PREFIX.values() for v in printed_values(prefix, values)
-                 if v.unit == "rad/s")
+    return tuple(v for v in printed_values("table_6_", values) if v.unit == "rad/s")
 
 
 @functools.lru_cache(maxsize=None)
@@ -281,12 +277,6 @@ def compare_cell(pv: PrintedValue) -> _CellComparison:
     return _CellComparison(pv.key, table, case, FEATURES[table][feature][1], quantity, pv.unit,
                            pv.value, exact, base.peak.frequency, at_printed, grid,
                            base.sampled.index, hyps, table_tolerance(pv.value))
-
-
-def comparisons(table: str, values=PRINTED_VALUES) -> tuple[_CellComparison, ...]:
-    """:func:`compare_cell` for every printed cell of one table, in printed order."""
-    check_table(table)
-    return tuple(compare_cell(pv) for pv in printed_values(_TABLE_PREFIX[table], values))
 
 
 def grid_consistency(grid: LogspaceGrid, values=PRINTED_VALUES) -> int:
