@@ -27,7 +27,6 @@ from lg_avc.core.avc import avc_state_space, before_avc_state_space, force_matri
 from lg_avc.core.frequency import frequency_response, magnitude_db, round_significant, significant_half_unit
 from lg_avc.core.logspace import LogspaceGrid, fit_logspace
 from lg_avc.core.parameters import AVCParameters, CASES, CASE_RULE, get_case
-from lg_avc.core.resolved import Extremum
 from lg_avc.core.validation import ParameterError, ParameterSet, Rule, checked, choice, param, reject, text
 from lg_avc.studies.case_study import FEATURES, check_feature, check_table, exact_feature, sampled_feature
 from lg_avc.studies.methodology import rule_damping_rate
@@ -181,8 +180,8 @@ class _FeatureValues:
 
     frequency: float
     damping_ratio: float
-    peak: Extremum
-    sampled: Extremum
+    peak: object
+    sampled: object
     grid: LogspaceGrid
 
 

@@ -19,7 +19,10 @@ from lg_avc.assumptions import RESOLVED_GRID
 from lg_avc.core.frequency import _signal_index, frequency_response, lag_phase_deg, log_grid, magnitude_db
 from lg_avc.core.validation import POSITIVE, ParameterError, Rule, SIGNAL_RULE, SYSTEM_RULE, array, checked, choice, integer, reject, text
 
-__all__ = ["oscillatory_roots", "natural_frequencies", "damping_ratios", "resonance_frequencies", "antiresonance_frequencies", "Extremum", "sampled_extremum", "peak_search", "resolving_grid", "refine_extrema", "ResolvedResponse", "resolved_response", "sampled_response", "resolved_matrix", "refine_gains"]
+__all__ = ["oscillatory_roots", "natural_frequencies", "damping_ratios", "resonance_frequencies",
+           "antiresonance_frequencies", "sampled_extremum", "peak_search", "resolving_grid",
+           "refine_extrema", "resolved_response", "sampled_response", "resolved_matrix",
+           "refine_gains"]
 
 _KIND = choice(("max", "min"))
 
@@ -89,7 +92,7 @@ def antiresonance_frequencies(sys: ct.LTI, output=None, input=None) -> np.ndarra
 
 
 @dataclasses.dataclass(frozen=True)
-class Extremum:
+class _Extremum:
     """A peak or dip of ``|H(j omega)|``: its ``frequency`` (rad/s), ``magnitude`` (``inf`` for an
     undamped pole, 0 for an undamped zero) and grid ``index`` (``None`` if refined)."""
 
@@ -103,7 +106,7 @@ class Extremum:
         return float(magnitude_db(np.asarray(self.magnitude)))
 
 
-def sampled_extremum(omega, H, band=None, kind: str = "max") -> Extremum:
+def sampled_extremum(omega, H, band=None, kind: str = "max") -> _Extremum:
     """The extremum (``kind`` "max" or "min") of ``|H|`` among the points of the ascending grid
     ``omega`` (rad/s) inside the closed ``band`` (default the whole grid): what a plot drawn on
     the grid shows."""
@@ -115,11 +118,11 @@ def sampled_extremum(omega, H, band=None, kind: str = "max") -> Extremum:
         reject("sampled_extremum", "band", f"a band holding a point of omega "
                f"({omega[0]:.6g}..{omega[-1]:.6g} rad/s); there is no grid point in it", band)
     k = inside[np.argmax(mag[inside]) if kind == "max" else np.argmin(mag[inside])]
-    return Extremum(float(omega[k]), float(mag[k]), int(k))
+    return _Extremum(float(omega[k]), float(mag[k]), int(k))
 
 
 def peak_search(sys: ct.LTI, band, kind: str = "max", output=None, input=None,
-                rtol: float = 1e-10, max_iter: int = 60) -> Extremum:
+                rtol: float = 1e-10, max_iter: int = 60) -> _Extremum:
     """The true extremum of ``|H(j omega)|`` in ``band`` (rad/s), refined to ``rtol``.
 
     A dense grid plus points around every lightly damped pole (peak) or zero (dip) in the band,
@@ -132,7 +135,7 @@ def peak_search(sys: ct.LTI, band, kind: str = "max", output=None, input=None,
     in_band = roots[(roots.imag >= lo) & (roots.imag <= hi)]
     undamped = in_band[np.abs(in_band.real) <= _UNDAMPED * np.abs(in_band)]
     if undamped.size:
-        return Extremum(float(undamped[0].imag), math.inf if kind == "max" else 0.0)
+        return _Extremum(float(undamped[0].imag), math.inf if kind == "max" else 0.0)
     pick = np.argmax if kind == "max" else np.argmin
     clusters = [r.imag + max(-r.real, 1e-12 * r.imag) * np.linspace(-8.0, 8.0, 65)
                 for r in in_band]
@@ -145,7 +148,7 @@ def peak_search(sys: ct.LTI, band, kind: str = "max", output=None, input=None,
         if right - left <= rtol * w[k]:
             break
         w = np.linspace(left, right, 41)
-    return Extremum(float(w[k]), float(mag[k]))
+    return _Extremum(float(w[k]), float(mag[k]))
 
 
 _W_MAX = Rule("a finite frequency > w_min (rad/s)", POSITIVE.test)   # > w_min: _check_range
@@ -239,15 +242,15 @@ def refine_extrema(magnitude, left, right, kind: str = "max", rtol: float = 1e-1
 
 
 @dataclasses.dataclass(frozen=True)
-class ResolvedResponse:
+class _ResolvedResponse:
     """One channel's response ``H(j omega)`` on the grid ``frequency`` (rad/s unless rescaled),
     with every local maximum and minimum of ``|H|`` inside the range refined (``peaks``,
     ``dips``, ascending); ``grid`` is ``"resolved"`` or the name of the grid sampled."""
 
     frequency: np.ndarray
     response: np.ndarray
-    peaks: tuple[Extremum, ...]
-    dips: tuple[Extremum, ...]
+    peaks: tuple[_Extremum, ...]
+    dips: tuple[_Extremum, ...]
     grid: str = "resolved"
     frequency_unit: str = "rad/s"
 
@@ -269,20 +272,20 @@ class ResolvedResponse:
         """Index of the grid point nearest ``frequency`` (every finite extremum is a grid point)."""
         return int(np.argmin(np.abs(np.log(self.frequency / frequency))))
 
-    def highest_peak(self) -> Extremum:
+    def highest_peak(self) -> _Extremum:
         """The largest of :attr:`peaks` (``ParameterError`` if there is none)."""
         if not self.peaks:
             raise ParameterError("the response has no peak in its frequency range")
         return max(self.peaks, key=lambda e: e.magnitude)
 
     def scaled(self, frequency: float = 1.0, gain: float = 1.0,
-               frequency_unit: str | None = None) -> "ResolvedResponse":
+               frequency_unit: str | None = None) -> "_ResolvedResponse":
         """The response on the axis ``frequency * omega``, times ``gain``.
 
         Hz: ``scaled(1 / (2 pi), frequency_unit="Hz")``; Chapter III: ``scaled(1 / omega_op, k3, "1")``.
         """
         f = POSITIVE("ResolvedResponse.scaled", "frequency", frequency)
-        move = lambda e: Extremum(e.frequency * f, e.magnitude * abs(gain))  # noqa: E731
+        move = lambda e: _Extremum(e.frequency * f, e.magnitude * abs(gain))  # noqa: E731
         return dataclasses.replace(
             self, frequency=self.frequency * f, response=self.response * gain,
             peaks=tuple(map(move, self.peaks)), dips=tuple(map(move, self.dips)),
@@ -303,11 +306,11 @@ def _extrema(siso: ct.LTI, grid: np.ndarray, mag: np.ndarray, roots, kind: str):
     singular = np.array([r.imag for r in _upper_roots(roots) if abs(r.real) <= _UNDAMPED * abs(r)])
     lo, hi = grid[k - 1], grid[k + 1]
     at = [singular[(singular >= a) & (singular <= b)] for a, b in zip(lo, hi)]
-    out = [Extremum(float(s[0]), math.inf if kind == "max" else 0.0) for s in at if s.size]
+    out = [_Extremum(float(s[0]), math.inf if kind == "max" else 0.0) for s in at if s.size]
     smooth = np.array([s.size == 0 for s in at], dtype=bool)
     w, value = refine_extrema(_evaluator(siso), lo[smooth], hi[smooth], kind)
-    out += [Extremum(float(a), float(b)) for a, b in zip(w, value)]
-    merged: list[Extremum] = []
+    out += [_Extremum(float(a), float(b)) for a, b in zip(w, value)]
+    merged: list[_Extremum] = []
     for e in sorted(out, key=lambda e: e.frequency):
         if not (merged and abs(e.frequency - merged[-1].frequency) <= 1e-9 * e.frequency):
             merged.append(e)
@@ -326,13 +329,13 @@ def _exact(siso: ct.LTI, lo: float, hi: float) -> tuple[np.ndarray, tuple, tuple
 
 @checked(sys=SYSTEM_RULE, w_min=POSITIVE, w_max=_W_MAX, output=SIGNAL_RULE, input=SIGNAL_RULE)
 def resolved_response(sys: ct.LTI, w_min: float, w_max: float, output=None,
-                      input=None) -> ResolvedResponse:
+                      input=None) -> _ResolvedResponse:
     """The channel ``output <- input`` (names or indices, default the first) of ``sys`` on a
     resolving grid over ``[w_min, w_max]`` (rad/s), through its exact peaks and dips."""
     lo, hi = _check_range("resolved_response", w_min, w_max)
     siso = _siso(sys, output, input, "resolved_response")
     grid, peaks, dips = _exact(siso, lo, hi)
-    return ResolvedResponse(grid, frequency_response(siso, grid, 0, 0), peaks, dips)
+    return _ResolvedResponse(grid, frequency_response(siso, grid, 0, 0), peaks, dips)
 
 
 _SAMPLING_GRID = Rule("an ascending 1-D array of at least 2 finite frequencies > 0 (rad/s)",
@@ -341,18 +344,18 @@ _SAMPLING_GRID = Rule("an ascending 1-D array of at least 2 finite frequencies >
 
 @checked(sys=SYSTEM_RULE, omega=_SAMPLING_GRID, grid=text(), output=SIGNAL_RULE,
          input=SIGNAL_RULE)
-def sampled_response(sys: ct.LTI, omega, grid: str, output=None, input=None) -> ResolvedResponse:
+def sampled_response(sys: ct.LTI, omega, grid: str, output=None, input=None) -> _ResolvedResponse:
     """One channel on the given grid ``omega`` (rad/s) named ``grid``, with the exact extrema
     of :func:`resolved_response` over ``[omega[0], omega[-1]]`` beside it."""
     if grid == "resolved":
         reject("sampled_response", "grid", "the name of the sampling grid (not 'resolved')", grid)
     siso = _siso(sys, output, input, "sampled_response")
     _, peaks, dips = _exact(siso, omega[0], omega[-1])
-    return ResolvedResponse(omega, frequency_response(siso, omega, 0, 0), peaks, dips, grid)
+    return _ResolvedResponse(omega, frequency_response(siso, omega, 0, 0), peaks, dips, grid)
 
 
 def resolved_matrix(sys: ct.LTI, w_min: float,
-                    w_max: float) -> tuple[tuple[ResolvedResponse, ...], ...]:
+                    w_max: float) -> tuple[tuple[_ResolvedResponse, ...], ...]:
     """Every channel of ``sys`` resolved: ``out[i][j]`` is output ``i`` per input ``j``."""
     return tuple(tuple(resolved_response(sys, w_min, w_max, i, j) for j in range(sys.ninputs))
                  for i in range(sys.noutputs))

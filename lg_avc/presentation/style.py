@@ -5,10 +5,10 @@ importing does nothing). Line conventions (sections 4.3.5, 4.4.8, 6.1, 6.2): 3BM
 5BM dashed, 3BC solid; in the transfer-function figures (section 4.2.5) 3BM and 3BC are
 one solid line, :func:`case_style` with ``merged=True``.
 
-Magnitude curves are drawn from a :class:`lg_avc.core.resolved.ResolvedResponse`
-(:func:`plot_magnitude`, :func:`plot_bode`), which records
-the exact peaks on each curve (``line.lg_avc_peaks``), so that the figure lint of the
-test suite (``tools/figure_lint.py``) can check every drawn peak against the exact one.
+Magnitude curves are drawn from a resolved response (:func:`lg_avc.core.resolved.resolved_response`)
+by :func:`plot_magnitude` and :func:`plot_bode`, which record the exact peaks on each curve
+(``line.lg_avc_peaks``), so that the figure lint of the test suite (``tools/figure_lint.py``)
+can check every drawn peak against the exact one.
 A dotted curve is drawn over a thin solid one of its colour, so that a spike narrower
 than the dots stays visible. Phases are drawn in one convention,
 :func:`lg_avc.core.frequency.lag_phase_deg`.
@@ -34,7 +34,6 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from lg_avc.core.frequency import lag_phase_deg, magnitude_db, phase_deg
-from lg_avc.core.resolved import ResolvedResponse
 from lg_avc.core.validation import Rule, checked, choice
 
 __all__ = ["use_style", "case_style", "bode_axes", "declare_magnitude_axes", "exact_peak_handle",
@@ -129,12 +128,12 @@ def _underlay(ax, x, y, line) -> list:
                    label="_nolegend_", zorder=line.get_zorder() - 0.1)
 
 
-def plot_magnitude(ax, response: ResolvedResponse, peaks: bool = True, **line_kwargs):
+def plot_magnitude(ax, response, peaks: bool = True, **line_kwargs):
     """Draw ``20 log10 |H|`` of a resolved (or sampled) response on a log frequency axis.
 
     Parameters
     ----------
-    response : ResolvedResponse
+    response : resolved response
         From :func:`lg_avc.core.resolved.resolved_response`, or
         :func:`~lg_avc.core.resolved.sampled_response` (whose grid name must then appear
         in the label or the title).
@@ -167,13 +166,13 @@ def plot_bode(axes, response, H=None, phase: str = "lag", peaks: bool = True, **
     """Draw the magnitude (dB) and the phase (deg) of a response on ``(ax_mag, ax_phase)``
     (or on one axis, magnitude only).
 
-    ``response`` is a :class:`~lg_avc.core.resolved.ResolvedResponse` (drawn with
+    ``response`` is a resolved response (drawn with
     :func:`plot_magnitude`), or frequencies in rad/s with ``H`` the complex response on
     them (a plain curve, which a magnitude axis refuses). ``phase`` is ``"lag"`` (every
     Bode figure: continuous, starting in (-270, 90] deg) or ``"unwrapped"``.
     """
     ax_mag, ax_phase = axes if isinstance(axes, (tuple, list, np.ndarray)) else (axes, None)
-    if isinstance(response, ResolvedResponse):
+    if H is None:
         lines = plot_magnitude(ax_mag, response, peaks, **line_kwargs)
         omega, values = response.frequency, _phase(response.response, phase)
     else:

@@ -17,7 +17,6 @@ import numpy as np
 
 from lg_avc.assumptions import ACTUATOR_LIMITS, MASS_SPLIT
 from lg_avc.core.validation import POSITIVE, ParameterSet, array, checked, instance, integer, param, reject
-from lg_avc.studies.cancellation import HarmonicResponse
 
 __all__ = ["InertialActuator", "size_actuator", "strategy_sizing", "harmonic_sizing"]
 
@@ -131,9 +130,10 @@ def size_actuator(force, body_displacement, orders, omega: float,
                            actuator)
 
 
-def strategy_sizing(response: HarmonicResponse,
+def strategy_sizing(response,
                     actuator: InertialActuator = InertialActuator()) -> _ActuatorSizing:
-    """:func:`size_actuator` for a steady state: a collocated ``Fc`` pushes the engine
+    """:func:`size_actuator` for a steady state ``response`` (one of
+    :func:`lg_avc.studies.cancellation.operating_point`): a collocated ``Fc`` pushes the engine
     block (body ``z2``), otherwise the LM input pushes the LM with ``-F1`` (body ``z1``)."""
     s = response.signals
     if np.any(s["Fc"] != 0):

@@ -26,9 +26,8 @@ from lg_avc.core.validation import POSITIVE, Rule, STATE_SPACE_RULE, UnknownName
 from lg_avc.studies.impact import ImpactProfile, harmonic_signal
 
 __all__ = ["LOOP_OUTPUTS", "avc_plant", "collocated_plant", "transmitted_force",
-           "HarmonicResponse", "harmonic_response", "closed_loop_harmonic_response",
-           "cancelling_counter_force", "STRATEGY_LABELS", "operating_point", "simulate_periodic",
-           "tracking_residual_db"]
+           "harmonic_response", "closed_loop_harmonic_response", "cancelling_counter_force",
+           "STRATEGY_LABELS", "operating_point", "simulate_periodic", "tracking_residual_db"]
 
 
 #: Outputs of every closed loop driven by the impact force: displacements, base force, LM force.
@@ -98,7 +97,7 @@ def transmitted_force(p: AVCParameters | str, z1, z2, actuator_reaction=None, z2
 
 
 @dataclasses.dataclass(frozen=True)
-class HarmonicResponse:
+class _HarmonicResponse:
     """Periodic steady state as phasors per harmonic.
 
     Attributes
@@ -157,7 +156,7 @@ class HarmonicResponse:
 @checked(p=CASE_RULE, profile=instance(ImpactProfile), F1=optional(array(dtype=complex, ndim=1)),
          Fc=optional(array(dtype=complex, ndim=1)))
 def harmonic_response(p: AVCParameters | str, profile: ImpactProfile, *,
-                      F1=None, Fc=None) -> HarmonicResponse:
+                      F1=None, Fc=None) -> _HarmonicResponse:
     """Steady state under the impact force plus counter-force phasors ``F1``, ``Fc`` (N).
 
     ``G(j h omega_0) [F1_h, F2_h]`` through :func:`avc_plant`, plus
@@ -182,17 +181,18 @@ def harmonic_response(p: AVCParameters | str, profile: ImpactProfile, *,
         Hc = frequency_response(colloc, w)
         for n in ("z1", "z2", "FT"):
             out[n] = out[n] + Hc[colloc.output_index[n], colloc.input_index["Fc"]] * Fc
-    return HarmonicResponse(profile.orders, profile.omega, {"F2": F2, "F1": F1, "Fc": Fc, **out})
+    return _HarmonicResponse(profile.orders, profile.omega, {"F2": F2, "F1": F1, "Fc": Fc, **out})
 
 
 def closed_loop_harmonic_response(closed_loop: ct.StateSpace,
-                                  profile: ImpactProfile) -> HarmonicResponse:
+                                  profile: ImpactProfile) -> _HarmonicResponse:
     """Steady state of a closed loop (input ``F2``; outputs :data:`LOOP_OUTPUTS`) under the impact force."""
     F2 = profile.phasors()
     H = frequency_response(closed_loop, profile.frequencies)
     j = closed_loop.input_index["F2"]
     sig = {n: H[closed_loop.output_index[n], j] * F2 for n in LOOP_OUTPUTS}
-    return HarmonicResponse(profile.orders, profile.omega, {"F2": F2, "Fc": np.zeros_like(F2), **sig})
+    return _HarmonicResponse(profile.orders, profile.omega,
+                             {"F2": F2, "Fc": np.zeros_like(F2), **sig})
 
 
 @checked(p=CASE_RULE, profile=instance(ImpactProfile), target=choice(("z2", "FT")),
@@ -233,7 +233,7 @@ STRATEGY_LABELS: dict[str, str] = {
 }
 
 
-def operating_point(p: AVCParameters | str, profile: ImpactProfile) -> dict[str, HarmonicResponse]:
+def operating_point(p: AVCParameters | str, profile: ImpactProfile) -> dict[str, _HarmonicResponse]:
     """Steady state at the cycle rate for every key of :data:`STRATEGY_LABELS`.
 
     The thesis's strategy feeds the impact force itself into ``F1`` (``F1(t) =

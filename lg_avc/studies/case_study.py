@@ -20,7 +20,7 @@ from lg_avc.assumptions import RANKING_TIE
 from lg_avc.core.avc import avc_state_space, before_avc_state_space, force_matrix
 from lg_avc.core.frequency import frequency_response, magnitude_db
 from lg_avc.core.parameters import AVCParameters, CASES, get_case
-from lg_avc.core.resolved import Extremum, antiresonance_frequencies, damping_ratios, natural_frequencies, peak_search, resonance_frequencies, sampled_extremum
+from lg_avc.core.resolved import antiresonance_frequencies, damping_ratios, natural_frequencies, peak_search, resonance_frequencies, sampled_extremum
 from lg_avc.core.validation import choice, reject
 
 __all__ = ["FEATURES", "check_table", "check_feature", "exact_feature", "sampled_feature",
@@ -78,7 +78,7 @@ class _ExactFeature:
 
     frequency: float
     damping_ratio: float
-    peak: Extremum
+    peak: object
     band: tuple[float, float]
 
 
@@ -93,7 +93,7 @@ def exact_feature(sys: ct.LTI, table: str, feature: str) -> _ExactFeature:
                          float(damping_ratios(roots)[order]), peak_search(sys, band, kind), band)
 
 
-def sampled_feature(sys: ct.LTI, table: str, feature: str, omega) -> Extremum:
+def sampled_feature(sys: ct.LTI, table: str, feature: str, omega):
     """The extremum a plot on the grid ``omega`` (rad/s) shows in the feature's band.
 
     ``index`` of the result is its index on the whole grid.
@@ -107,7 +107,7 @@ def sampled_feature(sys: ct.LTI, table: str, feature: str, omega) -> Extremum:
                f"({band[0]:.4g}, {band[1]:.4g}) rad/s", omega)
     local = sampled_extremum(omega[inside], frequency_response(sys, omega[inside], 0, 0),
                              None, kind)
-    return Extremum(local.frequency, local.magnitude, int(inside[local.index]))
+    return dataclasses.replace(local, index=int(inside[local.index]))
 
 
 def time_scaled_response(case: AVCParameters | str, nu) -> np.ndarray:

@@ -29,7 +29,7 @@ from lg_avc.assumptions import FXLMS_SETTINGS
 from lg_avc.core.frequency import db_ratio, frequency_response
 from lg_avc.core.parameters import AVCParameters, OPERATING_CASE_RULE, get_case
 from lg_avc.core.validation import FINITE, NONNEGATIVE, POSITIVE, ParameterSet, Rule, checked, choice, instance, integer, integers, optional, param, real, reject
-from lg_avc.studies.cancellation import HarmonicResponse, LOOP_OUTPUTS, avc_plant, harmonic_response
+from lg_avc.studies.cancellation import LOOP_OUTPUTS, avc_plant, harmonic_response
 from lg_avc.studies.impact import ImpactProfile, harmonic_content
 
 __all__ = ["FXLMSSettings", "damped_plant", "discrete_paths", "model_response", "error_path",
@@ -235,9 +235,9 @@ class _FXLMSResult:
         Weights at the start of each cycle and at the end, N.
     cycle_phasors : dict of str to ndarray, shape (cycles, max_order), complex
         Per-cycle DFT of :data:`LOOP_OUTPUTS` at every harmonic of the profile.
-    baseline : HarmonicResponse
+    baseline : harmonic response
         The plant without any control (no velocity loop): the reference for dB.
-    steady_state : HarmonicResponse
+    steady_state : harmonic response
         The last simulated cycle.
     true_path, model_path : ndarray, complex
         ``F_e S_d`` of the true plant and its model ``S^_h`` at the reference orders.
@@ -249,8 +249,8 @@ class _FXLMSResult:
     signals: dict
     weights: np.ndarray
     cycle_phasors: dict
-    baseline: HarmonicResponse
-    steady_state: HarmonicResponse
+    baseline: object
+    steady_state: object
     true_path: np.ndarray
     model_path: np.ndarray
 
@@ -391,10 +391,11 @@ def _simulate(runs, profile: ImpactProfile, settings: FXLMSSettings, owner: str)
         per_cycle = {name: harmonic_content(total[name].reshape(cycles, N), profile.orders, N)
                      for name in LOOP_OUTPUTS}
         last = {name: per_cycle[name][-1] for name in per_cycle}
-        steady = HarmonicResponse(profile.orders, w0, {"F2": F2, "Fc": np.zeros_like(F2), **last})
+        baseline = harmonic_response(p, profile)
+        steady = dataclasses.replace(baseline, signals={"F2": F2, "Fc": np.zeros_like(F2), **last})
         run_settings = settings.replace(model_phase_deg=runs[r][2], model_gain=runs[r][3])
         results.append(_FXLMSResult(run_settings, w0, k * dt, signals, weights[:, r], per_cycle,
-                                    harmonic_response(p, profile), steady, exact, Sh))
+                                    baseline, steady, exact, Sh))
     return results
 
 

@@ -15,7 +15,7 @@ import numpy as np
 
 from lg_avc.assumptions import SETTLING_BAND
 from lg_avc.core.frequency import frequency_response, log_grid, magnitude_db
-from lg_avc.core.resolved import ResolvedResponse, resolved_response
+from lg_avc.core.resolved import resolved_response
 from lg_avc.core.validation import FINITE, POSITIVE, STATE_SPACE_RULE, ParameterError, Rule, UnknownNameError, array, checked, choice, reject, text
 from lg_avc.studies.quarter_car import closed_loop_45, passive_45
 
@@ -108,7 +108,7 @@ def _road_channel(sys: ct.StateSpace, output: str, road: str, owner: str) -> ct.
 
 @checked(sys=STATE_SPACE_RULE, w_min=POSITIVE, w_max=POSITIVE, output=text(), road=choice(ROADS))
 def resolved_road_response(sys: ct.StateSpace, w_min: float, w_max: float, output: str,
-                           road: str = "velocity") -> ResolvedResponse:
+                           road: str = "velocity"):
     """``output`` per unit road input on a resolving grid from ``w_min`` to ``w_max`` (rad/s),
     with its exact peaks and dips (:func:`lg_avc.core.resolved.resolved_response`)."""
     if not w_max > w_min:
