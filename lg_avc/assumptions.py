@@ -1,6 +1,6 @@
 """Every modelling choice the workbook makes where the thesis is silent, once, with its reason.
 
-Each :class:`Assumption` records what the thesis says, what is chosen here and why, the
+Each entry records what the thesis says, what is chosen here and why, the
 value the code uses, and the parts of the workbook whose choices table lists it (a thesis
 chapter, ``"III"`` to ``"VII"``, or ``"audit"``, ``"explorers"``, ``"design"``). Modules and
 notebooks read the values from here (``DAMPING_RATIO.value``); no other place types them.
@@ -21,7 +21,7 @@ from typing import Any
 
 
 @dataclasses.dataclass(frozen=True)
-class Assumption:
+class _Assumption:
     """One choice made where the thesis is silent.
 
     Attributes
@@ -54,13 +54,13 @@ class Assumption:
 
 
 #: Every entry, in the order of the workbook.
-_ENTRIES: list[Assumption] = []
+_ENTRIES: list[_Assumption] = []
 
 
 def _a(key, topic, thesis, choice, reason="", value=None, unit="", parts=()):
     if isinstance(value, Mapping):
         value = MappingProxyType(dict(value))
-    entry = Assumption(key, topic, thesis, choice, reason, value, unit, tuple(parts))
+    entry = _Assumption(key, topic, thesis, choice, reason, value, unit, tuple(parts))
     _ENTRIES.append(entry)
     return entry
 
@@ -427,14 +427,14 @@ DESIGN_TARGET = _a(
 # --- the audit and the explorer --------------------------------------------------------------
 
 #: Every assumption, in the order of the workbook.
-REGISTER: tuple[Assumption, ...] = tuple(_ENTRIES)
+REGISTER: tuple[_Assumption, ...] = tuple(_ENTRIES)
 
 #: The parts of the workbook that list choices: the thesis chapters, the audit, the
 #: explorers and the design study.
 PARTS = (_NB03, _NB04, _NB05, _NB06, _NB07, _NB08, _NB09, _NB10)
 
 
-def assumption(key: str) -> Assumption:
+def assumption(key: str) -> _Assumption:
     """The entry of :data:`REGISTER` with this key.
 
     Raises
@@ -450,5 +450,5 @@ def assumption(key: str) -> Assumption:
                    f"got {key!r}")
 
 
-__all__ = ["Assumption", "REGISTER", "PARTS", "assumption",
-           *(name for name, value in globals().items() if isinstance(value, Assumption))]
+__all__ = ["REGISTER", "PARTS", "assumption",
+           *(name for name, value in globals().items() if isinstance(value, _Assumption))]
