@@ -218,12 +218,10 @@ def test_csv_is_parseable_deterministic_and_complete():
     assert parsed[0]["explained"] == "nan" and parsed[0]["admits"] == ""
 
 
-def test_status_counts_and_tables_add_up(full_ledger, entries):
+def test_category_counts_and_tables_add_up(full_ledger, entries):
     rows = full_ledger
-    counts = ldg.status_counts(rows)
+    counts = ldg.category_counts(rows, entries=entries)
     assert sum(sum(c.values()) for c in counts.values()) == len(rows)
-    table = tb.status_table(rows)
-    assert table.cells[-1][0] == "total" and table.cells[-1][-1] == str(len(rows))
     assert len(tb.ledger_table(rows).cells) == len(rows)
     short = tb.ledger_table(rows, reason_width=20)
     assert all(len(row[-1]) <= 20 for row in short.cells)

@@ -9,7 +9,7 @@ grid (:func:`grid_fit`, :func:`matlab_grid`). The model hypotheses: a
 (a) as the exact frequency from the roots, (b) as the magnitude at the printed
 frequency, (c) as the true extremum, and as the plot on the grid shows it, for the model
 as printed and under each hypothesis. Also Appendix A: the printed modal form of the LG
-before AVC (eq. A.8-A.12) against the forms built properly.
+before AVC (eq. A.8-A.12).
 """
 
 from __future__ import annotations
@@ -23,21 +23,18 @@ import scipy.optimize
 
 from lg_avc.assumptions import DAMPING_RATIO, TABLE_TOLERANCE
 from lg_avc.audit.printed import PRINTED_VALUES, PrintedValue, printed_value, printed_values
-from lg_avc.core.avc import avc_state_space, before_avc_state_space, before_avc_transfer_function, force_matrix
+from lg_avc.core.avc import avc_state_space, before_avc_state_space, force_matrix
 from lg_avc.core.frequency import frequency_response, magnitude_db, round_significant, significant_half_unit
-from lg_avc.core.logspace import LogspaceFit, LogspaceGrid, fit_logspace
+from lg_avc.core.logspace import LogspaceGrid, fit_logspace
 from lg_avc.core.parameters import AVCParameters, CASES, CASE_RULE, get_case
-from lg_avc.core.resolved import Extremum
-from lg_avc.core.validation import ParameterError, ParameterSet, checked, choice, flag, param, reject, text
-from lg_avc.studies.case_study import FEATURES, TABLES, before_avc_modal_state_space, check_feature, check_table, exact_feature, sampled_feature
+from lg_avc.core.validation import ParameterError, ParameterSet, Rule, checked, choice, param, reject, text
+from lg_avc.studies.case_study import FEATURES, check_feature, check_table, exact_feature, sampled_feature
 from lg_avc.studies.methodology import rule_damping_rate
 
 __all__ = ["table_tolerance", "printed_table_frequencies", "grid_fit", "matlab_grid",
-           "TABLE_PREFIX", "ModelHypothesis", "AS_PRINTED", "HYPOTHESES", "lg_system",
-           "feature_values", "sibling_frequency", "compare_cell", "comparisons",
-           "paired_comparisons", "printed_points", "grid_points", "grid_consistency",
-           "fit_damping_matrix", "coupling_variant_misses", "thesis_before_avc_modal_state_space",
-           "appendix_a_checks"]
+           "ModelHypothesis", "AS_PRINTED", "HYPOTHESES", "lg_system", "feature_values",
+           "sibling_frequency", "compare_cell", "grid_consistency", "fit_damping_matrix",
+           "coupling_variant_misses", "thesis_before_avc_modal_state_space"]
 
 
 #: Significant digits of every cell of Tables 6.1 and 6.2 (2.583, 10.84, -1.144, ...).
@@ -46,9 +43,6 @@ _TABLE_DIGITS = TABLE_TOLERANCE.value
 #: The ``logspace(a, b, n)`` candidates searched: whole decades from 1e-3 to 1e4 rad/s,
 #: 2 to 2000 points.
 _GRID_SEARCH = {"a_values": range(-3, 2), "b_values": range(0, 5), "n_values": range(2, 2001)}
-
-#: Ledger-key prefix of each table's printed cells.
-TABLE_PREFIX = {"6.1": "table_6_1.", "6.2": "table_6_2."}
 
 
 def table_tolerance(printed: float) -> float:
@@ -59,12 +53,11 @@ def table_tolerance(printed: float) -> float:
 
 def printed_table_frequencies(values=PRINTED_VALUES) -> tuple[PrintedValue, ...]:
     """Every frequency cell (rad/s) of Tables 6.1 and 6.2."""
-    return tuple(v for prefix in TABLE_PREFIX.values() for v in printed_values(prefix, values)
-                 if v.unit == "rad/s")
+    return tuple(v for v in printed_values("table_6_", values) if v.unit == "rad/s")
 
 
 @functools.lru_cache(maxsize=None)
-def grid_fit() -> LogspaceFit:
+def grid_fit():
     """Search whole-decade ``logspace`` grids of up to 2000 points for one that holds every
     printed frequency of Tables 6.1 and 6.2 to its four digits."""
     return fit_logspace([v.value for v in printed_table_frequencies()], _TABLE_DIGITS,
@@ -80,6 +73,15 @@ def matlab_grid() -> LogspaceGrid:
     if fit.best is None or int(fit.explained.max()) != fit.frequencies.size:
         raise RuntimeError("no logspace grid of GRID_SEARCH explains every printed frequency")
     return fit.best
+
+
+def _flag(value) -> bool:
+    if not isinstance(value, (bool, np.bool_)):
+        raise ValueError
+    return bool(value)
+
+
+_FLAG = Rule("True or False", _flag)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -103,9 +105,9 @@ class ModelHypothesis(ParameterSet):
 
     name: str = param(text())
     description: str = param(text())
-    k2_parallel: bool = param(flag(), False)
+    k2_parallel: bool = param(_FLAG, False)
     dropped_coupling: str | None = param(choice((None, "lg", "lm")), None)
-    c_rule: bool = param(flag(), False)
+    c_rule: bool = param(_FLAG, False)
 
     def parameters(self, p: AVCParameters | str) -> AVCParameters:
         """Table 4.1 parameters as the hypothesis reads them."""
@@ -178,8 +180,8 @@ class _FeatureValues:
 
     frequency: float
     damping_ratio: float
-    peak: Extremum
-    sampled: Extremum
+    peak: object
+    sampled: object
     grid: LogspaceGrid
 
 
@@ -197,7 +199,7 @@ def _exact(table: str, case: AVCParameters, feature: str, hypothesis: ModelHypot
     return exact_feature(lg_system(table, case, hypothesis), table, feature)
 
 
-@checked(table=choice(TABLES), case=CASE_RULE)
+@checked(table=choice(tuple(FEATURES)), case=CASE_RULE)
 def feature_values(table: str, case: AVCParameters | str, feature: str,
                    hypothesis: ModelHypothesis = AS_PRINTED,
                    grid: LogspaceGrid | None = None) -> _FeatureValues:
@@ -274,64 +276,6 @@ def compare_cell(pv: PrintedValue) -> _CellComparison:
     return _CellComparison(pv.key, table, case, FEATURES[table][feature][1], quantity, pv.unit,
                            pv.value, exact, base.peak.frequency, at_printed, grid,
                            base.sampled.index, hyps, table_tolerance(pv.value))
-
-
-def comparisons(table: str, values=PRINTED_VALUES) -> tuple[_CellComparison, ...]:
-    """:func:`compare_cell` for every printed cell of one table, in printed order."""
-    check_table(table)
-    return tuple(compare_cell(pv) for pv in printed_values(TABLE_PREFIX[table], values))
-
-
-def paired_comparisons(table: str, values=PRINTED_VALUES
-                       ) -> list[tuple[_CellComparison, _CellComparison]]:
-    """``(frequency cell, magnitude cell)`` of every printed pole or zero of a table."""
-    cells = comparisons(table, values)
-    freq = {(c.case, c.feature): c for c in cells if c.quantity == "frequency"}
-    return [(freq[(m.case, m.feature)], m) for m in cells if m.quantity == "magnitude"]
-
-
-def printed_points(table: str, values=PRINTED_VALUES) -> dict[str, list[tuple[str, float, float]]]:
-    """The printed (frequency, magnitude) pairs of a table, per case: ``(feature, rad/s, dB)``."""
-    check_table(table)
-    out: dict[str, list[tuple[str, float, float]]] = {}
-    for feature, (_, words) in FEATURES[table].items():
-        for case in CASES:
-            base = f"{TABLE_PREFIX[table]}{case.lower()}.{feature}"
-            out.setdefault(case, []).append((words, printed_value(f"{base}_frequency", values).value,
-                                             printed_value(f"{base}_magnitude", values).value))
-    return out
-
-
-@dataclasses.dataclass(frozen=True)
-class _GridPoint:
-    """A distinct printed frequency (rad/s), the ``index`` and value of the nearest grid
-    point, and half a unit in the 4th significant digit of the printed value."""
-
-    printed: float
-    index: int
-    grid_value: float
-    tolerance: float
-
-    @property
-    def difference(self) -> float:
-        """Grid point minus printed, rad/s."""
-        return self.grid_value - self.printed
-
-    @property
-    def rounds_to_printed(self) -> bool:
-        """The grid point rounds to the printed four digits."""
-        return bool(abs(self.difference) <= self.tolerance * (1 + 1e-9))
-
-
-def grid_points(grid: LogspaceGrid | None = None, values=PRINTED_VALUES) -> list[_GridPoint]:
-    """Each distinct printed frequency against the nearest point of ``grid`` (default
-    :func:`matlab_grid`)."""
-    grid = matlab_grid() if grid is None else grid
-    out = []
-    for f in np.unique([v.value for v in printed_table_frequencies(values)]):
-        i = grid.nearest_index(f)
-        out.append(_GridPoint(float(f), int(i), float(grid.omega[i]), table_tolerance(f)))
-    return out
 
 
 def grid_consistency(grid: LogspaceGrid, values=PRINTED_VALUES) -> int:
@@ -425,40 +369,3 @@ def thesis_before_avc_modal_state_space(p: AVCParameters | str,
     F_p2 = force_matrix(p, input_scaling)[1, 1] / math.sqrt(p.M2)
     return ct.ss([[0.0, 1.0], [0.0, 0.0]], [[0.0], [-F_p2]], [[1.0, 0.0]], [[0.0]],
                  inputs=["F2"], outputs=["y_p"], states=["x_p", "x_p_dot"], name="thesis_eq_a11")
-
-
-@dataclasses.dataclass(frozen=True)
-class _AppendixAForm:
-    """One form of the LG before AVC: its upper (or zero) ``pole`` (1/s), ``static_gain``
-    (m per unit input; ``inf`` with a pole at 0) and the largest ``|H - H_A.3| / |H_A.3|``."""
-
-    name: str
-    pole: complex
-    static_gain: float
-    max_relative_difference: float
-
-
-def appendix_a_checks(p: AVCParameters | str, omega=None,
-                      zeta: float = DAMPING_RATIO.value) -> list[_AppendixAForm]:
-    """Appendix A computed: the transfer function (eq. A.3), the state space (eq. A.6, A.7),
-    the modal form built properly (``zeta = 0`` and ``zeta``) and the printed modal form
-    (eq. A.11, A.12), compared on ``omega`` (default :func:`matlab_grid`)."""
-    p = get_case(p)
-    omega = matlab_grid().omega if omega is None else np.asarray(omega, dtype=float)
-    tf = before_avc_transfer_function(p)
-    ref = frequency_response(tf, omega, 0, 0)
-    forms = [
-        ("eq. A.3 transfer function", tf),
-        ("eq. A.6-A.7 state space", before_avc_state_space(p)),
-        ("modal, built properly, ζ = 0", before_avc_modal_state_space(p, 0.0)),
-        (f"modal, built properly, ζ = {zeta:g}", before_avc_modal_state_space(p, zeta)),
-        ("eq. A.11-A.12 as printed", thesis_before_avc_modal_state_space(p)),
-    ]
-    rows = []
-    for name, sys in forms:
-        poles = sorted(np.asarray(sys.poles()), key=lambda z: (-z.imag, z.real))
-        H = frequency_response(sys, omega, 0, 0)
-        static = float(np.real(sys.dcgain())) if np.all(np.abs(poles) > 0) else math.inf
-        rows.append(_AppendixAForm(name, complex(poles[0]), static,
-                                   float(np.max(np.abs(H - ref) / np.abs(ref)))))
-    return rows

@@ -5,10 +5,10 @@ importing does nothing). Line conventions (sections 4.3.5, 4.4.8, 6.1, 6.2): 3BM
 5BM dashed, 3BC solid; in the transfer-function figures (section 4.2.5) 3BM and 3BC are
 one solid line, :func:`case_style` with ``merged=True``.
 
-Magnitude curves are drawn from a :class:`lg_avc.core.resolved.ResolvedResponse`
-(:func:`plot_magnitude`, :func:`plot_bode`, :func:`plot_transfer_matrix`), which records
-the exact peaks on each curve (``line.lg_avc_peaks``), so that the figure lint of the
-test suite (``tools/figure_lint.py``) can check every drawn peak against the exact one.
+Magnitude curves are drawn from a resolved response (:func:`lg_avc.core.resolved.resolved_response`)
+by :func:`plot_magnitude` and :func:`plot_bode`, which record the exact peaks on each curve
+(``line.lg_avc_peaks``), so that the figure lint of the test suite (``tools/figure_lint.py``)
+can check every drawn peak against the exact one.
 A dotted curve is drawn over a thin solid one of its colour, so that a spike narrower
 than the dots stays visible. Phases are drawn in one convention,
 :func:`lg_avc.core.frequency.lag_phase_deg`.
@@ -24,6 +24,7 @@ from __future__ import annotations
 import io
 import math
 import os
+import re
 import sys
 import tempfile
 from pathlib import Path
@@ -33,13 +34,10 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from lg_avc.core.frequency import lag_phase_deg, magnitude_db, phase_deg
-from lg_avc.core.resolved import ResolvedResponse
-from lg_avc.core.validation import checked, choice, pattern
+from lg_avc.core.validation import Rule, checked, choice
 
 __all__ = ["use_style", "case_style", "bode_axes", "declare_magnitude_axes", "exact_peak_handle",
-           "plot_magnitude", "plot_bode", "set_magnitude_limits", "annotate_peak",
-           "plot_with_jumps", "plot_pole_zero", "transfer_matrix_axes", "plot_transfer_matrix",
-           "save_figure"]
+           "plot_magnitude", "plot_bode", "set_magnitude_limits", "save_figure"]
 
 #: rcParams applied by :func:`use_style`.
 _STYLE = {
@@ -130,12 +128,12 @@ def _underlay(ax, x, y, line) -> list:
                    label="_nolegend_", zorder=line.get_zorder() - 0.1)
 
 
-def plot_magnitude(ax, response: ResolvedResponse, peaks: bool = True, **line_kwargs):
+def plot_magnitude(ax, response, peaks: bool = True, **line_kwargs):
     """Draw ``20 log10 |H|`` of a resolved (or sampled) response on a log frequency axis.
 
     Parameters
     ----------
-    response : ResolvedResponse
+    response : resolved response
         From :func:`lg_avc.core.resolved.resolved_response`, or
         :func:`~lg_avc.core.resolved.sampled_response` (whose grid name must then appear
         in the label or the title).
@@ -168,13 +166,13 @@ def plot_bode(axes, response, H=None, phase: str = "lag", peaks: bool = True, **
     """Draw the magnitude (dB) and the phase (deg) of a response on ``(ax_mag, ax_phase)``
     (or on one axis, magnitude only).
 
-    ``response`` is a :class:`~lg_avc.core.resolved.ResolvedResponse` (drawn with
+    ``response`` is a resolved response (drawn with
     :func:`plot_magnitude`), or frequencies in rad/s with ``H`` the complex response on
     them (a plain curve, which a magnitude axis refuses). ``phase`` is ``"lag"`` (every
     Bode figure: continuous, starting in (-270, 90] deg) or ``"unwrapped"``.
     """
     ax_mag, ax_phase = axes if isinstance(axes, (tuple, list, np.ndarray)) else (axes, None)
-    if isinstance(response, ResolvedResponse):
+    if H is None:
         lines = plot_magnitude(ax_mag, response, peaks, **line_kwargs)
         omega, values = response.frequency, _phase(response.response, phase)
     else:
@@ -218,83 +216,18 @@ def set_magnitude_limits(ax, bottom: float | None = None, top: float | None = No
             mark.lg_avc_peak_mark = x
 
 
-def annotate_peak(ax, response: ResolvedResponse, peak=None, color=None, offset=(6, 0),
-                  unit: str = "dB", **text_kwargs):
-    """Write the exact value of one peak (default the highest) ``offset`` points from it."""
-    e = response.highest_peak() if peak is None else peak
-    value = "∞" if math.isinf(e.magnitude) else f"{e.magnitude_db:.1f} {unit}"
-    kwargs = dict(fontsize=7.5, color=color, va="center", ha="left" if offset[0] >= 0 else "right")
-    kwargs.update(text_kwargs)
-    return ax.annotate(value, (e.frequency, e.magnitude_db), xytext=offset,
-                       textcoords="offset points", **kwargs)
-
-
-def plot_with_jumps(ax, x, y, ratio: float = 1.15, **line_kwargs):
-    """Draw ``y(x) > 0`` as markers joined by lines, broken where ``y`` jumps by more than
-    the factor ``ratio`` between neighbours (a jump is not drawn as a transition)."""
-    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
-    cut = np.flatnonzero(np.abs(np.log(y[1:] / y[:-1])) > math.log(ratio)) + 1
-    kwargs = {"marker": ".", "markersize": 3, **line_kwargs}
-    return ax.plot(np.insert(x, cut, np.nan), np.insert(y, cut, np.nan), **kwargs)
-
-
-def plot_pole_zero(ax, poles, zeros=(), *, label: str = "", color=None, pole_marker: str = "*"):
-    """Poles as asterisks (``pole_marker``) and zeros as open circles (section 4.2.3)."""
-    poles, zeros = np.asarray(poles), np.asarray(zeros)
-    ax.plot(poles.real, poles.imag, linestyle="none", marker=pole_marker, markersize=10,
-            color=color, label=f"poles {label}".strip())
-    if zeros.size:
-        ax.plot(zeros.real, zeros.imag, linestyle="none", marker="o", markersize=8,
-                markerfacecolor="none", color=color, label=f"zeros {label}".strip())
-    ax.axhline(0.0, color="0.5", linewidth=0.8)
-    ax.axvline(0.0, color="0.5", linewidth=0.8)
-    ax.set_xlabel("Real axis (1/s)")
-    ax.set_ylabel("Imaginary axis (rad/s)")
-
-
-def transfer_matrix_axes(quantity: str = "magnitude", figsize=(9.0, 6.5),
-                         magnitude_unit: str = "dB re 1 m per unit input"):
-    """A 2x2 grid of axes, one per entry ``z_ij`` of the transfer matrix, for its
-    ``"magnitude"`` (dB; magnitude axes) or its ``"phase"`` (deg)."""
-    fig, axes = plt.subplots(2, 2, sharex=True, figsize=figsize)
-    for (i, j), ax in np.ndenumerate(axes):
-        ax.set_xscale("log")
-        ax.set_title(f"$z_{{{i + 1}{j + 1}}}$: $z_{i + 1}$ per unit $F_{j + 1}$")
-        if i == 1:
-            ax.set_xlabel("Frequency (rad/s)")
-        if quantity == "magnitude":
-            ax.set_ylabel(f"Magnitude ({magnitude_unit})")
-            declare_magnitude_axes(ax)
-        else:
-            ax.set_ylabel("Phase (deg)")
-    return fig, axes
-
-
-def plot_transfer_matrix(axes, responses, quantity: str = "magnitude", phase: str = "lag",
-                         peaks: bool = True, **line_kwargs) -> None:
-    """Draw the magnitude (dB) or the phase (deg) of each entry of a resolved transfer matrix.
-
-    ``responses[i][j]`` is the response of ``z_{i+1}`` per ``F_{j+1}``
-    (:func:`lg_avc.core.resolved.resolved_matrix`); only the first panel's curve is labelled.
-    """
-    for (i, j), ax in np.ndenumerate(axes):
-        kwargs = dict(line_kwargs) if (i, j) == (0, 0) else dict(line_kwargs, label=None)
-        r = responses[i][j]
-        if quantity == "magnitude":
-            plot_magnitude(ax, r, peaks, **kwargs)
-        else:
-            ax.set_xscale("log")
-            values = _phase(r.response, phase)
-            (line,) = ax.plot(r.frequency, values, **kwargs)
-            if line.get_linestyle() == ":":
-                ax.semilogx(r.frequency, values, color=line.get_color(), linestyle="-",
-                            linewidth=0.5, alpha=0.7, zorder=line.get_zorder() - 0.1)
-
-
 #: A figure's name: the thesis figure number or ``ext`` and the chapter, and a slug.
-_FIGURE_NAME = pattern(r"(fig|ext)[0-9A-Z]+_[0-9]{2}[a-z]?_[a-z0-9_]+",
-                       "a figure name like 'fig4_05_root_locus' or 'ext7_01_operating_point' "
-                       "(lower-case slug)")
+_FIGURE_NAME_PATTERN = re.compile(r"(fig|ext)[0-9A-Z]+_[0-9]{2}[a-z]?_[a-z0-9_]+")
+
+
+def _figure_name(value: str) -> str:
+    if not (isinstance(value, str) and _FIGURE_NAME_PATTERN.fullmatch(value)):
+        raise ValueError
+    return value
+
+
+_FIGURE_NAME = Rule("a figure name like 'fig4_05_root_locus' or 'ext7_01_operating_point' "
+                    "(lower-case slug)", _figure_name)
 
 
 def _figures_folder() -> Path:

@@ -17,14 +17,12 @@ from collections.abc import Iterable, Sequence
 
 from lg_avc import assumptions
 from lg_avc.audit.claims import VERDICTS, claim_verdicts
-from lg_avc.audit.errata import Confirmation, Erratum, differs, latex, plain_text, shown_latex, shown_text
-from lg_avc.audit.ledger import HypothesisEntry, LEDGER_CATEGORIES, LedgerRow, STRENGTH_MEANINGS, category_counts, status_counts
-from lg_avc.audit.reproduction import STATUSES
+from lg_avc.audit.errata import Confirmation, Erratum, differs, latex, plain_text
+from lg_avc.audit.ledger import LEDGER_CATEGORIES, category_counts
 from lg_avc.core.validation import checked, choice
 
-__all__ = ["Table", "choices_table", "ledger_table", "status_table", "strength_table",
-           "hypotheses_table", "strength_meanings_table", "ErratumReport", "Formulas",
-           "findings_markdown"]
+__all__ = ["Table", "choices_table", "ledger_table", "strength_table", "hypotheses_table",
+           "ErratumReport", "Formulas", "findings_markdown"]
 
 
 def _format_value(value, spec: str = ".4g") -> str:
@@ -112,7 +110,7 @@ def _nan_as_none(x: float):
     return None if math.isnan(x) else x
 
 
-def ledger_table(rows: Iterable[LedgerRow], title: str | None = None,
+def ledger_table(rows: Iterable, title: str | None = None,
                  reason_width: int | None = None) -> Table:
     """The ledger rows as a table; reasons cut to ``reason_width`` characters (the CSV
     holds them in full)."""
@@ -128,22 +126,11 @@ def ledger_table(rows: Iterable[LedgerRow], title: str | None = None,
     )
 
 
-def status_table(rows: Iterable[LedgerRow], by: str = "chapter", title: str | None = None) -> Table:
-    """The ledger's rows per status and group (:func:`lg_avc.audit.ledger.status_counts`),
-    with a total row."""
-    counts = status_counts(rows, by)
-    body = [[group] + [c[s] for s in STATUSES] + [sum(c.values())] for group, c in counts.items()]
-    total = ["total"] + [sum(c[s] for c in counts.values()) for s in STATUSES]
-    body.append(total + [sum(total[1:])])
-    return Table([by] + list(STATUSES) + ["rows"], body,
-                 formats=["s"] + ["d"] * (len(STATUSES) + 1), title=title)
-
-
 #: The thesis order of the ledger's chapters (others follow in order of appearance).
 _CHAPTER_ORDER = ("Abstract", "III", "IV", "V", "VI", "VII", "Appendix A")
 
 
-def strength_table(rows: Sequence[LedgerRow], entries: Sequence[HypothesisEntry],
+def strength_table(rows: Sequence, entries: Sequence,
                    by: str = "chapter", order: Sequence[str] | None = None,
                    title: str | None = None) -> Table:
     """Rows per status, "explained" split by the strength of its hypothesis, with a total row.
@@ -164,7 +151,7 @@ def strength_table(rows: Sequence[LedgerRow], entries: Sequence[HypothesisEntry]
                  title=title)
 
 
-def hypotheses_table(entries: Sequence[HypothesisEntry], title: str | None = None,
+def hypotheses_table(entries: Sequence, title: str | None = None,
                      statement_width: int | None = None) -> Table:
     """One row per hypothesis: id, strength, how found, choices, what it explains."""
     return Table(
@@ -180,17 +167,26 @@ def hypotheses_table(entries: Sequence[HypothesisEntry], title: str | None = Non
     )
 
 
-def strength_meanings_table(title: str | None = None) -> Table:
-    """What each strength word means (the rule that computes it)."""
-    return Table(["strength", "meaning"], [[k, v] for k, v in STRENGTH_MEANINGS.items()],
-                 formats=["s", "s"], title=title)
-
-
 def _lhs(lhs: str) -> str:
     """``lhs = `` (or ``lhs `` if it already ends in a relation)."""
     if not lhs:
         return ""
     return f"{lhs} " if lhs.rstrip().endswith(("=", r"\iff", ":")) else f"{lhs} = "
+
+
+def _shown_latex(value) -> str:
+    """:func:`~lg_avc.audit.errata.latex`, or a note of its length when longer than 2500
+    characters."""
+    out = latex(value)
+    if len(out) > 2500:
+        return rf"\text{{(an expression of {len(out)} characters; evaluate the entry to see it)}}"
+    return out
+
+
+def _shown_text(value) -> str:
+    """:func:`~lg_avc.audit.errata.plain_text`, cut at 1200 characters."""
+    out = plain_text(value)
+    return out if len(out) <= 1200 else out[:1200] + f" ... ({len(out)} characters)"
 
 
 class ErratumReport:
@@ -214,9 +210,9 @@ class ErratumReport:
             f"**{e.location}** ({e.chapter}) — {e.title} &nbsp; `{e.id}`",
             "",
             "Printed:",
-            f"$$ {lhs}{shown_latex(self.printed)} $$",
+            f"$$ {lhs}{_shown_latex(self.printed)} $$",
             "Derived:",
-            f"$$ {lhs}{shown_latex(self.derived)} $$",
+            f"$$ {lhs}{_shown_latex(self.derived)} $$",
             f"*Re-derived now:* printed {self._verdict()}. *How checked:* {e.check}",
             "",
             f"*Consequence* (impact: **{e.impact}**): {e.consequence}",
@@ -226,8 +222,8 @@ class ErratumReport:
         e = self.entry
         return "\n".join([
             f"{e.id}: {e.location} ({e.chapter}) - {e.title}",
-            f"  printed: {shown_text(self.printed)}",
-            f"  derived: {shown_text(self.derived)}",
+            f"  printed: {_shown_text(self.printed)}",
+            f"  derived: {_shown_text(self.derived)}",
             f"  re-derived now: printed {self._verdict()}",
             f"  impact: {e.impact}",
         ])

@@ -22,17 +22,17 @@ from lg_avc.core.avc import AVC_INPUTS, AVC_STATES, avc_state_space, damping_mat
 from lg_avc.core.frequency import db_ratio, frequency_response
 from lg_avc.core.lti import mechanical_state_space
 from lg_avc.core.parameters import AVCParameters, CASE_RULE, get_case
-from lg_avc.core.validation import POSITIVE, STATE_SPACE_RULE, UnknownNameError, any_of, array, checked, choice, instance, integer, integers, mapping, optional, reject, text
+from lg_avc.core.validation import POSITIVE, Rule, STATE_SPACE_RULE, UnknownNameError, any_of, array, checked, choice, instance, integer, integers, optional, reject, text
 from lg_avc.studies.impact import ImpactProfile, harmonic_signal
 
-__all__ = ["LOOP_OUTPUTS", "avc_plant", "collocated_plant", "transmitted_force", "HarmonicResponse", "harmonic_response", "closed_loop_harmonic_response", "cancelling_counter_force", "STRATEGY_LABELS", "operating_point", "PeriodicSimulation", "simulate_periodic", "tracking_residual_db", "PERTURBED_FIELDS"]
+__all__ = ["LOOP_OUTPUTS", "avc_plant", "collocated_plant", "transmitted_force",
+           "harmonic_response", "closed_loop_harmonic_response", "cancelling_counter_force",
+           "STRATEGY_LABELS", "operating_point", "simulate_periodic", "tracking_residual_db"]
 
 
 #: Outputs of every closed loop driven by the impact force: displacements, base force, LM force.
 LOOP_OUTPUTS = ("z1", "z2", "FT", "F1")
 
-#: Parameters varied in the robustness studies (Table 4.1's stiffnesses and damping).
-PERTURBED_FIELDS: tuple[str, ...] = ("k1", "k2", "k3", "c")
 
 _PLANT_OUTPUTS = ("z1", "z2", "FT", "z1_dot", "z2_dot")
 
@@ -97,7 +97,7 @@ def transmitted_force(p: AVCParameters | str, z1, z2, actuator_reaction=None, z2
 
 
 @dataclasses.dataclass(frozen=True)
-class HarmonicResponse:
+class _HarmonicResponse:
     """Periodic steady state as phasors per harmonic.
 
     Attributes
@@ -156,7 +156,7 @@ class HarmonicResponse:
 @checked(p=CASE_RULE, profile=instance(ImpactProfile), F1=optional(array(dtype=complex, ndim=1)),
          Fc=optional(array(dtype=complex, ndim=1)))
 def harmonic_response(p: AVCParameters | str, profile: ImpactProfile, *,
-                      F1=None, Fc=None) -> HarmonicResponse:
+                      F1=None, Fc=None) -> _HarmonicResponse:
     """Steady state under the impact force plus counter-force phasors ``F1``, ``Fc`` (N).
 
     ``G(j h omega_0) [F1_h, F2_h]`` through :func:`avc_plant`, plus
@@ -181,17 +181,18 @@ def harmonic_response(p: AVCParameters | str, profile: ImpactProfile, *,
         Hc = frequency_response(colloc, w)
         for n in ("z1", "z2", "FT"):
             out[n] = out[n] + Hc[colloc.output_index[n], colloc.input_index["Fc"]] * Fc
-    return HarmonicResponse(profile.orders, profile.omega, {"F2": F2, "F1": F1, "Fc": Fc, **out})
+    return _HarmonicResponse(profile.orders, profile.omega, {"F2": F2, "F1": F1, "Fc": Fc, **out})
 
 
 def closed_loop_harmonic_response(closed_loop: ct.StateSpace,
-                                  profile: ImpactProfile) -> HarmonicResponse:
+                                  profile: ImpactProfile) -> _HarmonicResponse:
     """Steady state of a closed loop (input ``F2``; outputs :data:`LOOP_OUTPUTS`) under the impact force."""
     F2 = profile.phasors()
     H = frequency_response(closed_loop, profile.frequencies)
     j = closed_loop.input_index["F2"]
     sig = {n: H[closed_loop.output_index[n], j] * F2 for n in LOOP_OUTPUTS}
-    return HarmonicResponse(profile.orders, profile.omega, {"F2": F2, "Fc": np.zeros_like(F2), **sig})
+    return _HarmonicResponse(profile.orders, profile.omega,
+                             {"F2": F2, "Fc": np.zeros_like(F2), **sig})
 
 
 @checked(p=CASE_RULE, profile=instance(ImpactProfile), target=choice(("z2", "FT")),
@@ -232,7 +233,7 @@ STRATEGY_LABELS: dict[str, str] = {
 }
 
 
-def operating_point(p: AVCParameters | str, profile: ImpactProfile) -> dict[str, HarmonicResponse]:
+def operating_point(p: AVCParameters | str, profile: ImpactProfile) -> dict[str, _HarmonicResponse]:
     """Steady state at the cycle rate for every key of :data:`STRATEGY_LABELS`.
 
     The thesis's strategy feeds the impact force itself into ``F1`` (``F1(t) =
@@ -259,7 +260,7 @@ def operating_point(p: AVCParameters | str, profile: ImpactProfile) -> dict[str,
 
 
 @dataclasses.dataclass(frozen=True)
-class PeriodicSimulation:
+class _PeriodicSimulation:
     """Result of :func:`simulate_periodic`.
 
     Attributes
@@ -287,11 +288,25 @@ def _exosystem(omega: float, orders: np.ndarray, phasors: Mapping) -> ct.StateSp
                  states=[f"{f}{h}" for h in orders for f in ("cos", "sin")], name="exosystem")
 
 
+_PHASORS = array(dtype=complex, ndim=1)
+_NAME = text()
+
+
+def _input_phasors(value) -> dict:
+    if not isinstance(value, Mapping):
+        raise ValueError
+    return {_NAME.test(k): _PHASORS.test(x) for k, x in value.items()}
+
+
+_INPUT_PHASORS = Rule("a mapping from a non-empty string to a 1-D array of finite complex numbers",
+                      _input_phasors)
+
+
 @checked(plant=STATE_SPACE_RULE, omega=POSITIVE, orders=integers(ge=1),
-         input_phasors=mapping(keys=text(), values=array(dtype=complex, ndim=1)),
+         input_phasors=_INPUT_PHASORS,
          samples_per_cycle=integer(ge=4), cycles=integer(ge=1))
 def simulate_periodic(plant: ct.StateSpace, omega: float, orders, input_phasors: Mapping,
-                      *, samples_per_cycle: int = 64, cycles: int = 2) -> PeriodicSimulation:
+                      *, samples_per_cycle: int = 64, cycles: int = 2) -> _PeriodicSimulation:
     """Simulate the periodic steady state of a stable ``plant`` under harmonic inputs.
 
     An exosystem of undamped oscillators (one pair of states per order) generates
@@ -340,8 +355,8 @@ def simulate_periodic(plant: ct.StateSpace, omega: float, orders, input_phasors:
     periodicity = float(np.max(np.abs(np.asarray(response.states)[:n, samples_per_cycle] - xp0)))
     y = np.asarray(response.outputs)
     names = list(plant.output_labels) + list(phasors)
-    return PeriodicSimulation(t[:-1], {name: y[i, :-1] for i, name in enumerate(names)},
-                              samples_per_cycle, periodicity)
+    return _PeriodicSimulation(t[:-1], {name: y[i, :-1] for i, name in enumerate(names)},
+                               samples_per_cycle, periodicity)
 
 
 def tracking_residual_db(amplitude_error, phase_error_deg) -> np.ndarray:

@@ -20,10 +20,12 @@ from lg_avc.assumptions import RANKING_TIE
 from lg_avc.core.avc import avc_state_space, before_avc_state_space, force_matrix
 from lg_avc.core.frequency import frequency_response, magnitude_db
 from lg_avc.core.parameters import AVCParameters, CASES, get_case
-from lg_avc.core.resolved import Extremum, antiresonance_frequencies, damping_ratios, natural_frequencies, peak_search, resonance_frequencies, sampled_extremum
+from lg_avc.core.resolved import antiresonance_frequencies, damping_ratios, natural_frequencies, peak_search, resonance_frequencies, sampled_extremum
 from lg_avc.core.validation import choice, reject
 
-__all__ = ["FEATURES", "TABLES", "check_table", "check_feature", "exact_feature", "sampled_feature", "time_scaled_response", "case_response", "RANKING_METRICS", "rank_driven_forces", "before_avc_modal_state_space"]
+__all__ = ["FEATURES", "check_table", "check_feature", "exact_feature", "sampled_feature",
+           "time_scaled_response", "case_response", "RANKING_METRICS", "rank_driven_forces",
+           "before_avc_modal_state_space"]
 
 
 #: Features of each table: name -> (kind of extremum, words).
@@ -37,12 +39,12 @@ FEATURES = {
 }
 
 #: The two tables.
-TABLES = tuple(FEATURES)
+_TABLES = tuple(FEATURES)
 
 
 def check_table(table: str) -> str:
     """``table`` if it is "6.1" or "6.2", else :class:`ParameterError`."""
-    return choice(TABLES)("case_study", "table", table)
+    return choice(_TABLES)("case_study", "table", table)
 
 
 def check_feature(table: str, feature: str) -> str:
@@ -76,7 +78,7 @@ class _ExactFeature:
 
     frequency: float
     damping_ratio: float
-    peak: Extremum
+    peak: object
     band: tuple[float, float]
 
 
@@ -91,7 +93,7 @@ def exact_feature(sys: ct.LTI, table: str, feature: str) -> _ExactFeature:
                          float(damping_ratios(roots)[order]), peak_search(sys, band, kind), band)
 
 
-def sampled_feature(sys: ct.LTI, table: str, feature: str, omega) -> Extremum:
+def sampled_feature(sys: ct.LTI, table: str, feature: str, omega):
     """The extremum a plot on the grid ``omega`` (rad/s) shows in the feature's band.
 
     ``index`` of the result is its index on the whole grid.
@@ -105,7 +107,7 @@ def sampled_feature(sys: ct.LTI, table: str, feature: str, omega) -> Extremum:
                f"({band[0]:.4g}, {band[1]:.4g}) rad/s", omega)
     local = sampled_extremum(omega[inside], frequency_response(sys, omega[inside], 0, 0),
                              None, kind)
-    return Extremum(local.frequency, local.magnitude, int(inside[local.index]))
+    return dataclasses.replace(local, index=int(inside[local.index]))
 
 
 def time_scaled_response(case: AVCParameters | str, nu) -> np.ndarray:

@@ -23,15 +23,18 @@ import math
 import numpy as np
 import scipy.linalg
 import scipy.signal
+from collections.abc import Iterable, Mapping
 
 from lg_avc.assumptions import FXLMS_SETTINGS
 from lg_avc.core.frequency import db_ratio, frequency_response
 from lg_avc.core.parameters import AVCParameters, OPERATING_CASE_RULE, get_case
-from lg_avc.core.validation import FINITE, NONNEGATIVE, POSITIVE, ParameterSet, Rule, checked, choice, instance, integer, integers, optional, param, real, reject, sequence
-from lg_avc.studies.cancellation import HarmonicResponse, LOOP_OUTPUTS, avc_plant, harmonic_response
+from lg_avc.core.validation import FINITE, NONNEGATIVE, POSITIVE, ParameterSet, Rule, checked, choice, instance, integer, integers, optional, param, real, reject
+from lg_avc.studies.cancellation import LOOP_OUTPUTS, avc_plant, harmonic_response
 from lg_avc.studies.impact import ImpactProfile, harmonic_content
 
-__all__ = ["FXLMSSettings", "damped_plant", "discrete_paths", "model_response", "error_path", "equivalent_controller", "equivalent_loop", "fxlms_step_bound", "FXLMSResult", "simulate_fxlms_batch", "simulate_fxlms"]
+__all__ = ["FXLMSSettings", "damped_plant", "discrete_paths", "model_response", "error_path",
+           "equivalent_controller", "equivalent_loop", "fxlms_step_bound", "simulate_fxlms_batch",
+           "simulate_fxlms"]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -215,7 +218,7 @@ def fxlms_step_bound(p: AVCParameters | str, settings: FXLMSSettings = FXLMSSett
 
 
 @dataclasses.dataclass(frozen=True)
-class FXLMSResult:
+class _FXLMSResult:
     """A simulated run of the canceller.
 
     Attributes
@@ -232,9 +235,9 @@ class FXLMSResult:
         Weights at the start of each cycle and at the end, N.
     cycle_phasors : dict of str to ndarray, shape (cycles, max_order), complex
         Per-cycle DFT of :data:`LOOP_OUTPUTS` at every harmonic of the profile.
-    baseline : HarmonicResponse
+    baseline : harmonic response
         The plant without any control (no velocity loop): the reference for dB.
-    steady_state : HarmonicResponse
+    steady_state : harmonic response
         The last simulated cycle.
     true_path, model_path : ndarray, complex
         ``F_e S_d`` of the true plant and its model ``S^_h`` at the reference orders.
@@ -246,8 +249,8 @@ class FXLMSResult:
     signals: dict
     weights: np.ndarray
     cycle_phasors: dict
-    baseline: HarmonicResponse
-    steady_state: HarmonicResponse
+    baseline: object
+    steady_state: object
     true_path: np.ndarray
     model_path: np.ndarray
 
@@ -273,9 +276,21 @@ _RUN = Rule("a run (plant, model or None, model_phase_deg, model_gain): Table 4.
             "AVCParameters with a cycle_time, a finite phase (deg) and a gain > 0", _run)
 
 
-@checked(runs=sequence(_RUN), profile=instance(ImpactProfile), settings=instance(FXLMSSettings))
+def _runs(value) -> tuple:
+    if isinstance(value, (str, bytes, Mapping)) or not isinstance(value, Iterable):
+        raise TypeError
+    runs = tuple(_RUN.test(v) for v in value)
+    if not runs:
+        raise ValueError
+    return runs
+
+
+_RUNS = Rule("a non-empty sequence of values that are " + _RUN.wanted, _runs)
+
+
+@checked(runs=_RUNS, profile=instance(ImpactProfile), settings=instance(FXLMSSettings))
 def simulate_fxlms_batch(runs, profile: ImpactProfile,
-                         settings: FXLMSSettings = FXLMSSettings()) -> list[FXLMSResult]:
+                         settings: FXLMSSettings = FXLMSSettings()) -> list[_FXLMSResult]:
     """Simulate several cancellers side by side, sample by sample (one loop over the samples).
 
     Parameters
@@ -376,10 +391,11 @@ def _simulate(runs, profile: ImpactProfile, settings: FXLMSSettings, owner: str)
         per_cycle = {name: harmonic_content(total[name].reshape(cycles, N), profile.orders, N)
                      for name in LOOP_OUTPUTS}
         last = {name: per_cycle[name][-1] for name in per_cycle}
-        steady = HarmonicResponse(profile.orders, w0, {"F2": F2, "Fc": np.zeros_like(F2), **last})
+        baseline = harmonic_response(p, profile)
+        steady = dataclasses.replace(baseline, signals={"F2": F2, "Fc": np.zeros_like(F2), **last})
         run_settings = settings.replace(model_phase_deg=runs[r][2], model_gain=runs[r][3])
-        results.append(FXLMSResult(run_settings, w0, k * dt, signals, weights[:, r], per_cycle,
-                                   harmonic_response(p, profile), steady, exact, Sh))
+        results.append(_FXLMSResult(run_settings, w0, k * dt, signals, weights[:, r], per_cycle,
+                                    baseline, steady, exact, Sh))
     return results
 
 
@@ -387,7 +403,7 @@ def _simulate(runs, profile: ImpactProfile, settings: FXLMSSettings, owner: str)
          model=optional(OPERATING_CASE_RULE))
 def simulate_fxlms(p: AVCParameters | str, profile: ImpactProfile,
                    settings: FXLMSSettings = FXLMSSettings(),
-                   model: AVCParameters | str | None = None) -> FXLMSResult:
+                   model: AVCParameters | str | None = None) -> _FXLMSResult:
     """Simulate the canceller on plant ``p`` sample by sample (see :func:`simulate_fxlms_batch`).
 
     ``model`` gives the parameters of the secondary-path model (default the true

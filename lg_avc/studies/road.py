@@ -15,15 +15,19 @@ import numpy as np
 
 from lg_avc.assumptions import SETTLING_BAND
 from lg_avc.core.frequency import frequency_response, log_grid, magnitude_db
-from lg_avc.core.resolved import ResolvedResponse, resolved_response
-from lg_avc.core.validation import FINITE, POSITIVE, STATE_SPACE_RULE, TIMES_RULE, ParameterError, Rule, UnknownNameError, array, checked, choice, reject, text
-from lg_avc.studies.quarter_car import TABLE_5_1, closed_loop_45, passive_44, passive_45
+from lg_avc.core.resolved import resolved_response
+from lg_avc.core.validation import FINITE, POSITIVE, STATE_SPACE_RULE, ParameterError, Rule, UnknownNameError, array, checked, choice, reject, text
+from lg_avc.studies.quarter_car import closed_loop_45, passive_45
 
-__all__ = ["ROADS", "CLAIM_GRID", "CLAIM_T", "channel_response", "road_frequency_response", "resolved_road_response", "road_step_response", "settling_time", "resonance_peaks", "steady_state", "highest_peak", "settling_ratio_44", "step_range_45", "resonance_45"]
+__all__ = ["ROADS", "CLAIM_GRID", "CLAIM_T", "channel_response", "road_frequency_response",
+           "resolved_road_response", "road_step_response", "settling_time", "resonance_peaks",
+           "steady_state", "highest_peak", "step_range_45", "resonance_45"]
 
 
 #: What a unit road input is: 1 m/s of road velocity or 1 m of road displacement.
 ROADS = ("velocity", "displacement")
+#: Sample times: 1-D, strictly increasing, from t >= 0 (s).
+_TIMES_RULE = array(ndim=1, ge=0, increasing=True)
 
 #: Frequency grid of the claim computations, rad/s (0.01-10^4 rad/s, 2000 per decade).
 CLAIM_GRID = log_grid(1e-2, 1e4, 2000)
@@ -104,7 +108,7 @@ def _road_channel(sys: ct.StateSpace, output: str, road: str, owner: str) -> ct.
 
 @checked(sys=STATE_SPACE_RULE, w_min=POSITIVE, w_max=POSITIVE, output=text(), road=choice(ROADS))
 def resolved_road_response(sys: ct.StateSpace, w_min: float, w_max: float, output: str,
-                           road: str = "velocity") -> ResolvedResponse:
+                           road: str = "velocity"):
     """``output`` per unit road input on a resolving grid from ``w_min`` to ``w_max`` (rad/s),
     with its exact peaks and dips (:func:`lg_avc.core.resolved.resolved_response`)."""
     if not w_max > w_min:
@@ -141,7 +145,7 @@ def _step_or_impulse(A, b, c, d, t, kind: str) -> np.ndarray:
     return np.where(t == 0.0, float(c @ b), np.real(E @ gains))
 
 
-@checked(sys=STATE_SPACE_RULE, t=TIMES_RULE, output=text(), road=choice(ROADS), amplitude=FINITE)
+@checked(sys=STATE_SPACE_RULE, t=_TIMES_RULE, output=text(), road=choice(ROADS), amplitude=FINITE)
 def road_step_response(sys: ct.StateSpace, t, output: str, road: str = "velocity",
                        amplitude: float = 1.0) -> _RoadResponse:
     """Response of ``output`` to a step of road velocity (m/s) or displacement (m) of ``amplitude``.
@@ -204,20 +208,6 @@ def highest_peak(sys: ct.StateSpace, output: str, road: str = "velocity",
         return (math.nan, math.nan)
     k = int(np.argmax(mag))
     return float(w[k]), float(mag[k])
-
-
-def settling_ratio_44(numerator: dict, denominator: dict) -> float:
-    """Ratio of 2 % settling times of the [44] passive suspension deflection.
-
-    Each argument is ``{"road": "velocity" | "displacement", **Table 5.1 changes}``,
-    a unit road step of that kind.
-    """
-    def t_s(spec):
-        spec = dict(spec)
-        road = spec.pop("road")
-        sys = passive_44(TABLE_5_1.replace(**spec))
-        return settling_time(road_step_response(sys, CLAIM_T, "travel", road))
-    return t_s(numerator) / t_s(denominator)
 
 
 def step_range_45(design: str | None = None, output: str = "travel",
