@@ -4,8 +4,9 @@ Each entry records what the thesis says, what is chosen here and why, the
 value the code uses, and the parts of the workbook whose choices table lists it (a thesis
 chapter, ``"III"`` to ``"VII"``, or ``"audit"``, ``"explorers"``, ``"design"``). Modules and
 notebooks read the values from here (``DAMPING_RATIO.value``); no other place types them.
-Readings that carry no number (how a printed word is read) are entries of
-:data:`REGISTER` without a name of their own. Display choices (axis ranges, time spans,
+An entry the package reads has a name here; one that carries no number (how a printed word
+is read) or that a notebook alone reads is an entry of :data:`REGISTER` without a name of
+its own, read there by key (``assumption("road_inputs")``). Display choices (axis ranges, time spans,
 slider ranges) are not modelling choices: they live in the notebook or the explorer that
 draws them.
 
@@ -104,28 +105,21 @@ PRA_TRAVEL = _a(
     "120 mm counted over both cylinders, as Chapter VI's 138 mm = 2 × 69 mm (Table A.1)",
     0.060, "m", (_NB03, _NB09, _NB10))
 
-#: Where the exhaust port closes, from TDC.
-TRAPPED_LENGTH = _a(
-    "trapped_length", "trapped volume of eq. 3.1", "\"just before the exhaust port is closed\"",
-    "the charge is trapped 40 mm from TDC",
+#: The charge of the air spring of eq. 3.1: where it is trapped, at what pressure, its exponent.
+AIR_SPRING_CHARGE = _a(
+    "air_spring_charge", "charge of the air spring (eq. 3.1)",
+    "trapped \"just before the exhaust port is closed\", at atmospheric pressure $P_{atm}$; "
+    "$k$ the \"adiabatic constant\"",
+    "trapped 40 mm from TDC at 101 325 Pa; $k$ = 1.4 (air), 1.3 shown for comparison",
     "exhaust port 5.5–34.5 mm \"from origin\" (Table A.1), the origin read as mid-stroke",
-    0.040, "m", (_NB03,))
+    {"trapped_length": 0.040, "pressure": 101325.0, "polytropic_index": 1.4}, "m, Pa, 1",
+    (_NB03,))
 
 #: The crevice length of eq. 3.2.
 _a(
     "crevice_length", "crevice length $l$ of eq. 3.2", "\"equivalent crevice length\"",
     "$l$ = stroke/(CR − 1) with Table A.1's maximum compression ratio 14",
     "the clearance volume over the bore area", None, "", (_NB03,))
-
-#: The exponent of eq. 3.1.
-POLYTROPIC_INDEX = _a(
-    "polytropic_index", "exponent $k$ of eq. 3.1", "\"adiabatic constant\"",
-    "1.4 (air); 1.3 shown for comparison", "", 1.4, "1", (_NB03,))
-
-#: The pressure of the trapped charge.
-TRAPPED_PRESSURE = _a(
-    "trapped_pressure", "trapped pressure", "atmospheric (eq. 3.1)", "101 325 Pa", "",
-    101325.0, "Pa", (_NB03,))
 
 # --- Chapter IV ------------------------------------------------------------------------
 
@@ -164,25 +158,21 @@ CHAPTER_4_AXIS = _a(
     "the ledger's peak count starts from 500 points per decade on this axis)",
     {"w_min": 1.0, "w_max": 100.0, "points_per_decade": 500}, "rad/s", (_NB04,))
 
-#: The input of the transfer-function approach.
-TF_INPUT_SCALING = _a(
-    "tf_input_scaling", "input of the transfer-function approach (Figures 4.6–4.8)",
-    "\"does not consider the magnitude of the forces\"; 3BM and 3BC overlap",
-    "1 N at each input (`input_scaling=\"newton\"`): dB re 1 m/N",
-    "only inputs in newtons make 3BM and 3BC overlap, as the thesis says", "newton", "",
-    (_NB04,))
-
-#: The input of the state-space and modal approaches.
-SS_INPUT_SCALING = _a(
-    "ss_input_scaling", "input of the state-space and modal approaches",
-    "$B$ holds $-F_1/M_1$ and $F_2/M_2$ (eq. 4.13)",
-    "unit input = the Table 4.1 force (`input_scaling=\"thesis\"`): dB re 1 m per unit input",
-    "eq. 4.13 as printed", "thesis", "", (_NB04, _NB06))
+#: The input of each approach of Chapter IV.
+INPUT_SCALING = _a(
+    "input_scaling", "input of the transfer-function and of the state-space approaches",
+    "transfer functions: \"does not consider the magnitude of the forces\", 3BM and 3BC overlap "
+    "(Figures 4.6–4.8); state space: $B$ holds $-F_1/M_1$ and $F_2/M_2$ (eq. 4.13)",
+    "transfer functions with 1 N at each input (`input_scaling=\"newton\"`, dB re 1 m/N); the "
+    "state-space and modal approaches with a unit input = the Table 4.1 force "
+    "(`input_scaling=\"thesis\"`, dB re 1 m per unit input)",
+    "only inputs in newtons make 3BM and 3BC overlap, as the thesis says; eq. 4.13 as printed",
+    {"transfer_function": "newton", "state_space": "thesis"}, "", (_NB04, _NB06))
 
 # --- Chapter V -------------------------------------------------------------------------
 
 #: The plausible unsprung mass of [44].
-UNSPRUNG_MASS_44 = _a(
+_a(
     "unsprung_mass_44", "unsprung mass of [44]", "Table 5.1: $m_u$ = 360 kg",
     "printed value (the reproduction), with 36 kg side by side",
     "36 kg is the value of [46] for the same springs; 360 kg gives a 3.5 Hz wheel hop",
@@ -197,7 +187,7 @@ VARIABLE_ELEMENTS_44 = _a(
     {"v": 1000.0, "v1": 1000.0, "v2": 8000.0}, "N s/m, N/m", (_NB05,))
 
 #: The road inputs of Chapter V.
-ROAD_INPUTS = _a(
+_a(
     "road_inputs", "road input and step of Figures 5.5, 5.11",
     "$\\dot z_r$, $\\dot w$: road **velocity** (eq. 5.7, 5.21); \"step response\", size not stated",
     "velocity as printed; unit steps (MATLAB's `step`): 1 m/s of road velocity for [44], "
@@ -206,7 +196,7 @@ ROAD_INPUTS = _a(
     {"velocity_step": 1.0, "displacement_step": 1.0}, "m/s, m", (_NB05,))
 
 #: The output of [45].
-SUSPENSION_OUTPUT_45 = _a(
+_a(
     "output_45", "output of [45]",
     "\"suspension displacement\" (section 5.2.2); \"sprung mass acceleration\" (section 5.2.1)",
     "suspension travel $Z_s-Z_u$", "", "travel", "", (_NB05,))
@@ -229,7 +219,7 @@ _a(
     None, "", (_NB05,))
 
 #: The tyre damping of [46].
-TYRE_DAMPING_46 = _a(
+_a(
     "tyre_damping_46", "tyre damping of [46]",
     "Table 5.3: $c_t$ = 980 N s/m, while the text says the table holds every value \"except "
     "$c_t$\" and the paper's figure is \"without tire damping\"",
@@ -299,7 +289,7 @@ IMPACT_PROFILE = _a(
     "short impacts", {"impact_width": 0.125, "max_order": 15}, "cycle, 1", (_NB07, _NB10))
 
 #: The force read as a sinusoid.
-SINUSOIDAL_READING = _a(
+_a(
     "sinusoidal_reading", "the force as a sinusoid",
     "Bode analysis with the Table 4.1 force as input amplitude",
     "the same profile with `impact_width=0.5`, which is exactly $F\\sin\\omega_0 t$",
@@ -326,7 +316,7 @@ _a(
     "only $k_1$ and $k_3$ touch the base; $k_2$ and $c$ are internal", None, "", (_NB07, _NB10))
 
 #: The parameter errors of the robustness studies.
-MODEL_ERROR = _a(
+_a(
     "model_error", "model errors", "not considered",
     "±20 % in $k_1$, $k_2$, $k_3$, $c$, one at a time", "", 0.2, "1", (_NB07,))
 
@@ -391,7 +381,7 @@ MOUNT_SWEEP = _a(
     (_NB09, _NB10))
 
 #: Run-up, shut-down and misfire.
-TRANSIENT_SCENARIOS = _a(
+_a(
     "transient_scenarios", "run-up, shut-down, misfire",
     "not considered: every result is a steady state or a free response",
     "cycle rate ramped linearly from rest to $\\omega_0$ (and back to rest) in 10 s, the force "
@@ -403,7 +393,7 @@ TRANSIENT_SCENARIOS = _a(
      "duration": 40.0, "samples_per_cycle": 128}, "s, cycle", (_NB10,))
 
 #: Cycle-rate drift and noise.
-DRIFT_SCENARIO = _a(
+_a(
     "drift_scenario", "cycle-rate drift and noise", "not considered (one cycle time per case)",
     "the cycle rate drifting sinusoidally by ±5 % with a 20 s period, plus 0.5 % RMS "
     "cycle-to-cycle jitter, 40 s; sensor noise 1 % of the uncontrolled $z_2$ (RMS) on the "

@@ -12,13 +12,11 @@ import ast
 import functools
 import importlib
 import json
-import re
 import subprocess
 import sys
 from collections import defaultdict
 from pathlib import Path
 
-import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 PACKAGE = ROOT / "lg_avc"

@@ -102,8 +102,8 @@ def test_static_gain_is_the_static_solution(p):
     expected = np.linalg.solve(K, np.diag([-p.F1, p.F2]))
     np.testing.assert_allclose(avc.avc_transfer_matrix(p)(0), expected, rtol=1e-10)
     np.testing.assert_allclose(avc.avc_state_space(p)(0), expected, rtol=1e-10)
-    np.testing.assert_allclose(avc.static_displacement(p), expected, rtol=1e-12)
-    np.testing.assert_allclose(K @ avc.static_displacement(p, "newton"), np.diag([-1.0, 1.0]), atol=1e-12)
+    newton = avc.avc_transfer_matrix(p, "newton")(0)
+    np.testing.assert_allclose(K @ np.real(newton), np.diag([-1.0, 1.0]), atol=1e-12)
 
 
 @pytest.mark.parametrize("case", CASES)

@@ -11,7 +11,6 @@ import pytest
 
 from lg_avc.audit import claims
 from lg_avc.audit.claims import VERDICTS, verdict
-from lg_avc.presentation.tables import findings_markdown
 
 
 @pytest.fixture(scope="module")
@@ -65,10 +64,7 @@ def test_mode_1_carries_most_of_the_h2_norm():
     assert 0.5 < share < 1.0
 
 
-def test_the_csv_and_the_findings_table_come_from_the_same_verdicts(verdicts):
+def test_the_csv_holds_every_claim_with_its_verdict(verdicts):
     rows = list(csv.DictReader(io.StringIO(claims.claims_csv(verdicts))))
     assert [r["key"] for r in rows] == [v.claim.key for v in verdicts]
     assert [r["verdict"] for r in rows] == [v.verdict for v in verdicts]
-    md = findings_markdown(verdicts)
-    for v in verdicts:
-        assert f"**{v.verdict}**" in md

@@ -225,7 +225,7 @@ def test_appendix_a_entries(derived):
 
 
 def test_air_spring_slope_entry(derived):
-    spring = lm.TABLE_A_1_AIR_SPRING
+    spring = lm.AirSpring()
     values = {"K1": spring.K1, "K2": spring.K2, "l": spring.crevice_length,
               "n": spring.polytropic_index}
     for x in (0.0, 0.01, 0.03):

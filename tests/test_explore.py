@@ -63,7 +63,7 @@ def test_avc_state_is_the_model(case):
     np.testing.assert_allclose(d.z1, y[0], atol=1e-6 * scale)
     np.testing.assert_allclose(d.z2, y[1], atol=1e-6 * scale)
     # they start at rest and oscillate about the static deflection
-    z_static = avc.static_displacement(p).sum(axis=1)
+    z_static = np.linalg.solve(avc.stiffness_matrix(p), avc.force_matrix(p)).sum(axis=1)
     assert d.z1[0] == pytest.approx(0, abs=1e-12) and d.z2[0] == pytest.approx(0, abs=1e-12)
     assert abs(np.mean(d.z2[d.t > 20]) - z_static[1]) < 0.15 * abs(z_static[1])
 

@@ -143,7 +143,7 @@ def test_impact_force_of_eq_3_6():
 
 
 def test_air_spring_geometry():
-    s = lm.TABLE_A_1_AIR_SPRING
+    s = lm.AirSpring()
     assert (s.stroke + s.crevice_length) / s.crevice_length == pytest.approx(s.compression_ratio)
     assert s.area == pytest.approx(math.pi * 0.038**2)
     # two cylinders of this bore and stroke make the 626 cc of Table A.1
@@ -152,7 +152,7 @@ def test_air_spring_geometry():
 
 
 def test_air_spring_force_matches_sympy_eq_3_2():
-    s = lm.TABLE_A_1_AIR_SPRING
+    s = lm.AirSpring()
     S = sy.air_spring_symbols()
     F = sp.lambdify(S["x"], sy.symbolic_air_spring_force().subs(
         {S["K1"]: s.K1, S["K2"]: s.K2, S["l"]: s.crevice_length, S["n"]: s.polytropic_index}))
@@ -161,7 +161,7 @@ def test_air_spring_force_matches_sympy_eq_3_2():
 
 
 def test_air_spring_stiffness_is_positive_and_matches_finite_differences():
-    for spring in (lm.TABLE_A_1_AIR_SPRING, lm.AirSpring(polytropic_index=1.3)):
+    for spring in (lm.AirSpring(), lm.AirSpring(polytropic_index=1.3)):
         x = np.linspace(0.002, spring.trapped_length - 0.002, 9)
         h = 1e-7
         fd = -(lm.air_spring_force(x + h, spring) - lm.air_spring_force(x - h, spring)) / (2 * h)
@@ -172,7 +172,7 @@ def test_air_spring_stiffness_is_positive_and_matches_finite_differences():
 
 
 def test_secant_stiffness_lies_between_tangent_stiffnesses():
-    s = lm.TABLE_A_1_AIR_SPRING
+    s = lm.AirSpring()
     x_in = 0.5 * (s.stroke - lm.OperatingStroke().pra_travel)   # where a centred travel turns
     sec = (lm.air_spring_force(x_in) - lm.air_spring_force(s.trapped_length)) / (s.trapped_length - x_in)
     assert lm.air_spring_stiffness(s.trapped_length) < sec < lm.air_spring_stiffness(x_in)

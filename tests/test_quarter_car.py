@@ -208,7 +208,7 @@ def test_46_invariant_point_without_tyre_damping_only():
     for ct_, invariant in ((0.0, True), (P46.ct, False)):
         p = P46.replace(ct=ct_)
         w = np.array([math.sqrt(p.kt / (p.ms + p.mu))])
-        force_to_travel = roads.channel_response(qc.plant_46(p), w, "travel", "u")
+        force_to_travel = fr.frequency_response(qc.plant_46(p), w, "travel", "u")
         assert bool(abs(force_to_travel[0]) < 1e-12) is invariant
         pas = roads.road_frequency_response(qc.passive_46(p), w, "travel")
         act = roads.road_frequency_response(qc.closed_loop_46(None, p), w, "travel")
@@ -279,7 +279,7 @@ def test_body_and_wheel_modes_are_the_poles_of_the_undamped_cars():
 def test_fast_responses_equal_python_control():
     sys = qc.passive_44()
     w = np.logspace(-1, 3, 50)
-    np.testing.assert_allclose(roads.channel_response(sys, w, "travel", "zr_dot"),
+    np.testing.assert_allclose(fr.frequency_response(sys, w, "travel", "zr_dot"),
                                sys(1j * w)[0, 0], rtol=1e-10)
     t = np.linspace(0.0, 3.0, 301)
     sub = sys[["travel"], ["zr_dot"]]
@@ -319,8 +319,8 @@ def test_45_physical_plant_is_the_same_car():
         np.testing.assert_allclose(roads.road_frequency_response(qc.passive_45(P45, "physical"), w, out, "displacement"),
                                    roads.road_frequency_response(qc.passive_45(P45), w, out, "displacement"),
                                    rtol=1e-9)
-        np.testing.assert_allclose(roads.channel_response(physical, w, out, "Fu"),
-                                   roads.channel_response(absolute, w, out, "Fu"), rtol=1e-9)
+        np.testing.assert_allclose(fr.frequency_response(physical, w, out, "Fu"),
+                                   fr.frequency_response(absolute, w, out, "Fu"), rtol=1e-9)
 
 
 def test_45_physical_lqr_settles_to_zero_travel_and_absolute_lqr_keeps_an_offset():

@@ -185,7 +185,7 @@ def test_routh_raises_when_a_sign_is_undecided_or_degenerate():
 
 def test_air_spring_slope_matches_finite_differences_of_eq_3_2():
     S = sy.air_spring_symbols()
-    spring = lm.TABLE_A_1_AIR_SPRING
+    spring = lm.AirSpring()
     vals = {S["K1"]: spring.K1, S["K2"]: spring.K2, S["l"]: spring.crevice_length,
             S["n"]: spring.polytropic_index}
     F = sp.lambdify(S["x"], sy.symbolic_air_spring_force().subs(vals))

@@ -35,7 +35,7 @@ from lg_avc.studies.feedback import CancellationLQRWeights, hinf_design, lqr_des
 from lg_avc.studies.impact import impact_profile
 from lg_avc.studies.methodology import pra_mass
 from lg_avc.studies.quarter_car import DEFAULT_H2_WEIGHTS, LQR_WEIGHTS, SUSPENSIONS_44, TABLE_5_3, closed_loop_45, closed_loop_46, h2_design_46, passive_44, passive_45, passive_46, plant_45, suspension_44
-from lg_avc.studies.road import CLAIM_GRID, CLAIM_T, ROADS, channel_response, highest_peak, road_frequency_response, road_step_response, settling_time, steady_state
+from lg_avc.studies.road import CLAIM_GRID, CLAIM_T, ROADS, highest_peak, road_frequency_response, road_step_response, settling_time, steady_state
 from lg_avc.studies.transients import consistent_profile
 
 __all__ = ["VERDICTS", "verdict", "claim_checks", "mode_1_h2_share", "design_summary", "CLAIMS",
@@ -154,7 +154,7 @@ def claim_checks() -> tuple[_ClaimCheck, ...]:
         "largest real part of the LQR C closed-loop poles", re_max, "1/s", "> 0 (unstable)",
         bool(re_max > 0))
     for inp, unit in (("zt", "dB re 1 m/m"), ("Fu", "dB re 1 m/N")):
-        H = channel_response(plant_45()[["travel"], [inp]], CLAIM_GRID, "travel", inp)
+        H = frequency_response(plant_45()[["travel"], [inp]], CLAIM_GRID, "travel", inp)
         peak = magnitude_db(np.max(np.abs(H)))
         add(s522, "the state-space approach obtains a negative gain",
             f"largest |travel / {inp}| of eq. 5.17 with no controller", float(peak), unit,

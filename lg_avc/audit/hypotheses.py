@@ -26,7 +26,7 @@ from lg_avc.studies.methodology import ParameterRule, table_4_1_rule
 from lg_avc.studies.quarter_car import LQR_WEIGHTS
 from lg_avc.studies.road import resonance_45, step_range_45
 
-__all__ = ["Hypothesis", "HYPOTHESIS_REGISTER", "hypothesis"]
+__all__ = ["HYPOTHESIS_REGISTER", "hypothesis"]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -38,7 +38,7 @@ class _Alternative:
 
 
 @dataclasses.dataclass(frozen=True)
-class Hypothesis:
+class _Hypothesis:
     """A stated guess at what the thesis computed or meant.
 
     ``how_found`` is "independent evidence" or "selected by fitting"; ``discrete_choices``
@@ -237,20 +237,20 @@ _RHP_AGAINST = ("against: sections 4.2.3 and 7.3 report no pole in the right hal
 
 
 #: Every hypothesis the ledger may name, in thesis order of what it explains.
-HYPOTHESIS_REGISTER: tuple[Hypothesis, ...] = (
-    Hypothesis(
+HYPOTHESIS_REGISTER: tuple[_Hypothesis, ...] = (
+    _Hypothesis(
         "rhp_eq_4_8", "The abstract's real right-half-plane pole is the positive real root of "
         "eq. 4.8 coded as printed: its constant term (k1 + k2)(k2 - k3) - k2^2 is negative in "
         "every case.", "independent evidence", "the misprinted constant term is established by "
         f"the sympy derivation (erratum eq4_8_constant_term); {_RHP_AGAINST}", 0, 0,
         alternatives=_rhp_alternatives),
-    Hypothesis(
+    _Hypothesis(
         "rhp_eq_4_40", "The abstract's real right-half-plane pole comes from the modal section's "
         "stiffness matrix eq. 4.40, k [[4, -3], [-3, 1]]: indefinite (det -5 k^2), its undamped "
         "model has one real positive pole for every m, k > 0.", "independent evidence",
         f"eq. 4.40 is printed so (erratum eq4_40_textbook_stiffness); {_RHP_AGAINST}", 0, 0,
         alternatives=_rhp_alternatives),
-    Hypothesis(
+    _Hypothesis(
         "table_4_1_rule", "Table 4.1 was computed as k1 = 2 r_LM / T^2 and k3 = 2 r_LG / T^2 "
         "with the printed mass ratios read as block over moving part (r_LM = 7.1/2.9, r_LG = 4), "
         "k2 = k1 + k3 and c = 2 zeta sqrt(k2 M2), zeta = 0.02, T = 0.22 s (3BM, 3BC) or 0.14 s "
@@ -259,26 +259,26 @@ HYPOTHESIS_REGISTER: tuple[Hypothesis, ...] = (
         "read and the mass in c were chosen to match the printed entries; k2 = k1 + k3 is "
         "section 4.1.1's 'in parallel'", 4, 0, fitted_to=_keys("table_4_1."),
         alternatives=_rule_alternatives, chance=lambda: _rule_search()[2]),
-    Hypothesis(
+    _Hypothesis(
         "k2_printed_sum", "The printed k2 is the sum of k1 and k3 after rounding them to the "
         "printed digits (657.98 = 249.82 + 408.16 for 5BM).", "independent evidence",
         "section 4.1.1: 'k2 is the equivalent spring coefficient of k1 and k3 in parallel'; "
         "against: the printed 3BM and 3BC k2 (266.16) is not the sum (266.46)", 1, 0,
         alternatives=_sum_alternatives),
-    Hypothesis(
+    _Hypothesis(
         "ten_e2_power", "'≈ 10e2' in section 5.2.2 means about 10^2 rad/s (a power of ten on "
         "MATLAB's rad/s axis), not 10 x 10^2 = 1000 as written.", "selected by fitting",
         "the reading that makes the sentence hold; the axis unit of Figures 5.12 and 5.13 is "
         "not printed", 2, 0, fitted_to=("section_5_2_2.[45].resonance_frequency",),
         alternatives=_ten_e2_alternatives),
-    Hypothesis(
+    _Hypothesis(
         "lqr_b_range", "The LQR time response whose range section 5.2.2 compares ('from -1 to "
         "0.5') is LQR B (Q = diag[1e8 100 100 100], R = 10), not the LQR C of the frequency "
         "comparison.", "selected by fitting", "chosen among the five printed weightings because "
         "it lands; 'after enhancements are made to the control loop with more constraint' fits "
         "LQR B's larger R, and nothing else names it", 1, 0,
         fitted_to=_keys("section_5_2_2.[45].lqr_"), alternatives=_lqr_alternatives),
-    Hypothesis(
+    _Hypothesis(
         "matlab_grid", "The thesis's Bode plots were drawn on MATLAB's logspace(0, 2, 200) "
         "rad/s, and Tables 6.1 and 6.2 read off them: each printed number is the plotted "
         "(grid-sampled) extremum nearest the feature, to the 4 digits of a data tip, of the "
@@ -288,7 +288,7 @@ HYPOTHESIS_REGISTER: tuple[Hypothesis, ...] = (
         fitted_to=tuple(v.key for v in printed_table_frequencies()),
         script="matlab/matlab_grid.m", alternatives=_grid_alternatives,
         chance=lambda: float(grid_fit().chance)),
-    Hypothesis(
+    _Hypothesis(
         "table_6_2_model", "The after-AVC model behind Table 6.2 had k2 = k1 + k3 (266.46 N/m "
         "for 3BM and 3BC), no c z1'/M2 term in the LG row of A (eq. 4.13), and c = 2(0.02) "
         "sqrt(k2 M2) to 3 digits (5.13 N s/m for 5BM, where 5.113 is printed), read on MATLAB's "
@@ -304,7 +304,7 @@ _IDS = tuple(h.id for h in HYPOTHESIS_REGISTER)
 
 
 @checked(hypothesis_id=text())
-def hypothesis(hypothesis_id: str) -> Hypothesis:
+def hypothesis(hypothesis_id: str) -> _Hypothesis:
     """The registered hypothesis with this id (an unknown id raises, listing the known ones)."""
     for h in HYPOTHESIS_REGISTER:
         if h.id == hypothesis_id:

@@ -16,7 +16,7 @@ import io
 import math
 from collections.abc import Callable, Collection, Iterable, Mapping, Sequence
 
-from lg_avc.audit.hypotheses import HYPOTHESIS_REGISTER, Hypothesis
+from lg_avc.audit.hypotheses import HYPOTHESIS_REGISTER
 from lg_avc.audit.printed import PRINTED_VALUES, PrintedValue
 from lg_avc.audit.reproducers import REPRODUCERS
 from lg_avc.audit.reproduction import STATUSES, judge
@@ -166,7 +166,7 @@ class _HypothesisEntry:
     of chance fits of its search (NaN where not defined).
     """
 
-    hypothesis: Hypothesis
+    hypothesis: object          # an entry of HYPOTHESIS_REGISTER
     explains: tuple[str, ...]
     tried_on: tuple[str, ...]
     predictions: tuple[str, ...]
@@ -199,7 +199,7 @@ class _HypothesisEntry:
 
 
 def hypothesis_entries(rows: Sequence[_LedgerRow] | None = None,
-                       register: Iterable[Hypothesis] = HYPOTHESIS_REGISTER
+                       register: Iterable = HYPOTHESIS_REGISTER
                        ) -> tuple[_HypothesisEntry, ...]:
     """Every registered hypothesis with what ``rows`` (default the whole ledger) say of it."""
     rows = ledger() if rows is None else rows

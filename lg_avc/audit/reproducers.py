@@ -15,7 +15,7 @@ from types import MappingProxyType
 
 import numpy as np
 
-from lg_avc.assumptions import CHAPTER_4_AXIS, DAMPING_RATIO, SS_INPUT_SCALING, TF_INPUT_SCALING
+from lg_avc.assumptions import CHAPTER_4_AXIS, DAMPING_RATIO, INPUT_SCALING
 from lg_avc.audit.case_cells import HYPOTHESES, compare_cell, matlab_grid, sibling_frequency
 from lg_avc.audit.consequences import eq_4_40_state_eigenvalues, rhp_verdict
 from lg_avc.audit.printed import PRINTED_VALUES, PrintedValue, printed_value, printed_values
@@ -137,10 +137,10 @@ def _peak_count(sys) -> int:
 
 
 #: z22 of each approach: per newton (Figures 4.6-4.8), per unit input (4.11, 4.12, 6.1, 6.2).
-_Z22 = {"before": lambda c: before_avc_transfer_function(c, TF_INPUT_SCALING.value),
-        "before_ss": lambda c: before_avc_state_space(c, SS_INPUT_SCALING.value),
-        "tf": lambda c: avc_transfer_matrix(c, TF_INPUT_SCALING.value)[1, 1],
-        "ss": lambda c: avc_state_space(c, SS_INPUT_SCALING.value)[1, 1]}
+_Z22 = {"before": lambda c: before_avc_transfer_function(c, INPUT_SCALING["transfer_function"]),
+        "before_ss": lambda c: before_avc_state_space(c, INPUT_SCALING["state_space"]),
+        "tf": lambda c: avc_transfer_matrix(c, INPUT_SCALING["transfer_function"])[1, 1],
+        "ss": lambda c: avc_state_space(c, INPUT_SCALING["state_space"])[1, 1]}
 
 
 def _phase(approach: str, where: str) -> Callable:

@@ -17,7 +17,7 @@ import numpy as np
 import sympy as sp
 
 from lg_avc.core.validation import choice, reject
-from lg_avc.studies.quarter_car import STATES_44, STATES_45, TABLE_5_1, TABLE_5_2
+from lg_avc.studies.quarter_car import TABLE_5_1, TABLE_5_2, passive_44, plant_45
 
 __all__ = ["avc_symbols", "avc_matrices", "dynamic_stiffness",
            "symbolic_characteristic_polynomial", "transfer_numerators", "avc_state_matrices",
@@ -364,12 +364,13 @@ def printed_state_space(model: str, p=None) -> ct.StateSpace:
         p = TABLE_5_1 if p is None else p
         return ct.ss(_numeric_matrix(printed["A0"], p), _numeric_matrix(printed["L"], p),
                      np.eye(4), np.zeros((4, 1)), inputs=["zr_dot"],
-                     outputs=list(STATES_44), states=list(STATES_44), name="printed44")
+                     outputs=list(passive_44().output_labels), states=list(passive_44().output_labels),
+                     name="printed44")
     if model != "[45]":
         reject("printed_state_space", "model", "'[44] passive' or '[45]'", model)
     p = TABLE_5_2 if p is None else p
     B = np.hstack([_numeric_matrix(printed["B1"], p), _numeric_matrix(printed["B2"], p)])
     C = np.vstack([np.eye(4), [0.0, 1.0, 0.0, -1.0]])
     return ct.ss(_numeric_matrix(printed["A"], p), B, C, np.zeros((5, 2)),
-                 inputs=["Fu", "zt"], outputs=list(STATES_45) + ["travel"],
-                 states=list(STATES_45), name="printed45")
+                 inputs=["Fu", "zt"], outputs=list(plant_45().state_labels) + ["travel"],
+                 states=list(plant_45().state_labels), name="printed45")

@@ -22,15 +22,15 @@ from lg_avc.core.lti import mechanical_state_space
 from lg_avc.core.parameters import AVCParameters, CASE_RULE, get_case
 from lg_avc.core.validation import array, checked, choice, optional, text
 
-__all__ = ["INPUT_SCALINGS", "AVC_STATES", "AVC_INPUTS", "AVC_OUTPUTS", "mass_matrix", "damping_matrix", "stiffness_matrix", "force_matrix", "avc_state_space", "characteristic_polynomial", "avc_transfer_matrix", "poles_over_damping", "static_displacement", "before_avc_state_space", "before_avc_transfer_function"]
+__all__ = ["INPUT_SCALINGS", "AVC_STATES", "mass_matrix", "damping_matrix", "stiffness_matrix", "force_matrix", "avc_state_space", "characteristic_polynomial", "avc_transfer_matrix", "poles_over_damping", "before_avc_state_space", "before_avc_transfer_function"]
 
 #: Valid values of ``input_scaling``.
 INPUT_SCALINGS = ("thesis", "newton")
 _SCALING = choice(INPUT_SCALINGS)
 #: Signal names (eq. 4.11, 4.14): states, inputs, outputs.
 AVC_STATES = ("z1", "z1_dot", "z2", "z2_dot")
-AVC_INPUTS = ("F1", "F2")
-AVC_OUTPUTS = ("z1", "z2")
+_INPUTS = ("F1", "F2")
+_OUTPUTS = ("z1", "z2")
 
 
 def mass_matrix(p: AVCParameters | str) -> np.ndarray:
@@ -82,7 +82,7 @@ def avc_state_space(p: AVCParameters | str, input_scaling: str = "thesis", *,
     C = damping_matrix(p) if damping is None else np.asarray(damping, dtype=float)
     return mechanical_state_space(
         mass_matrix(p), C, stiffness_matrix(p), force_matrix(p, input_scaling),
-        inputs=list(AVC_INPUTS), outputs=list(AVC_OUTPUTS), states=list(AVC_STATES), name=name,
+        inputs=list(_INPUTS), outputs=list(_OUTPUTS), states=list(AVC_STATES), name=name,
     )
 
 
@@ -113,8 +113,8 @@ def avc_transfer_matrix(p: AVCParameters | str, input_scaling: str = "thesis") -
     num = [[np.trim_zeros(sum(adj[i][k] * Bf[k, j] for k in range(2)), "f") for j in range(2)]
            for i in range(2)]
     num = [[n if n.size else np.array([0.0]) for n in row] for row in num]
-    return ct.tf(num, [[den, den], [den, den]], inputs=list(AVC_INPUTS),
-                 outputs=list(AVC_OUTPUTS), name="avc_tf")
+    return ct.tf(num, [[den, den], [den, den]], inputs=list(_INPUTS),
+                 outputs=list(_OUTPUTS), name="avc_tf")
 
 
 def poles_over_damping(p: AVCParameters | str, c_values) -> np.ndarray:
@@ -127,12 +127,6 @@ def poles_over_damping(p: AVCParameters | str, c_values) -> np.ndarray:
     eig = np.linalg.eigvals(A0[None, :, :] + c_values[:, None, None] * dA[None, :, :])
     order = np.lexsort((eig.real, eig.imag), axis=-1)
     return np.take_along_axis(eig, order, axis=-1)
-
-
-def static_displacement(p: AVCParameters | str, input_scaling: str = "thesis") -> np.ndarray:
-    """The static solution ``K^-1 Bf``: displacement (m) per unit input, 2x2."""
-    p = get_case(p)
-    return np.linalg.solve(stiffness_matrix(p), force_matrix(p, input_scaling))
 
 
 @checked(p=CASE_RULE, input_scaling=_SCALING)

@@ -16,7 +16,7 @@ import numpy as np
 import scipy.linalg
 
 from lg_avc.assumptions import DAMPING_RATIO
-from lg_avc.core.avc import AVC_INPUTS, AVC_OUTPUTS, INPUT_SCALINGS, damping_matrix, force_matrix, mass_matrix, stiffness_matrix
+from lg_avc.core.avc import INPUT_SCALINGS, damping_matrix, force_matrix, mass_matrix, stiffness_matrix
 from lg_avc.core.parameters import AVCParameters, CASE_RULE, get_case
 from lg_avc.core.validation import Rule, STATE_SPACE_RULE, array, checked, choice, reject
 
@@ -81,7 +81,7 @@ def modal_state_space(p: AVCParameters | str, zeta=DAMPING_RATIO.value,
         A[2 * i + 1, 2 * i + 1] = -2.0 * zeta[i] * w[i]
         B[2 * i + 1] = Fp[i]
         C[:, 2 * i] = Phi[:, i]
-    return ct.ss(A, B, C, np.zeros((2, 2)), inputs=list(AVC_INPUTS), outputs=list(AVC_OUTPUTS),
+    return ct.ss(A, B, C, np.zeros((2, 2)), inputs=["F1", "F2"], outputs=["z1", "z2"],
                  states=["xp1", "xp1_dot", "xp2", "xp2_dot"], name="avc_modal")
 
 

@@ -12,7 +12,7 @@ from typing import Any
 
 from lg_avc.core.validation import FINITE, NONNEGATIVE, POSITIVE, ParameterError, ParameterSet, Rule, checked, choice, optional, param
 
-__all__ = ["AVCParameters", "ParameterTable", "CASES", "TABLE_4_1", "get_case", "CASE_RULE", "OPERATING_CASE_RULE"]
+__all__ = ["AVCParameters", "CASES", "TABLE_4_1", "get_case", "CASE_RULE", "OPERATING_CASE_RULE"]
 
 # Largest ratio of the moduli of the model's poles: beyond it the eigenvalues lose about
 # eps * spread**2 of relative accuracy and the slow poles drown in the rounding of the fast.
@@ -79,7 +79,7 @@ class AVCParameters(ParameterSet):
         return 2.0 * math.pi / self.cycle_time
 
 
-class ParameterTable(Mapping):
+class _ParameterTable(Mapping):
     """A read-only mapping of case name to parameters, in the order of the printed table;
     an unknown key raises :class:`KeyError` listing the valid names."""
 
@@ -107,7 +107,7 @@ class ParameterTable(Mapping):
 CASES: tuple[str, ...] = ("3BM", "5BM", "3BC")
 
 #: Table 4.1 exactly as printed, with the cycle times of Figures 3.3-3.5.
-TABLE_4_1 = ParameterTable(
+TABLE_4_1 = _ParameterTable(
     "Table 4.1",
     {
         "3BM": AVCParameters(

@@ -37,7 +37,7 @@ from lg_avc.core.frequency import lag_phase_deg, magnitude_db, phase_deg
 from lg_avc.core.validation import Rule, checked, choice
 
 __all__ = ["use_style", "case_style", "bode_axes", "declare_magnitude_axes", "exact_peak_handle",
-           "plot_magnitude", "plot_bode", "set_magnitude_limits", "save_figure"]
+           "plot_magnitude", "plot_bode", "set_magnitude_limits", "save_figure", "save_table"]
 
 #: rcParams applied by :func:`use_style`.
 _STYLE = {
@@ -310,3 +310,13 @@ def save_figure(fig, name: str, directory: str | os.PathLike | None = None, clos
     if close:
         plt.close(fig)
     return _SavedFigure(path, shown)
+
+
+def save_table(text: str, name: str) -> str:
+    """Write ``text`` (a CSV table) as ``figures/<name>`` (or under ``$LG_AVC_FIGURES``, as
+    :func:`save_figure`), through a temporary file and a rename; return ``"figures/<name>"``.
+
+    The report builder reads the tables the notebooks save (the README's findings and
+    notebook 00's results are made from them)."""
+    _write_atomically(_figures_folder() / name, text.encode("utf-8"))
+    return f"figures/{name}"

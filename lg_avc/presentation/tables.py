@@ -12,17 +12,15 @@ from __future__ import annotations
 
 import math
 import numbers
-from collections import Counter
 from collections.abc import Iterable, Sequence
 
 from lg_avc import assumptions
-from lg_avc.audit.claims import VERDICTS, claim_verdicts
 from lg_avc.audit.errata import Confirmation, Erratum, differs, latex, plain_text
 from lg_avc.audit.ledger import LEDGER_CATEGORIES, category_counts
 from lg_avc.core.validation import checked, choice
 
 __all__ = ["Table", "choices_table", "ledger_table", "strength_table", "hypotheses_table",
-           "ErratumReport", "Formulas", "findings_markdown"]
+           "ErratumReport", "Formulas"]
 
 
 def _format_value(value, spec: str = ".4g") -> str:
@@ -246,39 +244,3 @@ class Formulas:
         lines = [self.title] if self.title else []
         lines += [f"{label}: {plain_text(value)}" for label, value in self.items]
         return "\n".join(lines)
-
-
-def _cell(text: str) -> str:
-    return text.replace("|", "\\|").replace("\n", " ")
-
-
-def _value(e) -> str:
-    if e.value is None:
-        return "—"
-    number = "∞" if e.value == float("inf") else f"{e.value:.4g}"
-    return f"{number} {e.unit}".strip()
-
-
-def _evidence(e) -> str:
-    caveat = f"; but {e.caveat}" if e.caveat else ""
-    return f"{e.quantity}: {_value(e)}{caveat} ({e.where})"
-
-
-def findings_markdown(verdicts=None, figures_prefix: str = "figures/") -> str:
-    """The claim verdicts (default :func:`lg_avc.audit.claims.claim_verdicts`) counted, and
-    one table row per claim: where, what the thesis says, verdict, evidence.
-
-    ``figures_prefix`` is the path from the page to ``figures/`` (``"../figures/"`` from a
-    notebook).
-    """
-    verdicts = claim_verdicts() if verdicts is None else verdicts
-    counts = Counter(v.verdict for v in verdicts)
-    summary = ", ".join(f"{counts[k]} {k}" for k in VERDICTS if counts[k])
-    lines = [f"Every claim sentence of the abstract and of sections 7.3 to 7.6, and the "
-             f"chapter summaries they rest on (sections 4.5, 6.2), with the computed evidence "
-             f"that decides it ({len(verdicts)} claims: {summary}). The same rows are in "
-             f"[`figures/claims.csv`]({figures_prefix}claims.csv).", "",
-             "| where | the thesis says | verdict | evidence |", "|---|---|---|---|"]
-    lines += [f"| {v.claim.location} | {_cell(v.claim.text)} | **{v.verdict}** | "
-              f"{_cell(_evidence(v.evidence))} |" for v in verdicts]
-    return "\n".join(lines) + "\n"

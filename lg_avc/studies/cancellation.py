@@ -18,12 +18,14 @@ import numpy as np
 import scipy.linalg
 from collections.abc import Mapping
 
-from lg_avc.core.avc import AVC_INPUTS, AVC_STATES, avc_state_space, damping_matrix, mass_matrix, stiffness_matrix
+from lg_avc.core.avc import AVC_STATES, avc_state_space, damping_matrix, mass_matrix, stiffness_matrix
 from lg_avc.core.frequency import db_ratio, frequency_response
 from lg_avc.core.lti import mechanical_state_space
 from lg_avc.core.parameters import AVCParameters, CASE_RULE, get_case
 from lg_avc.core.validation import POSITIVE, Rule, STATE_SPACE_RULE, UnknownNameError, any_of, array, checked, choice, instance, integer, integers, optional, reject, text
 from lg_avc.studies.impact import ImpactProfile, harmonic_signal
+
+_INPUTS = ["F1", "F2"]       # the inputs of the AVC model (eq. 4.5)
 
 __all__ = ["LOOP_OUTPUTS", "avc_plant", "collocated_plant", "transmitted_force",
            "harmonic_response", "closed_loop_harmonic_response", "cancelling_counter_force",
@@ -53,10 +55,10 @@ def avc_plant(p: AVCParameters | str) -> ct.StateSpace:
     p = get_case(p)
     sys = avc_state_space(p, "newton")
     full = ct.ss(sys.A, sys.B, np.vstack([sys.C, np.eye(4)[[1, 3]]]), np.zeros((4, 2)),
-                 inputs=list(AVC_INPUTS), outputs=["z1", "z2", "z1_dot", "z2_dot"],
+                 inputs=_INPUTS, outputs=["z1", "z2", "z1_dot", "z2_dot"],
                  states=list(sys.state_labels), name="avc")
-    return ct.interconnect([full, _mount_block(p)], inplist=list(AVC_INPUTS),
-                           outlist=list(_PLANT_OUTPUTS), inputs=list(AVC_INPUTS),
+    return ct.interconnect([full, _mount_block(p)], inplist=_INPUTS,
+                           outlist=list(_PLANT_OUTPUTS), inputs=_INPUTS,
                            outputs=list(_PLANT_OUTPUTS), name="avc_plant")
 
 

@@ -20,7 +20,7 @@ import dataclasses
 import math
 import numpy as np
 
-from lg_avc.assumptions import DAMPING_RATIO, MASS_SPLIT, POLYTROPIC_INDEX, PRA_TRAVEL, TABLE_4_1_RULE, TRAPPED_LENGTH, TRAPPED_PRESSURE
+from lg_avc.assumptions import AIR_SPRING_CHARGE, DAMPING_RATIO, MASS_SPLIT, PRA_TRAVEL, TABLE_4_1_RULE
 from lg_avc.core.avc import avc_transfer_matrix
 from lg_avc.core.frequency import frequency_response
 from lg_avc.core.parameters import AVCParameters, get_case
@@ -28,7 +28,7 @@ from lg_avc.core.validation import POSITIVE, ParameterError, ParameterSet, check
 
 __all__ = ["ParameterRule", "THESIS_RULE", "rule_damping_rate", "table_4_1_rule", "pra_mass",
            "OperatingStroke", "harmonic_impact_force", "cycle_rate_response", "AirSpring",
-           "TABLE_A_1_AIR_SPRING", "air_spring_force", "air_spring_stiffness"]
+           "air_spring_force", "air_spring_stiffness"]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -156,9 +156,9 @@ class AirSpring(ParameterSet):
     bore: float = param(POSITIVE, 0.076)
     stroke: float = param(POSITIVE, 0.069)
     compression_ratio: float = param(real(gt=1), 14.0)
-    trapped_length: float = param(POSITIVE, TRAPPED_LENGTH.value)
-    p_atm: float = param(POSITIVE, TRAPPED_PRESSURE.value)
-    polytropic_index: float = param(POSITIVE, POLYTROPIC_INDEX.value)
+    trapped_length: float = param(POSITIVE, AIR_SPRING_CHARGE["trapped_length"])
+    p_atm: float = param(POSITIVE, AIR_SPRING_CHARGE["pressure"])
+    polytropic_index: float = param(POSITIVE, AIR_SPRING_CHARGE["polytropic_index"])
 
     def _check(self) -> None:
         if self.trapped_length > self.stroke:
@@ -192,7 +192,7 @@ class AirSpring(ParameterSet):
 
 
 #: Table A.1 geometry with the choices stated in :class:`AirSpring`.
-TABLE_A_1_AIR_SPRING = AirSpring()
+_TABLE_A_1 = AirSpring()   # Table A.1's engine
 
 
 def _positions(x, spring: AirSpring, owner: str) -> np.ndarray:
@@ -203,7 +203,7 @@ def _positions(x, spring: AirSpring, owner: str) -> np.ndarray:
     return x
 
 
-def air_spring_force(x, spring: AirSpring = TABLE_A_1_AIR_SPRING) -> np.ndarray:
+def air_spring_force(x, spring: AirSpring = _TABLE_A_1) -> np.ndarray:
     """Compression force of eq. 3.2, ``K1 (K2 / (x + l))^n``, N.
 
     ``x``: piston distance from TDC, m, between 0 and ``spring.trapped_length``.
@@ -212,7 +212,7 @@ def air_spring_force(x, spring: AirSpring = TABLE_A_1_AIR_SPRING) -> np.ndarray:
     return spring.K1 * (spring.K2 / (x + spring.crevice_length)) ** spring.polytropic_index
 
 
-def air_spring_stiffness(x, spring: AirSpring = TABLE_A_1_AIR_SPRING) -> np.ndarray:
+def air_spring_stiffness(x, spring: AirSpring = _TABLE_A_1) -> np.ndarray:
     """Tangent stiffness ``-dF/dx = n F / (x + l)``, N/m: the ``k`` of eq. 3.4 about ``x`` (m).
 
     With the sign of a restoring spring, ``dF = -k dx``.

@@ -28,10 +28,10 @@ from collections.abc import Sequence
 
 from lg_avc.assumptions import H2_WEIGHTS_46, VARIABLE_ELEMENTS_44
 from lg_avc.core.lti import mechanical_state_space
-from lg_avc.core.parameters import ParameterTable
+from types import MappingProxyType
 from lg_avc.core.validation import NONNEGATIVE, POSITIVE, ParameterSet, any_of, checked, choice, instance, optional, param, reject
 
-__all__ = ["SmartSuspensionParameters", "TABLE_5_1", "VariableElements", "REPRESENTATIVE_ELEMENTS", "LQRSuspensionParameters", "TABLE_5_2", "SuspensionLQRWeights", "LQR_WEIGHTS", "TurkayAkcayParameters", "TABLE_5_3", "H2Weights", "DEFAULT_H2_WEIGHTS", "SUSPENSIONS_44", "STATES_44", "passive_44", "semi_active_44", "smart_44", "suspension_44", "STATES_45", "plant_45", "passive_45", "lqr_design_45", "closed_loop_45", "plant_46", "passive_46", "h2_design_46", "closed_loop_46"]
+__all__ = ["SmartSuspensionParameters", "TABLE_5_1", "VariableElements", "REPRESENTATIVE_ELEMENTS", "LQRSuspensionParameters", "TABLE_5_2", "SuspensionLQRWeights", "LQR_WEIGHTS", "TurkayAkcayParameters", "TABLE_5_3", "H2Weights", "DEFAULT_H2_WEIGHTS", "SUSPENSIONS_44", "passive_44", "semi_active_44", "smart_44", "suspension_44", "plant_45", "passive_45", "lqr_design_45", "closed_loop_45", "plant_46", "passive_46", "h2_design_46", "closed_loop_46"]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -121,7 +121,7 @@ class SuspensionLQRWeights(ParameterSet):
 
 
 #: LQR A-E of section 5.2.2 as printed.
-LQR_WEIGHTS = ParameterTable("Section 5.2.2", {
+LQR_WEIGHTS = MappingProxyType({
     "A": SuspensionLQRWeights(1e8, 100.0, 100.0, 1e8, 1.0),
     "B": SuspensionLQRWeights(1e8, 100.0, 100.0, 100.0, 10.0),
     "C": SuspensionLQRWeights(1e9, 100.0, 100.0, 1e8, 1.0),
@@ -219,7 +219,7 @@ def _gain_block(D, inputs, outputs, name) -> ct.StateSpace:
 SUSPENSIONS_44 = ("passive", "semi-active", "smart")
 
 #: States of [44], eq. 5.3-5.6.
-STATES_44 = ("travel", "zs_dot", "tyre_defl", "zu_dot")
+_STATES_44 = ("travel", "zs_dot", "tyre_defl", "zu_dot")
 
 
 def _plant_44(p: SmartSuspensionParameters, forces: Sequence[str] = ()) -> ct.StateSpace:
@@ -230,23 +230,23 @@ def _plant_44(p: SmartSuspensionParameters, forces: Sequence[str] = ()) -> ct.St
     """
     forces = list(forces)
     A, L, Bf = _relative_coordinates(_absolute_model(p.ms, p.mu, p.ks, p.bs, p.kt, p.bt, +1.0,
-                                                     "abs44"), STATES_44)
+                                                     "abs44"), _STATES_44)
     B = np.column_stack([L] + [Bf] * len(forces))
     C = np.vstack([np.eye(4), [0.0, 1.0, 0.0, -1.0]])
     return ct.ss(A, B, C, np.zeros((5, 1 + len(forces))), inputs=["zr_dot"] + forces,
-                 outputs=list(STATES_44) + ["rel_vel"], states=list(STATES_44), name="plant44")
+                 outputs=list(_STATES_44) + ["rel_vel"], states=list(_STATES_44), name="plant44")
 
 
 def passive_44(p: SmartSuspensionParameters = TABLE_5_1) -> ct.StateSpace:
     """[44] passive suspension, eq. 5.7: input ``zr_dot`` (m/s), outputs the states."""
-    return _plant_44(p)[list(STATES_44), ["zr_dot"]]
+    return _plant_44(p)[list(_STATES_44), ["zr_dot"]]
 
 
 def _closed_44(p, forces, gains, measured, name) -> ct.StateSpace:
     """[44] with the forces ``-gains @ measured`` fed back; outputs the states and the forces."""
     law = _gain_block(-np.asarray(gains, dtype=float), measured, forces,
                       name.replace("44", "") + "_law")
-    outs = list(STATES_44) + list(forces)
+    outs = list(_STATES_44) + list(forces)
     return ct.interconnect([_plant_44(p, forces), law], inplist=["zr_dot"], inputs=["zr_dot"],
                            outlist=outs, outputs=outs, name=name)
 
@@ -287,10 +287,10 @@ def suspension_44(kind: str, p: SmartSuspensionParameters = TABLE_5_1,
 _COORDINATES_45 = ("absolute", "physical")
 
 #: States of eq. 5.17 (the ordering its rows 2 and 4 imply).
-STATES_45 = ("zs_dot", "zs", "zu_dot", "zu")
+_STATES_45 = ("zs_dot", "zs", "zu_dot", "zu")
 
 _STATES_45_PHYSICAL = ("zs_dot", "travel", "zu_dot", "tyre_defl")
-_OUTPUTS_45 = {"absolute": STATES_45 + ("travel", "tyre_defl", "zs_ddot"),
+_OUTPUTS_45 = {"absolute": _STATES_45 + ("travel", "tyre_defl", "zs_ddot"),
                "physical": _STATES_45_PHYSICAL + ("zs_ddot",)}
 _ROAD_45 = {"absolute": "zt", "physical": "zt_dot"}
 
@@ -327,7 +327,7 @@ def plant_45(p: LQRSuspensionParameters = TABLE_5_2, coordinates: str = "absolut
     D = np.zeros((7, 2))
     D[5, 1] = -1.0                       # tyre_defl = zu - zt
     D[6] = B[0]                          # zs'' has the direct force term
-    return ct.ss(A, B, C, D, inputs=["Fu", "zt"], outputs=outputs, states=list(STATES_45),
+    return ct.ss(A, B, C, D, inputs=["Fu", "zt"], outputs=outputs, states=list(_STATES_45),
                  name="plant45")
 
 
@@ -381,7 +381,7 @@ def closed_loop_45(design: _Design | str = "C",
     """
     design = lqr_design_45(design, p) if isinstance(design, str) else design
     coords = design.coordinates
-    states = STATES_45 if coords == "absolute" else _STATES_45_PHYSICAL
+    states = _STATES_45 if coords == "absolute" else _STATES_45_PHYSICAL
     law = _gain_block(-design.K, states, ["Fu"], f"lqr_{design.name}")
     outs = list(_OUTPUTS_45[coords]) + ["Fu"]
     return ct.interconnect([plant_45(p, coords), law], inplist=[_ROAD_45[coords]],

@@ -19,7 +19,7 @@ from lg_avc.core.resolved import resolved_response
 from lg_avc.core.validation import FINITE, POSITIVE, STATE_SPACE_RULE, ParameterError, Rule, UnknownNameError, array, checked, choice, reject, text
 from lg_avc.studies.quarter_car import closed_loop_45, passive_45
 
-__all__ = ["ROADS", "CLAIM_GRID", "CLAIM_T", "channel_response", "road_frequency_response",
+__all__ = ["ROADS", "CLAIM_GRID", "CLAIM_T", "road_frequency_response",
            "resolved_road_response", "road_step_response", "settling_time", "resonance_peaks",
            "steady_state", "highest_peak", "step_range_45", "resonance_45"]
 
@@ -66,11 +66,6 @@ def _frequencies(value) -> np.ndarray:
 
 _ROAD_FREQUENCIES = Rule("a frequency or a 1-D array of finite frequencies > 0 (rad/s; "
                          "the road conversions divide by j omega)", _frequencies)
-
-
-def channel_response(sys: ct.StateSpace, omega, output: str, input_: str) -> np.ndarray:
-    """``c (jw I - A)^-1 b + d`` of one named channel at ``omega`` (rad/s)."""
-    return frequency_response(sys, omega, output, input_)
 
 
 @checked(sys=STATE_SPACE_RULE, omega=_ROAD_FREQUENCIES, output=text(), road=choice(ROADS))
