@@ -19,7 +19,7 @@ def glossary_lines() -> list[str]:
     """The lines of the glossary cell of notebook 00."""
     cells = json.loads(INDEX.read_text(encoding="utf-8"))["cells"]
     (cell,) = [c for c in cells if c.get("id") == "glossary"]
-    return "".join(cell["source"]).splitlines()
+    return [line for line in "".join(cell["source"]).splitlines() if line]
 
 
 #: Term -> its sentence.
