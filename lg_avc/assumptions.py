@@ -127,9 +127,9 @@ _a(
 RESOLVED_GRID = _a(
     "resolved_grid", "frequency grid of the Bode figures",
     "not stated; the data tips of Tables 6.1, 6.2 lie on MATLAB's `logspace(0, 2, 200)`",
-    "a resolving grid (`lg_avc.resolved_response`): 100 points per decade and, around every "
-    "oscillatory pole and zero $r$, offsets from $\\mathrm{Im}\\,r$ growing geometrically "
-    "(6 per octave) from 0.05 $|\\mathrm{Re}\\,r|$ to 3 grid steps, plus $\\mathrm{Im}\\,r$, "
+    "a resolving grid (`lg_avc.core.resolved.resolved_response`): 100 points per decade and, "
+    "around every oscillatory pole and zero $r$, offsets from $\\mathrm{Im}\\,r$ growing "
+    "geometrically (6 per octave) from 0.05 $|\\mathrm{Re}\\,r|$ to 3 grid steps, plus $\\mathrm{Im}\\,r$, "
     "$|r|$ and every extremum refined to a relative $10^{-10}$; an undamped root is approached to "
     "$10^{-7}|r|$; `logspace(0, 2, 200)` only where the thesis's data tips are reproduced, "
     "labelled as such",
@@ -144,7 +144,7 @@ _a(
     "\"from 0 deg to 180 deg\" (section 4.2.5), \"from 0 deg to −180 deg\" (sections 4.3.5, 6.2)",
     "one convention in every panel: continuous in frequency, a step of exactly 180° (an undamped "
     "root, where the response is real and changes sign) taken as a lag, the whole curve shifted by "
-    "whole turns to start in (−270°, 90°] (`lg_avc.lag_phase_deg`)",
+    "whole turns to start in (−270°, 90°] (`lg_avc.core.frequency.lag_phase_deg`)",
     "±180° are the same angle; a damped pole always lags, so the undamped limit is drawn the same way",
     None, "deg", (_NB04, _NB06))
 

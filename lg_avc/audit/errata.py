@@ -370,7 +370,8 @@ _ERRATA_AVC_MODEL: tuple[Erratum, ...] = (
         printed=lambda: printed_form("eq. 4.9")[0, 0],
         derived=lambda: sy.transfer_numerators()[0, 0],
         check="Cramer's rule on eq. 4.7 with the right-hand side (-F1, F2) (sympy); equals "
-              "lg_avc.avc_transfer_matrix(p, 'newton')[0, 0] at random s and parameters (tests).",
+              "lg_avc.core.avc.avc_transfer_matrix(p, 'newton')[0, 0] at random s and "
+              "parameters (tests).",
         consequence="None on the thesis's results: no printed number depends on z11.",
         impact="none"),
     Erratum(
@@ -378,8 +379,8 @@ _ERRATA_AVC_MODEL: tuple[Erratum, ...] = (
         title="Z1/F2 printed with the sign of Z2/F1 (and as '-cs - k2/Den')", lhs=r"Z_1/F_2",
         printed=lambda: printed_form("eq. 4.9")[0, 1],
         derived=lambda: sy.transfer_numerators()[0, 1],
-        check="Cramer's rule on eq. 4.7 (sympy); checked against lg_avc.avc_transfer_matrix "
-              "numerically (tests).",
+        check="Cramer's rule on eq. 4.7 (sympy); checked against "
+              "lg_avc.core.avc.avc_transfer_matrix numerically (tests).",
         consequence="As printed z12 = z21. Derived z12 = -z21 at every frequency because F1 acts "
                     "as -F1 (eq. 4.1): the 180 deg phase difference section 4.3.5 reports and "
                     "attributes to 'the consideration of available forces': the thesis's text "
@@ -389,8 +390,8 @@ _ERRATA_AVC_MODEL: tuple[Erratum, ...] = (
         title="Z2/F2: numerator of Z1/F1, an undefined 'c4' with a minus sign", lhs=r"Z_2/F_2",
         printed=lambda: printed_form("eq. 4.9")[1, 1],
         derived=lambda: sy.transfer_numerators()[1, 1],
-        check="Cramer's rule on eq. 4.7 (sympy); checked against lg_avc.avc_transfer_matrix "
-              "numerically (tests).",
+        check="Cramer's rule on eq. 4.7 (sympy); checked against "
+              "lg_avc.core.avc.avc_transfer_matrix numerically (tests).",
         consequence="With c4 = c the printed numerator would put the zeros of z22 in the right "
                     "half plane (Re = c/(2 M2) > 0, against section 7.3's 'all zeros on the "
                     "left') and the LG anti-resonance at sqrt((k2 + k3)/M2) instead of sqrt((k1 "
@@ -560,7 +561,7 @@ CONFIRMED: tuple[Confirmation, ...] = (
         derived=lambda: sp.Matrix.hstack(*sy.avc_state_matrices("thesis")[:2]),
         check="first-order form of eq. 4.1-4.2 with states (z1, z1', z2, z2') and B carrying "
               "-F1/M1, F2/M2 (sympy).",
-        consequence="lg_avc.avc_state_space(p, 'thesis') is this model."),
+        consequence="lg_avc.core.avc.avc_state_space(p, 'thesis') is this model."),
     Confirmation(
         id="eq4_17a_output_matrix", location="Eq. 4.14-4.17a", chapter="IV",
         title="Output matrix C", lhs=r"\mathbf{C}", printed=lambda: printed_form("eq. 4.16")[2],

@@ -4,8 +4,7 @@ A :class:`Table` formats every number by an explicit format specification, so ou
 stable (and nbval's comparison of the plain text exact). Built on it: the choices a
 notebook makes where the thesis is silent, the reproduction ledger, its hypotheses and
 its counts; beside it the symbolic displays of an erratum (:class:`ErratumReport`) and of
-labelled formulas (:class:`Formulas`), and the claim verdicts as Markdown
-(:func:`findings_markdown`, also the README's findings).
+labelled formulas (:class:`Formulas`).
 """
 
 from __future__ import annotations
