@@ -98,8 +98,7 @@ def test_every_arrow_points_down_or_sideways():
 
 
 def test_no_lg_avc_import_hides_in_a_function():
-    # The facade lg_avc/__init__.py loads the core on first use of one of its names.
-    hidden = [f"{m} imports {t} inside a function" for m in MODULES if m != "lg_avc"
+    hidden = [f"{m} imports {t} inside a function" for m in MODULES
               for t, nested in imports(m) if nested]
     assert not hidden, hidden
 

@@ -45,6 +45,7 @@ from __future__ import annotations
 import argparse
 import asyncio
 import atexit
+import base64
 import copy
 import json
 import os
@@ -172,8 +173,6 @@ def keep_same_pictures(nb, stored: dict[tuple[str, int], str], figures: dict[Pat
     ``figures/<name>.png``) keeps them only together with the figure file: if the file held
     those bytes before the build (``figures``), they are put back into it too.
     """
-    import base64
-
     for cell in nb.cells:
         pngs = [o for o in cell.get("outputs", []) if "image/png" in o.get("data", {})]
         for index, output in enumerate(pngs):
